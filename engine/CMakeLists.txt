@@ -1,0 +1,13 @@
+# cgstep_engine: the algorithms, their records and the lesson programs. No Qt.
+add_library(cgstep_engine STATIC
+  angles.cpp
+  matrix.hpp
+  nest_square.cpp
+  program.cpp
+  record.cpp
+  transform2d.cpp
+  lessons/l01_transforms2d.cpp
+  lessons/registry.cpp
+)
+target_include_directories(cgstep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(cgstep_engine PRIVATE -Wall -Wextra -Wpedantic -Wconversion -Wno-sign-conversion)

@@ -1,0 +1,10 @@
+// One function per lesson program; registry.cpp lists them in lesson order.
+#pragma once
+
+#include "../program.hpp"
+
+namespace cg {
+
+const LessonProgram& transforms2dLesson(); // L01
+
+} // namespace cg

@@ -1,0 +1,39 @@
+#include "program.hpp"
+
+#include <cmath>
+
+namespace cg {
+
+const ParamSpec* LessonProgram::param(std::string_view name) const
+{
+    for (const ParamSpec& p : params())
+        if (p.name == name) return &p;
+    return nullptr;
+}
+
+Params LessonProgram::defaults() const
+{
+    Params out;
+    for (const ParamSpec& p : params()) out[p.name] = p.defaultValue;
+    return out;
+}
+
+Params LessonProgram::withDefaults(const Params& given) const
+{
+    Params out = defaults();
+    for (auto& [name, value] : given)
+        if (auto it = out.find(name); it != out.end()) it->second = value;
+    return out;
+}
+
+ParamProblem LessonProgram::check(std::string_view name, double value) const
+{
+    const ParamSpec* p = param(name);
+    if (!p) return ParamProblem::Unknown;
+    if (!std::isfinite(value)) return ParamProblem::NotFinite;
+    if (p->kind == ParamKind::Integer && value != std::round(value)) return ParamProblem::NotAnInteger;
+    if (value < p->min || value > p->max) return ParamProblem::OutOfRange;
+    return ParamProblem::None;
+}
+
+} // namespace cg
