@@ -1,0 +1,29 @@
+// The Markdown side of a lesson: a file's title and its `## Title {#kind}` sections, with the
+// line of each so that a problem names its place; and the filling of {placeholders}.
+#pragma once
+
+#include <QHash>
+#include <QList>
+#include <QString>
+
+namespace cgstep {
+
+struct StepText {
+    QString title;
+    QString body; // Markdown
+    int line = 0; // of the `##` heading
+};
+
+struct ParsedText {
+    QString title;   // from the first `# ` line
+    int titleLine = 0;
+    QList<std::pair<QString, StepText>> sections; // kind → text, in file order
+    QList<std::pair<int, QString>> problems;      // line → what is wrong
+};
+
+ParsedText parseLessonMarkdown(const QString& text);
+
+// Replaces each {name} that `values` knows; any other brace text stays as typed.
+QString fillPlaceholders(const QString& text, const QHash<QString, QString>& values);
+
+} // namespace cgstep

@@ -1,0 +1,278 @@
+#include "matrix_panel.hpp"
+
+#include "lesson_text.hpp"
+#include "number_format.hpp"
+
+#include <QEvent>
+#include <QLabel>
+#include <QPainter>
+#include <QVBoxLayout>
+
+namespace cgstep {
+
+namespace {
+constexpr double kCellPadX = 9, kCellPadY = 3, kBracket = 7, kGap = 12, kIndent = 22;
+const QColor kCaption(0x55, 0x55, 0x55);
+const QColor kSymbol(0x1f, 0x4e, 0x79);
+} // namespace
+
+MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidget* parent)
+    : QWidget(parent), m_(m), caption_(caption)
+{
+    for (double v : m.values) numbers_ << formatNumber(v);
+    for (const auto& s : m.symbolic) symbols_ << QString::fromStdString(s);
+    QSizePolicy sp(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    sp.setHeightForWidth(true);
+    setSizePolicy(sp);
+}
+
+QStringList MatrixView::shownNumbers() const { return numbers_; }
+
+QFont MatrixView::numberFont() const
+{
+    QFont f(QStringLiteral("DejaVu Sans Mono"));
+    f.setStyleHint(QFont::Monospace);
+    f.setPointSizeF(font().pointSizeF());
+    return f;
+}
+
+QFont MatrixView::symbolFont() const
+{
+    QFont f = font();
+    f.setItalic(false);
+    return f;
+}
+
+double MatrixView::captionHeight() const { return QFontMetricsF(font()).height() + 4; }
+
+MatrixView::Grid MatrixView::measure(const QStringList& cells, const QFont& f) const
+{
+    Grid g;
+    g.cells = cells;
+    const QFontMetricsF fm(f);
+    for (int c = 0; c < m_.cols; ++c) {
+        double w = 0;
+        for (int r = 0; r < m_.rows; ++r) w = std::max(w, fm.horizontalAdvance(cells.value(r * m_.cols + c)));
+        g.colWidths << w + 2 * kCellPadX;
+        g.width += w + 2 * kCellPadX;
+    }
+    g.width += 2 * kBracket;
+    g.height = m_.rows * (fm.height() + 2 * kCellPadY);
+    return g;
+}
+
+// "T1" or, for a product, "T = T1 · T2 · T3".
+static QString headText(const cg::MatrixRecord& m)
+{
+    QString left = QString::fromStdString(m.name);
+    if (m.isProduct()) {
+        QStringList f;
+        for (const auto& n : m.factors) f << QString::fromStdString(n);
+        left += QStringLiteral(" = ") + f.join(QStringLiteral(" \u00b7 "));
+    }
+    return left;
+}
+
+QFont MatrixView::headFont() const
+{
+    QFont bold = font();
+    bold.setBold(true);
+    return bold;
+}
+
+double MatrixView::leftWidth() const
+{
+    return QFontMetricsF(headFont()).horizontalAdvance(headText(m_) + QStringLiteral(" = "));
+}
+
+double MatrixView::wideWidth() const
+{
+    const Grid n = measure(numbers_, numberFont());
+    if (symbols_.isEmpty()) return leftWidth() + n.width;
+    return leftWidth() + measure(symbols_, symbolFont()).width + 3 * kGap + n.width;
+}
+
+double MatrixView::narrowWidth() const
+{
+    // Name on its own line; below it "= symbols" and "= numbers", indented by the "= ".
+    double w = measure(numbers_, numberFont()).width;
+    if (!symbols_.isEmpty()) w = std::max(w, measure(symbols_, symbolFont()).width);
+    return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_)));
+}
+
+bool MatrixView::sideBySide(int w) const { return wideWidth() + 8 <= w; }
+
+int MatrixView::heightForWidth(int w) const
+{
+    const Grid n = measure(numbers_, numberFont());
+    const double s = symbols_.isEmpty() ? 0 : measure(symbols_, symbolFont()).height;
+    double h = captionHeight();
+    if (sideBySide(w))
+        h += std::max(s, n.height);
+    else
+        h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height;
+    return static_cast<int>(std::ceil(h + 12));
+}
+
+QSize MatrixView::sizeHint() const
+{
+    const int w = static_cast<int>(std::ceil(wideWidth())) + 10;
+    return QSize(w, heightForWidth(w));
+}
+
+QSize MatrixView::minimumSizeHint() const
+{
+    const int w = static_cast<int>(std::ceil(narrowWidth())) + 10;
+    return QSize(w, heightForWidth(w));
+}
+
+void MatrixView::drawGrid(QPainter& p, const Grid& g, QPointF tl, const QFont& f, bool numeric) const
+{
+    const QFontMetricsF fm(f);
+    const double rowH = fm.height() + 2 * kCellPadY;
+    // Brackets: a vertical stroke with a short serif at each end.
+    p.setPen(QPen(QColor(0x30, 0x30, 0x30), 1.4));
+    const double l = tl.x() + 1, r = tl.x() + g.width - 1, t = tl.y() + 1, b = tl.y() + g.height - 1;
+    p.drawLine(QPointF(l, t), QPointF(l, b));
+    p.drawLine(QPointF(l, t), QPointF(l + kBracket - 2, t));
+    p.drawLine(QPointF(l, b), QPointF(l + kBracket - 2, b));
+    p.drawLine(QPointF(r, t), QPointF(r, b));
+    p.drawLine(QPointF(r, t), QPointF(r - kBracket + 2, t));
+    p.drawLine(QPointF(r, b), QPointF(r - kBracket + 2, b));
+    p.setFont(f);
+    p.setPen(numeric ? QColor(0x10, 0x10, 0x10) : kSymbol);
+    for (int row = 0; row < m_.rows; ++row) {
+        double x = tl.x() + kBracket;
+        for (int c = 0; c < m_.cols; ++c) {
+            const QRectF cell(x + kCellPadX, tl.y() + row * rowH, g.colWidths[c] - 2 * kCellPadX, rowH);
+            // Numbers right-aligned so that their decimal places line up; symbols centred.
+            p.drawText(cell, (numeric ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter,
+                       g.cells.value(row * m_.cols + c));
+            x += g.colWidths[c];
+        }
+    }
+}
+
+void MatrixView::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    QFont captionFont = font();
+    captionFont.setPointSizeF(font().pointSizeF() * 0.9);
+    p.setFont(captionFont);
+    p.setPen(kCaption);
+    p.drawText(QRectF(0, 0, width(), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter,
+               QFontMetricsF(captionFont).elidedText(caption_, Qt::ElideRight, width()));
+
+    const Grid n = measure(numbers_, numberFont());
+    const bool hasSym = !symbols_.isEmpty();
+    const Grid s = hasSym ? measure(symbols_, symbolFont()) : Grid{};
+    double y = captionHeight() + 4;
+    auto equals = [&](double x, double top, double h) {
+        p.setFont(headFont());
+        p.setPen(QColor(0x10, 0x10, 0x10));
+        p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("="));
+    };
+
+    if (sideBySide(width())) {
+        const double rowsH = std::max(hasSym ? s.height : 0.0, n.height);
+        p.setFont(headFont());
+        p.setPen(QColor(0x10, 0x10, 0x10));
+        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_) + QStringLiteral(" ="));
+        double x = leftWidth();
+        if (hasSym) {
+            drawGrid(p, s, QPointF(x, y + (rowsH - s.height) / 2), symbolFont(), false);
+            x += s.width + kGap;
+            equals(x, y, rowsH);
+            x += 2 * kGap;
+        }
+        drawGrid(p, n, QPointF(x, y + (rowsH - n.height) / 2), numberFont(), true);
+        return;
+    }
+    const double headH = QFontMetricsF(headFont()).height();
+    p.setFont(headFont());
+    p.setPen(QColor(0x10, 0x10, 0x10));
+    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_));
+    y += headH + 4;
+    if (hasSym) {
+        equals(0, y, s.height);
+        drawGrid(p, s, QPointF(kIndent, y), symbolFont(), false);
+        y += s.height + kGap;
+    }
+    equals(0, y, n.height);
+    drawGrid(p, n, QPointF(kIndent, y), numberFont(), true);
+}
+
+MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(8, 8, 8, 8);
+    outer->setSpacing(10);
+    matrices_ = new QVBoxLayout;
+    matrices_->setSpacing(14);
+    outer->addLayout(matrices_);
+    values_ = new QLabel(this);
+    values_->setWordWrap(true);
+    values_->setTextFormat(Qt::RichText);
+    values_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    outer->addWidget(values_);
+    empty_ = new QLabel(this);
+    empty_->setWordWrap(true);
+    empty_->setStyleSheet(QStringLiteral("color: #777"));
+    outer->addWidget(empty_);
+    outer->addStretch(1);
+    retranslate();
+}
+
+void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
+{
+    while (QLayoutItem* item = matrices_->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    QStringList lines;
+    int count = 0;
+    if (step) {
+        for (const cg::Record& r : step->records) {
+            if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
+                matrices_->addWidget(new MatrixView(*m, label(QString::fromStdString(m->name)), this));
+                ++count;
+            } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
+                const QString name = QString::fromStdString(s->name);
+                QString line = QStringLiteral("<b>%1</b>: %2 = <b>%3</b>")
+                                   .arg(label(name).toHtmlEscaped(),
+                                        QString::fromStdString(s->formula).toHtmlEscaped(), formatNumber(s->value));
+                lines << line;
+            } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
+                QHash<QString, QString> inputs;
+                for (const auto& [k, v] : d->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
+                const QString test = QStringLiteral("test.") + QString::fromStdString(d->test);
+                const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
+                lines << QStringLiteral("%1 \u2192 <b>%2</b>")
+                             .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(), label(outcome).toHtmlEscaped());
+            }
+        }
+    }
+    values_->setText(lines.join(QStringLiteral("<br/>")));
+    values_->setVisible(!lines.isEmpty());
+    hasContent_ = count > 0 || !lines.isEmpty();
+    empty_->setVisible(!hasContent_);
+}
+
+QList<MatrixView*> MatrixPanel::matrixViews() const { return findChildren<MatrixView*>(); }
+
+QString MatrixPanel::valuesText() const { return values_->text(); }
+
+void MatrixPanel::changeEvent(QEvent* e)
+{
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void MatrixPanel::retranslate()
+{
+    empty_->setText(tr("This step has no matrix: it is about the drawing."));
+}
+
+} // namespace cgstep

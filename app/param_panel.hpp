@@ -1,0 +1,50 @@
+// The controls for the parameters the current step uses: a slider and a spin box each, kept
+// in step with the session. Changing one reruns the lesson at once.
+#pragma once
+
+#include "program.hpp"
+
+#include <QWidget>
+
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QSlider;
+
+namespace cgstep {
+
+class LessonSession;
+
+class ParamPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParamPanel(LessonSession* session, QWidget* parent = nullptr);
+
+    // Rebuilds the rows when the step shows other parameters, else only refreshes values.
+    void refresh();
+    QDoubleSpinBox* spinBox(const QString& name) const;
+
+protected:
+    void changeEvent(QEvent*) override;
+
+private:
+    struct Row {
+        QString name;
+        QLabel* label;
+        QSlider* slider;
+        QDoubleSpinBox* spin;
+        const cg::ParamSpec* spec;
+    };
+    void rebuild(const QStringList& names);
+    void retranslate();
+    QString labelFor(const QString& name) const;
+
+    LessonSession* session_;
+    QFormLayout* form_;
+    QLabel* none_;
+    QList<Row> rows_;
+    QStringList shown_;
+    QString shownLesson_;
+};
+
+} // namespace cgstep

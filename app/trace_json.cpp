@@ -1,0 +1,133 @@
+#include "trace_json.hpp"
+
+#include <QJsonArray>
+
+namespace cgstep {
+
+namespace {
+
+// −0 becomes 0 so that the output does not depend on how a zero was reached.
+double clean(double v) { return v == 0 ? 0.0 : v; }
+
+QJsonValue toJson(const cg::Value& v)
+{
+    if (auto d = std::get_if<double>(&v)) return clean(*d);
+    if (auto i = std::get_if<std::int64_t>(&v)) return static_cast<qint64>(*i);
+    if (auto b = std::get_if<bool>(&v)) return *b;
+    return QString::fromStdString(std::get<std::string>(v));
+}
+
+QString shapeName(cg::Shape s)
+{
+    switch (s) {
+    case cg::Shape::Polygon: return QStringLiteral("polygon");
+    case cg::Shape::Polygons: return QStringLiteral("polygons");
+    case cg::Shape::Polyline: return QStringLiteral("polyline");
+    case cg::Shape::Markers: return QStringLiteral("markers");
+    case cg::Shape::Arrows: return QStringLiteral("arrows");
+    }
+    return {};
+}
+
+QString emphasisName(cg::Emphasis e)
+{
+    switch (e) {
+    case cg::Emphasis::Reference: return QStringLiteral("reference");
+    case cg::Emphasis::Intermediate: return QStringLiteral("intermediate");
+    case cg::Emphasis::Result: return QStringLiteral("result");
+    case cg::Emphasis::Highlight: return QStringLiteral("highlight");
+    }
+    return {};
+}
+
+QJsonObject matrixJson(const cg::MatrixRecord& m)
+{
+    QJsonArray rows, symbolic;
+    for (int r = 0; r < m.rows; ++r) {
+        QJsonArray row, sym;
+        for (int c = 0; c < m.cols; ++c) {
+            row.append(clean(m.at(r, c)));
+            if (!m.symbolic.empty()) sym.append(QString::fromStdString(m.symbolic[static_cast<std::size_t>(r * m.cols + c)]));
+        }
+        rows.append(row);
+        if (!m.symbolic.empty()) symbolic.append(sym);
+    }
+    QJsonObject o{{"type", "matrix"}, {"name", QString::fromStdString(m.name)}, {"rows", rows}};
+    if (!m.symbolic.empty()) o.insert(QStringLiteral("symbolic"), symbolic);
+    if (m.isProduct()) {
+        QJsonArray f;
+        for (const auto& n : m.factors) f.append(QString::fromStdString(n));
+        o.insert(QStringLiteral("product_of"), f);
+    }
+    return o;
+}
+
+QJsonObject pointsJson(const cg::PointsRecord& p)
+{
+    QJsonArray pts;
+    for (const auto& q : p.points) {
+        if (!q) {
+            pts.append(p.dim == 3 ? QJsonArray{QJsonValue::Null, QJsonValue::Null, QJsonValue::Null}
+                                  : QJsonArray{QJsonValue::Null, QJsonValue::Null});
+            continue;
+        }
+        QJsonArray xy{clean(q->x), clean(q->y)};
+        if (p.dim == 3) xy.append(clean(q->z));
+        pts.append(xy);
+    }
+    QJsonObject o{{"type", "points"}, {"name", QString::fromStdString(p.name)}, {"points", pts},
+                  {"shape", shapeName(p.shape)}, {"emphasis", emphasisName(p.emphasis)}};
+    if (p.shape == cg::Shape::Polygons) o.insert(QStringLiteral("group"), p.group);
+    return o;
+}
+
+} // namespace
+
+QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
+{
+    QJsonObject o = std::visit(
+        [](const auto& r) -> QJsonObject {
+            using T = std::decay_t<decltype(r)>;
+            if constexpr (std::is_same_v<T, cg::MatrixRecord>) {
+                return matrixJson(r);
+            } else if constexpr (std::is_same_v<T, cg::PointsRecord>) {
+                return pointsJson(r);
+            } else if constexpr (std::is_same_v<T, cg::ScalarRecord>) {
+                QJsonObject s{{"type", "scalar"}, {"name", QString::fromStdString(r.name)}, {"value", clean(r.value)}};
+                if (!r.formula.empty()) s.insert(QStringLiteral("formula"), QString::fromStdString(r.formula));
+                return s;
+            } else {
+                QJsonObject inputs;
+                for (const auto& [k, v] : r.inputs) inputs.insert(QString::fromStdString(k), toJson(v));
+                return {{"type", "decision"}, {"test", QString::fromStdString(r.test)},
+                        {"inputs", inputs}, {"outcome", QString::fromStdString(r.outcome)}};
+            }
+        },
+        record);
+    o.insert(QStringLiteral("step"), stepId);
+    return o;
+}
+
+QJsonObject traceToJson(const QString& lessonId, const cg::Params& params,
+                        const std::vector<cg::Step>& steps, int onlyStep)
+{
+    QJsonObject p;
+    for (const auto& [name, value] : params) p.insert(QString::fromStdString(name), clean(value));
+    QJsonArray stepList, records;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (onlyStep >= 0 && static_cast<std::size_t>(onlyStep) != i) continue;
+        const cg::Step& s = steps[i];
+        const QString id = QString::fromStdString(s.id);
+        QJsonObject step{{"id", id}, {"kind", QString::fromStdString(s.kind)}};
+        if (!s.vars.empty()) {
+            QJsonObject vars;
+            for (const auto& [k, v] : s.vars) vars.insert(QString::fromStdString(k), QString::fromStdString(v));
+            step.insert(QStringLiteral("vars"), vars);
+        }
+        stepList.append(step);
+        for (const cg::Record& r : s.records) records.append(recordToJson(r, id));
+    }
+    return {{"lesson", lessonId}, {"params", p}, {"steps", stepList}, {"records", records}};
+}
+
+} // namespace cgstep

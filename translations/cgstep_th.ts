@@ -1,0 +1,273 @@
+<?xml version='1.0' encoding='utf-8'?>
+<!DOCTYPE TS>
+<TS version="2.1" language="th_TH">
+<context>
+    <name>Export</name>
+    <message>
+        <source>cannot create the folder %1</source>
+        <translation>สร้างโฟลเดอร์ %1 ไม่ได้</translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation>เขียนไฟล์ %1 ไม่ได้</translation>
+    </message>
+</context>
+<context>
+    <name>LessonLoader</name>
+    <message>
+        <source>cannot be read: %1</source>
+        <translation>อ่านไฟล์ไม่ได้: %1</translation>
+    </message>
+    <message>
+        <source>JSON syntax: %1</source>
+        <translation>ไวยากรณ์ JSON ผิด: %1</translation>
+    </message>
+    <message>
+        <source>must hold one JSON object</source>
+        <translation>ต้องมีออบเจกต์ JSON หนึ่งออบเจกต์</translation>
+    </message>
+    <message>
+        <source>field "id": a lesson id such as "L01" is needed</source>
+        <translation>ช่อง "id": ต้องระบุรหัสบทเรียน เช่น "L01"</translation>
+    </message>
+    <message>
+        <source>field "id": the engine has no lesson "%1" (it has: %2)</source>
+        <translation>ช่อง "id": เอนจินไม่มีบทเรียน "%1" (บทเรียนที่มีคือ %2)</translation>
+    </message>
+    <message>
+        <source>field "steps" must be an object of step kinds</source>
+        <translation>ช่อง "steps" ต้องเป็นออบเจกต์ที่มีชนิดของขั้นตอนเป็นคีย์</translation>
+    </message>
+    <message>
+        <source>steps: "%1" is not a step of %2</source>
+        <translation>steps: "%1" ไม่ใช่ขั้นตอนของ %2</translation>
+    </message>
+    <message>
+        <source>steps.%1.params must be a list of parameter names</source>
+        <translation>steps.%1.params ต้องเป็นรายการชื่อพารามิเตอร์</translation>
+    </message>
+    <message>
+        <source>steps.%1.params: %2 has no parameter "%3"</source>
+        <translation>steps.%1.params: %2 ไม่มีพารามิเตอร์ "%3"</translation>
+    </message>
+    <message>
+        <source>field "labels" must be an object</source>
+        <translation>ช่อง "labels" ต้องเป็นออบเจกต์</translation>
+    </message>
+    <message>
+        <source>labels.%1: no "%2" text (every label needs every language)</source>
+        <translation>labels.%1: ไม่มีข้อความภาษา "%2" (ป้ายทุกป้ายต้องมีครบทุกภาษา)</translation>
+    </message>
+    <message>
+        <source>{#%1} is not a step of %2</source>
+        <translation>{#%1} ไม่ใช่ขั้นตอนของ %2</translation>
+    </message>
+    <message>
+        <source>{#%1} appears twice (first at line %2)</source>
+        <translation>{#%1} ปรากฏซ้ำ (ครั้งแรกที่บรรทัด %2)</translation>
+    </message>
+    <message>
+        <source>{#%1} has a heading but no text</source>
+        <translation>{#%1} มีหัวข้อแต่ไม่มีเนื้อหา</translation>
+    </message>
+    <message>
+        <source> (%1.md has it at line %2)</source>
+        <translation> (ใน %1.md อยู่ที่บรรทัด %2)</translation>
+    </message>
+    <message>
+        <source>no text for step {#%1}%2</source>
+        <translation>ไม่มีเนื้อหาของขั้นตอน {#%1}%2</translation>
+    </message>
+    <message>
+        <source>no such folder</source>
+        <translation>ไม่มีโฟลเดอร์นี้</translation>
+    </message>
+    <message>
+        <source>lesson %1 is already loaded from another folder</source>
+        <translation>บทเรียน %1 ถูกโหลดจากโฟลเดอร์อื่นไปแล้ว</translation>
+    </message>
+    <message>
+        <source>holds no lesson folder (a folder with a lesson.json)</source>
+        <translation>ไม่มีโฟลเดอร์บทเรียนอยู่เลย (โฟลเดอร์บทเรียนคือโฟลเดอร์ที่มีไฟล์ lesson.json)</translation>
+    </message>
+    <message>
+        <source>a step heading must end with its kind, as in "## Title {#kind}"</source>
+        <translation>หัวข้อของขั้นตอนต้องลงท้ายด้วยชนิดของขั้นตอน เช่น "## ชื่อขั้นตอน {#kind}"</translation>
+    </message>
+    <message>
+        <source>the first line must be the lesson's title, "# Title"</source>
+        <translation>บรรทัดแรกต้องเป็นชื่อบทเรียนในรูป "# ชื่อบทเรียน"</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::MainWindow</name>
+    <message>
+        <source>About cgstep</source>
+        <translation>เกี่ยวกับ cgstep</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;cgstep %1&lt;/h3&gt;&lt;p&gt;The computer-graphics pipeline, step by step: how a point becomes a pixel.&lt;/p&gt;&lt;p&gt;Built on the 1988 thesis &lt;i&gt;คอมพิวเตอร์กราฟิก (Computer Graphics)&lt;/i&gt; by Thanawin Thanyanurak and Winij Panamaeta, advised by Dr. Boonwat Attachoo, King Mongkut's Institute of Technology Ladkrabang. The thesis is cited by section and figure; the lesson text is written anew.&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;cgstep %1&lt;/h3&gt;&lt;p&gt;ขั้นตอนของคอมพิวเตอร์กราฟิกทีละขั้น ตั้งแต่จุดหนึ่งจุดจนกลายเป็นพิกเซลบนจอภาพ&lt;/p&gt;&lt;p&gt;สร้างจากปริญญานิพนธ์ &lt;i&gt;คอมพิวเตอร์กราฟิก (Computer Graphics)&lt;/i&gt; ปีการศึกษา 2531 (ค.ศ. 1988) โดย Thanawin Thanyanurak และ Winij Panamaeta อาจารย์ที่ปรึกษา Dr. Boonwat Attachoo ภาควิชาวิศวกรรมคอมพิวเตอร์ คณะวิศวกรรมศาสตร์ สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง โปรแกรมอ้างอิงปริญญานิพนธ์ตามหัวข้อและหมายเลขรูป ส่วนเนื้อหาบทเรียนเรียบเรียงขึ้นใหม่&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>ปิด</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ไฟล์ (&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Export lesson screenshots…</source>
+        <translation>ส่งออกภาพหน้าจอของบทเรียน… (&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>ออกจากโปรแกรม (&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>มุมมอง (&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit drawing</source>
+        <translation>จัดภาพให้พอดีกรอบ (&amp;F)</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;in</source>
+        <translation>ซูมเข้า (&amp;I)</translation>
+    </message>
+    <message>
+        <source>Zoom &amp;out</source>
+        <translation>ซูมออก (&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Larger text</source>
+        <translation>ตัวอักษรใหญ่ขึ้น (&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Smaller text</source>
+        <translation>ตัวอักษรเล็กลง (&amp;S)</translation>
+    </message>
+    <message>
+        <source>F&amp;ull screen</source>
+        <translation>เต็มจอ (&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Step</source>
+        <translation>ขั้นตอน (&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;First step</source>
+        <translation>ขั้นแรก (&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Previous step</source>
+        <translation>ขั้นก่อนหน้า (&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Next step</source>
+        <translation>ขั้นถัดไป (&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Last step</source>
+        <translation>ขั้นสุดท้าย (&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>ภาษา (&amp;L)</translation>
+    </message>
+    <message>
+        <source>&amp;Switch language</source>
+        <extracomment>Menu item that toggles between Thai and English (Ctrl+L).</extracomment>
+        <translation>สลับภาษา (&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ช่วยเหลือ (&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About cgstep</source>
+        <translation>เกี่ยวกับ cgstep (&amp;A)</translation>
+    </message>
+    <message>
+        <source>Lessons</source>
+        <translation>บทเรียน</translation>
+    </message>
+    <message>
+        <source>Matrices and values</source>
+        <translation>เมตริกซ์และค่าที่คำนวณได้</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>พารามิเตอร์</translation>
+    </message>
+    <message>
+        <source>cgstep — %1 · %2</source>
+        <extracomment>Window title: the lesson id and its title.</extracomment>
+        <translation>cgstep — %1 · %2</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n lesson file problem(s); the lessons concerned are left out:</source>
+        <translation><numerusform>ไฟล์บทเรียนมีปัญหา %n จุด บทเรียนที่เกี่ยวข้องจึงไม่ได้เปิดให้ใช้:</numerusform></translation>
+    </message>
+    <message>
+        <source>Export the screenshots of %1 to</source>
+        <translation>ส่งออกภาพหน้าจอของ %1 ไปไว้ที่</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>ส่งออก</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n screenshot(s) written to %1.</source>
+        <translation><numerusform>บันทึกภาพหน้าจอ %n ภาพไว้ที่ %1 แล้ว</numerusform></translation>
+    </message>
+    <message>
+        <source>OK</source>
+        <translation>ตกลง</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::MatrixPanel</name>
+    <message>
+        <source>This step has no matrix: it is about the drawing.</source>
+        <translation>ขั้นตอนนี้ไม่มีเมตริกซ์ ให้ดูที่ภาพวาด</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::ParamPanel</name>
+    <message>
+        <source>Nothing to change on this step.</source>
+        <translation>ขั้นตอนนี้ไม่มีค่าให้ปรับ</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::StepBar</name>
+    <message>
+        <source>First step (Home)</source>
+        <translation>ขั้นแรก (Home)</translation>
+    </message>
+    <message>
+        <source>Previous step (Left, Page Up)</source>
+        <translation>ขั้นก่อนหน้า (ลูกศรซ้าย, Page Up)</translation>
+    </message>
+    <message>
+        <source>Next step (Right, Page Down, Space)</source>
+        <translation>ขั้นถัดไป (ลูกศรขวา, Page Down, Space)</translation>
+    </message>
+    <message>
+        <source>Last step (End)</source>
+        <translation>ขั้นสุดท้าย (End)</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2</source>
+        <extracomment>The position in the lesson's walk-through, e.g. "Step 3 of 16".</extracomment>
+        <translation>ขั้นที่ %1 จาก %2</translation>
+    </message>
+    <message>
+        <source>No lesson open</source>
+        <translation>ยังไม่ได้เปิดบทเรียน</translation>
+    </message>
+</context>
+</TS>
