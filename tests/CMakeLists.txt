@@ -1,0 +1,30 @@
+# One test binary per area; every GoogleTest case is its own CTest entry.
+find_package(GTest REQUIRED)
+find_package(Qt6 REQUIRED COMPONENTS Test)
+include(GoogleTest)
+
+# The engine's tests link no Qt, as the engine itself.
+add_executable(engine_tests
+  angles_test.cpp
+  nest_square_test.cpp
+  program_test.cpp
+  transform2d_test.cpp
+)
+target_link_libraries(engine_tests PRIVATE cgstep_engine GTest::gtest_main)
+gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
+
+# Everything from the Qt side: a main that starts a QApplication on the offscreen platform.
+function(cgstep_qt_tests name)
+  add_executable(${name} ${ARGN} qt_test_main.cpp)
+  target_link_libraries(${name} PRIVATE cgstep_app GTest::gtest Qt6::Test)
+  target_compile_definitions(${name} PRIVATE
+    CGSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CGSTEP_BINARY="$<TARGET_FILE:cgstep>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+cgstep_qt_tests(lessons_tests lesson_catalog_test.cpp lesson_text_test.cpp)
+cgstep_qt_tests(trace_tests trace_json_test.cpp)
+cgstep_qt_tests(app_tests main_window_test.cpp)
+cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp)
+add_dependencies(cli_tests cgstep)

@@ -1,0 +1,113 @@
+// The command line, run as a user runs it: help, version, lessons, trace, and bad input
+// answered with one line on stderr that names it and exit code 2.
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Result {
+    int code = -1;
+    QString out, err;
+};
+
+Result cgstep(const QStringList& args)
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY")); // the commands must never need one
+    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(CGSTEP_BINARY), args);
+    EXPECT_TRUE(p.waitForFinished(60000)) << args.join(u' ').toStdString();
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+
+// Bad input: exit code 2 and exactly one line on stderr that contains every word in `mentions`.
+void expectRefused(const QStringList& args, const QStringList& mentions)
+{
+    const Result r = cgstep(args);
+    const std::string what = args.join(u' ').toStdString();
+    EXPECT_EQ(r.code, 2) << what;
+    EXPECT_EQ(r.err.count(u'\n'), 1) << what << "\n" << r.err.toStdString();
+    for (const QString& m : mentions) EXPECT_TRUE(r.err.contains(m)) << what << ": " << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty()) << what;
+}
+
+} // namespace
+
+TEST(Cli, HelpAndVersion)
+{
+    const Result help = cgstep({QStringLiteral("--help")});
+    EXPECT_EQ(help.code, 0);
+    for (const char* word : {"lessons", "trace", "export", "--json", "--set", "--lang"})
+        EXPECT_TRUE(help.out.contains(QLatin1String(word))) << word;
+    const Result version = cgstep({QStringLiteral("--version")});
+    EXPECT_EQ(version.code, 0);
+    EXPECT_TRUE(version.out.startsWith(QStringLiteral("cgstep 0."))) << version.out.toStdString();
+}
+
+TEST(Cli, LessonsListsIdsAndTitles)
+{
+    const Result en = cgstep({QStringLiteral("lessons")});
+    EXPECT_EQ(en.code, 0);
+    EXPECT_TRUE(en.out.startsWith(QStringLiteral("L01  "))) << en.out.toStdString();
+    EXPECT_TRUE(en.err.isEmpty()) << en.err.toStdString();
+    const Result th = cgstep({QStringLiteral("lessons"), QStringLiteral("--lang"), QStringLiteral("th")});
+    EXPECT_EQ(th.code, 0);
+    EXPECT_NE(th.out, en.out);
+}
+
+TEST(Cli, TraceJsonHasTheCompositeMatrices)
+{
+    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--set"), QStringLiteral("theta=90"),
+                          QStringLiteral("--set"), QStringLiteral("L=3"), QStringLiteral("--set"), QStringLiteral("M=2"),
+                          QStringLiteral("--json")});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    QJsonParseError e;
+    const QJsonObject t = QJsonDocument::fromJson(r.out.toUtf8(), &e).object();
+    ASSERT_EQ(e.error, QJsonParseError::NoError);
+    EXPECT_EQ(t[QStringLiteral("lesson")].toString(), QStringLiteral("L01"));
+    EXPECT_EQ(t[QStringLiteral("params")].toObject()[QStringLiteral("theta")].toDouble(), 90);
+    QSet<QString> names;
+    for (const QJsonValue& v : t[QStringLiteral("records")].toArray())
+        if (v[QStringLiteral("type")] == QStringLiteral("matrix")) names.insert(v[QStringLiteral("name")].toString());
+    for (const char* n : {"T1", "T2", "T3", "T"}) EXPECT_TRUE(names.contains(QLatin1String(n))) << n;
+}
+
+TEST(Cli, TraceOneStepAsText)
+{
+    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--step"), QStringLiteral("3")});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(r.out.contains(QStringLiteral("reflect_y")));
+    EXPECT_TRUE(r.out.contains(QStringLiteral("RefY")));
+    EXPECT_FALSE(r.out.contains(QStringLiteral("step 4/")));
+}
+
+TEST(Cli, UnknownLesson) { expectRefused({"trace", "L99"}, {"L99", "L01"}); }
+TEST(Cli, UnknownStep) { expectRefused({"trace", "L01", "--step", "spin"}, {"spin", "figure", "1 to 16"}); }
+TEST(Cli, StepNumberOutOfRange) { expectRefused({"trace", "L01", "--step", "17"}, {"'17'", "1 to 16"}); }
+TEST(Cli, UnknownParameter) { expectRefused({"trace", "L01", "--set", "phi=3"}, {"phi", "theta", "count"}); }
+TEST(Cli, ValueNotANumber) { expectRefused({"trace", "L01", "--set", "theta=abc"}, {"abc", "theta", "not a number"}); }
+TEST(Cli, ValueOutOfRange) { expectRefused({"trace", "L01", "--set", "mu=1.5"}, {"mu", "1.5", "0.01 to 0.99"}); }
+TEST(Cli, CountMustBeWhole) { expectRefused({"trace", "L01", "--set", "count=2.5"}, {"count", "whole numbers"}); }
+TEST(Cli, SetWithoutEquals) { expectRefused({"trace", "L01", "--set", "theta"}, {"NAME=VALUE"}); }
+TEST(Cli, UnknownOption) { expectRefused({"trace", "L01", "--colour"}, {"colour"}); }
+TEST(Cli, UnknownCommand) { expectRefused({"draw", "L01"}, {"draw", "trace"}); }
+TEST(Cli, UnknownLanguage) { expectRefused({"lessons", "--lang", "fr"}, {"fr", "th", "en"}); }
+TEST(Cli, ExportNeedsOut) { expectRefused({"export", "L01"}, {"--out"}); }
+TEST(Cli, ExportBadSize) { expectRefused({"export", "L01", "--out", "/tmp/x", "--size", "big"}, {"big", "WIDTHxHEIGHT"}); }
+TEST(Cli, SceneForALessonWithoutOne) { expectRefused({"trace", "L01", "--scene", "s.json"}, {"L01", "scene"}); }
+TEST(Cli, WindowWithoutDisplaySaysSo) { expectRefused({}, {"display", "export"}); }
+
+TEST(Cli, BrokenLessonFolderIsReportedAndTheRestGoesOn)
+{
+    // A folder with no lessons at all: the problem is named, and listing still succeeds.
+    const Result r = cgstep({QStringLiteral("lessons"), QStringLiteral("--lessons"), QStringLiteral("/nonexistent-folder")});
+    EXPECT_EQ(r.code, 0);
+    EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent-folder"))) << r.err.toStdString();
+}

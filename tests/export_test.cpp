@@ -1,0 +1,61 @@
+// `cgstep export`: one PNG of the whole window per step, sorted in step order, not blank.
+#include <QDir>
+#include <QImage>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+namespace {
+
+int runExport(const QString& lang, const QString& out, const QStringList& extra = {})
+{
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(CGSTEP_BINARY),
+            QStringList{QStringLiteral("export"), QStringLiteral("L01"), QStringLiteral("--lang"), lang,
+                        QStringLiteral("--out"), out} + extra);
+    EXPECT_TRUE(p.waitForFinished(120000));
+    EXPECT_TRUE(p.readAllStandardError().isEmpty());
+    return p.exitCode();
+}
+
+// Distinct colours in a sample of the image: a blank or one-colour PNG has one or two.
+int distinctColours(const QImage& img)
+{
+    QSet<QRgb> seen;
+    for (int y = 0; y < img.height(); y += 7)
+        for (int x = 0; x < img.width(); x += 7) seen.insert(img.pixel(x, y));
+    return static_cast<int>(seen.size());
+}
+
+} // namespace
+
+TEST(Export, EveryStepInBothLanguages)
+{
+    for (const QString& lang : {QStringLiteral("en"), QStringLiteral("th")}) {
+        QTemporaryDir dir;
+        ASSERT_EQ(runExport(lang, dir.path(), {QStringLiteral("--size"), QStringLiteral("1280x800")}), 0);
+        const QStringList files = QDir(dir.path()).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+        ASSERT_EQ(files.size(), 16) << lang.toStdString();
+        EXPECT_EQ(files.first(), QStringLiteral("L01-01-figure.png"));
+        EXPECT_EQ(files[2], QStringLiteral("L01-03-reflect_y.png"));
+        EXPECT_EQ(files.last(), QStringLiteral("L01-16-nest_many.png"));
+        for (const QString& f : files) {
+            const QImage img(dir.filePath(f));
+            ASSERT_FALSE(img.isNull()) << f.toStdString();
+            EXPECT_EQ(img.size(), QSize(1280, 800));
+            EXPECT_GT(distinctColours(img), 20) << f.toStdString();
+        }
+    }
+}
+
+TEST(Export, ScaleTwoDoublesThePixels)
+{
+    QTemporaryDir dir;
+    ASSERT_EQ(runExport(QStringLiteral("en"), dir.path(), {QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--scale"), QStringLiteral("2")}), 0);
+    const QImage img(dir.filePath(QStringLiteral("L01-05-rotate.png")));
+    EXPECT_EQ(img.size(), QSize(1600, 1200));
+}

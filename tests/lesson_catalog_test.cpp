@@ -1,0 +1,239 @@
+// The lesson loader on the built-in lessons and on broken copies of them: a broken file is
+// named with its line and problem, and the lessons that are fine still load.
+#include "language.hpp"
+#include "lesson_catalog.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <gtest/gtest.h>
+
+namespace cgstep {
+
+namespace {
+
+const QString kSource = QStringLiteral(CGSTEP_SOURCE_DIR "/lessons");
+
+QString readAll(const QString& path)
+{
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::ReadOnly)) << path.toStdString();
+    return QString::fromUtf8(f.readAll());
+}
+
+void writeAll(const QString& path, const QString& text)
+{
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate)) << path.toStdString();
+    f.write(text.toUtf8());
+}
+
+// A copy of the L01 folder under `root`/`name`, to break one file of.
+QString copyL01(const QString& root, const QString& name)
+{
+    const QString from = kSource + QStringLiteral("/L01-transforms-2d");
+    const QString to = root + u'/' + name;
+    QDir().mkpath(to);
+    for (const QString& f : {QStringLiteral("lesson.json"), QStringLiteral("en.md"), QStringLiteral("th.md")})
+        QFile::copy(from + u'/' + f, to + u'/' + f);
+    return to;
+}
+
+// The 1-based line of the first line of `text` that contains `needle`.
+int lineOf(const QString& text, const QString& needle)
+{
+    const QStringList lines = text.split(u'\n');
+    for (int i = 0; i < lines.size(); ++i)
+        if (lines[i].contains(needle)) return i + 1;
+    return -1;
+}
+
+std::string all(const QList<LessonProblem>& ps)
+{
+    std::string s;
+    for (const auto& p : ps) s += p.text().toStdString() + "\n";
+    return s;
+}
+
+} // namespace
+
+TEST(LessonCatalog, BuiltInLessonsLoadWithoutProblems)
+{
+    const LessonCatalog c = loadLessonCatalog();
+    EXPECT_TRUE(c.problems.isEmpty()) << all(c.problems);
+    ASSERT_NE(c.find(QStringLiteral("L01")), nullptr);
+    EXPECT_NE(c.find(QStringLiteral("l01")), nullptr); // ids are not case-sensitive on input
+}
+
+TEST(LessonCatalog, SourceFolderMatchesTheBuiltInOne)
+{
+    const LessonCatalog built = loadLessonCatalog(), source = loadLessonCatalog(kSource);
+    EXPECT_TRUE(source.problems.isEmpty()) << all(source.problems);
+    EXPECT_EQ(built.ids(), source.ids());
+}
+
+TEST(LessonCatalog, ThaiAndEnglishHaveTheSameStepIds)
+{
+    const LessonCatalog c = loadLessonCatalog(kSource);
+    ASSERT_FALSE(c.lessons.empty());
+    for (const Lesson& l : c.lessons) {
+        for (const std::string& kind : l.program->stepKinds()) {
+            const QString k = QString::fromStdString(kind);
+            for (const QString& lang : Language::codes()) {
+                const StepText t = l.stepText(k, lang);
+                EXPECT_FALSE(t.title.isEmpty()) << l.id.toStdString() << " " << kind << " " << lang.toStdString();
+                EXPECT_FALSE(t.body.isEmpty()) << l.id.toStdString() << " " << kind << " " << lang.toStdString();
+            }
+        }
+        EXPECT_EQ(l.steps.value(QStringLiteral("en")).keys().size(), l.steps.value(QStringLiteral("th")).keys().size());
+        EXPECT_NE(l.title(QStringLiteral("th")), l.title(QStringLiteral("en")));
+        // Thai text is Thai: every step's Thai body has Thai letters in it.
+        for (const auto& t : l.steps.value(QStringLiteral("th")))
+            EXPECT_TRUE(t.body.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")))) << t.title.toStdString();
+    }
+}
+
+TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
+{
+    const LessonCatalog c = loadLessonCatalog(kSource);
+    for (const Lesson& l : c.lessons) {
+        cg::Recorder rec;
+        l.program->run(l.program->defaults(), rec);
+        for (const cg::Step& s : rec.steps()) {
+            const QString kind = QString::fromStdString(s.kind);
+            for (const cg::Record& r : s.records) {
+                QStringList keys;
+                std::visit([&](const auto& x) {
+                    using T = std::decay_t<decltype(x)>;
+                    if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
+                        keys << QStringLiteral("test.") + QString::fromStdString(x.test)
+                             << QStringLiteral("outcome.") + QString::fromStdString(x.outcome);
+                    } else {
+                        keys << QString::fromStdString(x.name);
+                    }
+                }, r);
+                for (const QString& key : keys)
+                    EXPECT_TRUE(l.hasLabel(kind, key)) << l.id.toStdString() << " step " << s.id << ": no label " << key.toStdString();
+            }
+        }
+        for (const auto& p : l.program->params())
+            EXPECT_TRUE(l.hasLabel({}, QStringLiteral("param.") + QString::fromStdString(p.name))) << p.name;
+    }
+}
+
+TEST(LessonCatalog, JsonSyntaxErrorNamesFileAndLine)
+{
+    QTemporaryDir dir;
+    const QString good = copyL01(dir.path(), QStringLiteral("a-good"));
+    const QString bad = copyL01(dir.path(), QStringLiteral("b-bad"));
+    QString json = readAll(bad + QStringLiteral("/lesson.json"));
+    json.replace(QStringLiteral("\"id\": \"L01\","), QStringLiteral("\"id\": \"L01\""));
+    writeAll(bad + QStringLiteral("/lesson.json"), json);
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    ASSERT_EQ(c.problems.size(), 1) << all(c.problems);
+    EXPECT_TRUE(c.problems[0].file.endsWith(QStringLiteral("b-bad/lesson.json")));
+    // The missing comma after "id" is noticed where the next field starts, line 3.
+    EXPECT_EQ(c.problems[0].line, 3);
+    EXPECT_TRUE(c.problems[0].message.contains(QStringLiteral("JSON"))) << c.problems[0].message.toStdString();
+    ASSERT_EQ(c.lessons.size(), 1u);
+    EXPECT_EQ(c.lessons[0].folder, good);
+}
+
+TEST(LessonCatalog, UnknownStepIdInTextIsNamedWithItsLine)
+{
+    QTemporaryDir dir;
+    const QString bad = copyL01(dir.path(), QStringLiteral("L01"));
+    QString th = readAll(bad + QStringLiteral("/th.md"));
+    th.replace(QStringLiteral("{#rotate}"), QStringLiteral("{#rotation}"));
+    writeAll(bad + QStringLiteral("/th.md"), th);
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    EXPECT_TRUE(c.lessons.empty());
+    bool named = false, missing = false;
+    for (const LessonProblem& p : c.problems) {
+        if (p.file.endsWith(QStringLiteral("th.md")) && p.line == lineOf(th, QStringLiteral("{#rotation}")) &&
+            p.message.contains(QStringLiteral("rotation")))
+            named = true;
+        // …and the step it should have been is then missing in Thai, with where English has it.
+        if (p.file.endsWith(QStringLiteral("th.md")) && p.message.contains(QStringLiteral("{#rotate}")) &&
+            p.message.contains(QStringLiteral("en.md")))
+            missing = true;
+    }
+    EXPECT_TRUE(named) << all(c.problems);
+    EXPECT_TRUE(missing) << all(c.problems);
+}
+
+TEST(LessonCatalog, TextInOneLanguageOnly)
+{
+    QTemporaryDir dir;
+    const QString bad = copyL01(dir.path(), QStringLiteral("L01"));
+    QString en = readAll(bad + QStringLiteral("/en.md"));
+    // Cut the English section of nest_many: it then exists in Thai only.
+    const qsizetype at = en.indexOf(QStringLiteral("{#nest_many}"));
+    ASSERT_GT(at, 0);
+    en.truncate(en.lastIndexOf(u'\n', at));
+    writeAll(bad + QStringLiteral("/en.md"), en);
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    ASSERT_EQ(c.problems.size(), 1) << all(c.problems);
+    EXPECT_TRUE(c.problems[0].file.endsWith(QStringLiteral("en.md")));
+    EXPECT_TRUE(c.problems[0].message.contains(QStringLiteral("nest_many")));
+    EXPECT_TRUE(c.problems[0].message.contains(QStringLiteral("th.md")));
+}
+
+TEST(LessonCatalog, MissingLanguageFile)
+{
+    QTemporaryDir dir;
+    const QString bad = copyL01(dir.path(), QStringLiteral("L01"));
+    QFile::remove(bad + QStringLiteral("/th.md"));
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    EXPECT_TRUE(c.lessons.empty());
+    ASSERT_EQ(c.problems.size(), 1) << all(c.problems);
+    EXPECT_TRUE(c.problems[0].file.endsWith(QStringLiteral("th.md")));
+}
+
+TEST(LessonCatalog, UnknownKindParameterAndOneLanguageLabelInJson)
+{
+    QTemporaryDir dir;
+    const QString bad = copyL01(dir.path(), QStringLiteral("L01"));
+    QString json = readAll(bad + QStringLiteral("/lesson.json"));
+    json.replace(QStringLiteral("\"reflect_x\":"), QStringLiteral("\"reflect_z\":"));
+    json.replace(QStringLiteral("[\"sx\", \"sy\"]"), QStringLiteral("[\"sx\", \"sz\"]"));
+    const qsizetype th = json.indexOf(QStringLiteral(", \"th\""), json.indexOf(QStringLiteral("\"the figure F\"")));
+    json.remove(th, json.indexOf(u'}', th) - th);
+    writeAll(bad + QStringLiteral("/lesson.json"), json);
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    EXPECT_TRUE(c.lessons.empty());
+    auto has = [&](int line, const QString& word) {
+        for (const LessonProblem& p : c.problems)
+            if (p.line == line && p.message.contains(word)) return true;
+        return false;
+    };
+    EXPECT_TRUE(has(lineOf(json, QStringLiteral("reflect_z")), QStringLiteral("reflect_z"))) << all(c.problems);
+    EXPECT_TRUE(has(lineOf(json, QStringLiteral("\"sz\"")), QStringLiteral("sz"))) << all(c.problems);
+    EXPECT_TRUE(has(lineOf(json, QStringLiteral("\"the figure F\"")), QStringLiteral("\"th\""))) << all(c.problems);
+}
+
+TEST(LessonCatalog, LessonTheEngineDoesNotHave)
+{
+    QTemporaryDir dir;
+    const QString bad = copyL01(dir.path(), QStringLiteral("L77"));
+    QString json = readAll(bad + QStringLiteral("/lesson.json"));
+    json.replace(QStringLiteral("\"id\": \"L01\""), QStringLiteral("\"id\": \"L77\""));
+    writeAll(bad + QStringLiteral("/lesson.json"), json);
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    ASSERT_EQ(c.problems.size(), 1) << all(c.problems);
+    EXPECT_EQ(c.problems[0].line, lineOf(json, QStringLiteral("\"id\"")));
+    EXPECT_TRUE(c.problems[0].message.contains(QStringLiteral("L77")));
+}
+
+TEST(LessonCatalog, FolderWithoutLessons)
+{
+    QTemporaryDir dir;
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    EXPECT_TRUE(c.lessons.empty());
+    EXPECT_EQ(c.problems.size(), 1);
+    const LessonCatalog none = loadLessonCatalog(dir.path() + QStringLiteral("/nowhere"));
+    EXPECT_EQ(none.problems.size(), 1);
+}
+
+} // namespace cgstep

@@ -1,0 +1,195 @@
+// The window, offscreen: L01 walked step by step in both languages, the matrix panel showing
+// the engine's numbers, the keys, the live language switch and what is remembered.
+#include "language.hpp"
+#include "lesson_catalog.hpp"
+#include "lesson_session.hpp"
+#include "main_window.hpp"
+#include "matrix_panel.hpp"
+#include "param_panel.hpp"
+#include "plane_view.hpp"
+#include "step_bar.hpp"
+#include "text_panel.hpp"
+
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+namespace cgstep {
+
+namespace {
+
+const LessonCatalog& catalog()
+{
+    static const LessonCatalog c = loadLessonCatalog();
+    return c;
+}
+
+// The number a student reads on screen, back to a double (with the real minus sign).
+double parseShown(QString s)
+{
+    s.replace(QChar(0x2212), u'-');
+    bool ok = false;
+    const double v = s.toDouble(&ok);
+    EXPECT_TRUE(ok) << s.toStdString();
+    return v;
+}
+
+struct WindowFixture : ::testing::Test {
+    void SetUp() override
+    {
+        Language::instance().set(QStringLiteral("en"));
+        window = std::make_unique<MainWindow>(&catalog(), nullptr);
+        window->resize(1440, 900);
+        window->show();
+        QCoreApplication::processEvents();
+    }
+    void TearDown() override
+    {
+        window.reset();
+        Language::instance().set(QStringLiteral("en"));
+    }
+    std::unique_ptr<MainWindow> window;
+};
+
+} // namespace
+
+TEST_F(WindowFixture, OpensOnTheFirstLessonAtItsFirstStep)
+{
+    ASSERT_NE(window->session()->lesson(), nullptr);
+    EXPECT_EQ(window->session()->lesson()->id, QStringLiteral("L01"));
+    EXPECT_EQ(window->session()->stepIndex(), 0);
+    EXPECT_EQ(window->stepBar()->positionText(), QStringLiteral("Step 1 of 16"));
+    EXPECT_EQ(window->lessonList()->count(), static_cast<int>(catalog().lessons.size()));
+}
+
+TEST_F(WindowFixture, EveryStepInBothLanguagesShowsTheEnginesMatrices)
+{
+    LessonSession* s = window->session();
+    for (const QString& lang : Language::codes()) {
+        Language::instance().set(lang);
+        QCoreApplication::processEvents();
+        for (int i = 0; i < s->stepCount(); ++i) {
+            s->setStepIndex(i);
+            QCoreApplication::processEvents();
+            const cg::Step& step = s->steps()[static_cast<std::size_t>(i)];
+            std::vector<const cg::MatrixRecord*> engine;
+            for (const cg::Record& r : step.records)
+                if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) engine.push_back(m);
+            const QList<MatrixView*> shown = window->matrixPanel()->matrixViews();
+            ASSERT_EQ(shown.size(), static_cast<qsizetype>(engine.size())) << step.id;
+            for (std::size_t k = 0; k < engine.size(); ++k) {
+                const QStringList numbers = shown[static_cast<qsizetype>(k)]->shownNumbers();
+                ASSERT_EQ(numbers.size(), static_cast<qsizetype>(engine[k]->values.size()));
+                for (qsizetype j = 0; j < numbers.size(); ++j)
+                    EXPECT_NEAR(parseShown(numbers[j]), engine[k]->values[static_cast<std::size_t>(j)], 5e-5)
+                        << step.id << " " << engine[k]->name;
+            }
+            // The step's text is there, in the language asked for.
+            const QString md = window->textPanel()->markdownShown();
+            EXPECT_GT(md.size(), 100) << step.id;
+            const bool thai = md.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")));
+            EXPECT_EQ(thai, lang == QStringLiteral("th")) << step.id;
+            EXPECT_FALSE(md.contains(QStringLiteral("{theta}"))) << "placeholders are filled";
+        }
+    }
+}
+
+TEST_F(WindowFixture, LanguageSwitchKeepsTheStepAndChangesEveryString)
+{
+    window->session()->setStepIndex(4);
+    QCoreApplication::processEvents();
+    const QString enTitle = window->windowTitle();
+    const QString enMenu = window->menuBar()->actions().first()->text();
+    Language::instance().set(QStringLiteral("th"));
+    QCoreApplication::processEvents();
+    EXPECT_EQ(window->session()->stepIndex(), 4);
+    EXPECT_EQ(window->stepBar()->positionText(), QStringLiteral("ขั้นที่ 5 จาก 16"));
+    EXPECT_NE(window->windowTitle(), enTitle);
+    EXPECT_NE(window->menuBar()->actions().first()->text(), enMenu);
+    Language::instance().set(QStringLiteral("en"));
+    QCoreApplication::processEvents();
+    EXPECT_EQ(window->stepBar()->positionText(), QStringLiteral("Step 5 of 16"));
+    EXPECT_EQ(window->menuBar()->actions().first()->text(), enMenu);
+}
+
+TEST_F(WindowFixture, KeysOfAPresentationClicker)
+{
+    LessonSession* s = window->session();
+    window->activateWindow();
+    QTest::keyClick(window.get(), Qt::Key_Right);
+    EXPECT_EQ(s->stepIndex(), 1);
+    QTest::keyClick(window.get(), Qt::Key_PageDown);
+    EXPECT_EQ(s->stepIndex(), 2);
+    QTest::keyClick(window.get(), Qt::Key_Space);
+    EXPECT_EQ(s->stepIndex(), 3);
+    QTest::keyClick(window.get(), Qt::Key_PageUp);
+    EXPECT_EQ(s->stepIndex(), 2);
+    QTest::keyClick(window.get(), Qt::Key_Left);
+    EXPECT_EQ(s->stepIndex(), 1);
+    QTest::keyClick(window.get(), Qt::Key_End);
+    EXPECT_EQ(s->stepIndex(), s->stepCount() - 1);
+    QTest::keyClick(window.get(), Qt::Key_Right); // past the end stays at the end
+    EXPECT_EQ(s->stepIndex(), s->stepCount() - 1);
+    QTest::keyClick(window.get(), Qt::Key_Home);
+    EXPECT_EQ(s->stepIndex(), 0);
+}
+
+TEST_F(WindowFixture, ParameterChangeRedrawsOnTheSameStep)
+{
+    LessonSession* s = window->session();
+    s->setStepIndex(s->indexOfStep(QStringLiteral("rotate")));
+    QCoreApplication::processEvents();
+    QDoubleSpinBox* theta = window->paramPanel()->spinBox(QStringLiteral("theta"));
+    ASSERT_NE(theta, nullptr);
+    theta->setValue(90);
+    EXPECT_EQ(s->param(QStringLiteral("theta")), 90);
+    EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("rotate"));
+    // The matrix panel follows at once: R = [[0, 1], [−1, 0]].
+    const QStringList shown = window->matrixPanel()->matrixViews().first()->shownNumbers();
+    EXPECT_EQ(shown, (QStringList{"0", "1", QStringLiteral("\u22121"), "0"}));
+    // A step that does not use θ shows no θ control.
+    s->setStepIndex(s->indexOfStep(QStringLiteral("reflect_y")));
+    EXPECT_EQ(window->paramPanel()->spinBox(QStringLiteral("theta")), nullptr);
+}
+
+TEST(WindowSettings, LessonStepAndLanguageAreRemembered)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("settings.ini"));
+    {
+        QSettings settings(path, QSettings::IniFormat);
+        MainWindow w(&catalog(), &settings);
+        w.session()->setStepIndex(w.session()->indexOfStep(QStringLiteral("fixed_point")));
+        Language::instance().set(QStringLiteral("th"));
+        QCoreApplication::processEvents();
+    }
+    Language::instance().set(QStringLiteral("en"));
+    QSettings settings(path, QSettings::IniFormat);
+    EXPECT_EQ(settings.value(QStringLiteral("language")).toString(), QStringLiteral("th"));
+    MainWindow again(&catalog(), &settings);
+    EXPECT_EQ(QString::fromStdString(again.session()->step()->id), QStringLiteral("fixed_point"));
+}
+
+TEST_F(WindowFixture, ThePlaneIsNotBlankOnAnyStep)
+{
+    LessonSession* s = window->session();
+    for (int i = 0; i < s->stepCount(); ++i) {
+        s->setStepIndex(i);
+        const QImage img = window->planeView()->grab().toImage();
+        // Count pixels that are neither white nor grid grey: the drawing itself.
+        int coloured = 0;
+        for (int y = 0; y < img.height(); y += 3)
+            for (int x = 0; x < img.width(); x += 3) {
+                const QColor c = img.pixelColor(x, y);
+                if (std::abs(c.red() - c.blue()) > 40 || std::abs(c.green() - c.blue()) > 40) ++coloured;
+            }
+        EXPECT_GT(coloured, 30) << s->steps()[static_cast<std::size_t>(i)].id;
+    }
+}
+
+} // namespace cgstep
