@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.25)
+project(cgstep VERSION 0.1.0 DESCRIPTION "The computer-graphics pipeline, step by step" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+option(CGSTEP_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+# The engine first: it must build and link with no Qt at all.
+add_subdirectory(engine)
+
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg LinguistTools)
+qt_standard_project_setup()
+add_subdirectory(app)
+
+if(CGSTEP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
