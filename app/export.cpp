@@ -38,7 +38,8 @@ QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const Ex
     if (s->lesson() != &lesson) window.openLesson(lesson.id);
     for (int i = 0; i < s->stepCount(); ++i) {
         s->setStepIndex(i);
-        QCoreApplication::processEvents(); // LanguageChange and layouts are posted events
+        // LanguageChange and layout requests are posted events, and a layout may ask for another.
+        for (int pass = 0; pass < 3; ++pass) QCoreApplication::processEvents();
         const QImage img = window.grabImage(options.scale);
         const QString file = QDir(options.outDir).filePath(
             exportFileName(lesson.id, i, s->stepCount(), QString::fromStdString(s->step()->id)));

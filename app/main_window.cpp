@@ -53,6 +53,17 @@ MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidge
         session_->setStepIndex(i);
 }
 
+namespace {
+// A vertical layout with no margins or gaps: panels sit edge to edge.
+QVBoxLayout* column(QWidget* w)
+{
+    auto* v = new QVBoxLayout(w);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(0);
+    return v;
+}
+} // namespace
+
 QLabel* MainWindow::heading(QWidget* parent)
 {
     auto* l = new QLabel(parent);
@@ -69,9 +80,7 @@ void MainWindow::buildLayout()
     // Left: lessons over the lesson text. Centre: the canvas. Right: matrices over parameters.
     auto* left = new QSplitter(Qt::Vertical);
     auto* lessonsBox = new QWidget;
-    auto* lv = new QVBoxLayout(lessonsBox);
-    lv->setContentsMargins(0, 0, 0, 0);
-    lv->setSpacing(0);
+    auto* lv = column(lessonsBox);
     lessonsHeading_ = heading(lessonsBox);
     lv->addWidget(lessonsHeading_);
     lessonList_ = new QListWidget;
@@ -88,9 +97,7 @@ void MainWindow::buildLayout()
     left->setSizes({150, 650});
 
     auto* centre = new QWidget;
-    auto* cv = new QVBoxLayout(centre);
-    cv->setContentsMargins(0, 0, 0, 0);
-    cv->setSpacing(0);
+    auto* cv = column(centre);
     problems_ = new QLabel;
     problems_->setWordWrap(true);
     problems_->setTextFormat(Qt::PlainText);
@@ -100,33 +107,26 @@ void MainWindow::buildLayout()
     plane_ = new PlaneView;
     cv->addWidget(plane_, 1);
 
-    auto* right = new QSplitter(Qt::Vertical);
-    auto* matricesBox = new QWidget;
-    auto* mv = new QVBoxLayout(matricesBox);
-    mv->setContentsMargins(0, 0, 0, 0);
-    mv->setSpacing(0);
-    matricesHeading_ = heading(matricesBox);
-    mv->addWidget(matricesHeading_);
+    // The parameters take the room their rows need; the matrices take the rest.
+    auto* right = new QWidget;
+    auto* rv = column(right);
+    matricesHeading_ = heading(right);
+    rv->addWidget(matricesHeading_);
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     matrices_ = new MatrixPanel;
     scroll->setWidget(matrices_);
-    mv->addWidget(scroll, 1);
-    right->addWidget(matricesBox);
-    auto* paramsBox = new QWidget;
-    auto* pv = new QVBoxLayout(paramsBox);
-    pv->setContentsMargins(0, 0, 0, 0);
-    pv->setSpacing(0);
-    paramsHeading_ = heading(paramsBox);
-    pv->addWidget(paramsHeading_);
+    rv->addWidget(scroll, 1);
+    auto* rule = new QFrame;
+    rule->setFrameShape(QFrame::HLine);
+    rule->setStyleSheet(QStringLiteral("color: #d8d8d8"));
+    rv->addWidget(rule);
+    paramsHeading_ = heading(right);
+    rv->addWidget(paramsHeading_);
     params_ = new ParamPanel(session_);
-    pv->addWidget(params_, 1);
-    right->addWidget(paramsBox);
-    right->setStretchFactor(0, 3);
-    right->setStretchFactor(1, 1);
-    right->setSizes({560, 240});
+    rv->addWidget(params_, 0);
 
     columns_ = new QSplitter(Qt::Horizontal);
     columns_->addWidget(left);
@@ -135,13 +135,11 @@ void MainWindow::buildLayout()
     columns_->setStretchFactor(0, 0);
     columns_->setStretchFactor(1, 1);
     columns_->setStretchFactor(2, 0);
-    columns_->setSizes({350, 620, 470});
+    columns_->setSizes({340, 600, 500});
     columns_->setChildrenCollapsible(false);
 
     auto* body = new QWidget;
-    auto* bv = new QVBoxLayout(body);
-    bv->setContentsMargins(0, 0, 0, 0);
-    bv->setSpacing(0);
+    auto* bv = column(body);
     bv->addWidget(columns_, 1);
     auto* line = new QFrame;
     line->setFrameShape(QFrame::HLine);

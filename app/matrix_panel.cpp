@@ -21,9 +21,8 @@ MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidge
 {
     for (double v : m.values) numbers_ << formatNumber(v);
     for (const auto& s : m.symbolic) symbols_ << QString::fromStdString(s);
-    QSizePolicy sp(QSizePolicy::Preferred, QSizePolicy::Fixed);
-    sp.setHeightForWidth(true);
-    setSizePolicy(sp);
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    setAvailableWidth(100000);
 }
 
 QStringList MatrixView::shownNumbers() const { return numbers_; }
@@ -39,7 +38,7 @@ QFont MatrixView::numberFont() const
 QFont MatrixView::symbolFont() const
 {
     QFont f = font();
-    f.setItalic(false);
+    f.setPointSizeF(font().pointSizeF() * 0.92); // symbolic entries run long: "L cos θ − M sin θ − L"
     return f;
 }
 
@@ -100,30 +99,27 @@ double MatrixView::narrowWidth() const
     return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_)));
 }
 
-bool MatrixView::sideBySide(int w) const { return wideWidth() + 8 <= w; }
-
-int MatrixView::heightForWidth(int w) const
+int MatrixView::heightFor(bool wide) const
 {
     const Grid n = measure(numbers_, numberFont());
     const double s = symbols_.isEmpty() ? 0 : measure(symbols_, symbolFont()).height;
     double h = captionHeight();
-    if (sideBySide(w))
+    if (wide)
         h += std::max(s, n.height);
     else
         h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height;
     return static_cast<int>(std::ceil(h + 12));
 }
 
-QSize MatrixView::sizeHint() const
+void MatrixView::setAvailableWidth(int w)
 {
-    const int w = static_cast<int>(std::ceil(wideWidth())) + 10;
-    return QSize(w, heightForWidth(w));
-}
-
-QSize MatrixView::minimumSizeHint() const
-{
-    const int w = static_cast<int>(std::ceil(narrowWidth())) + 10;
-    return QSize(w, heightForWidth(w));
+    wide_ = wideWidth() + 8 <= w;
+    const int need = static_cast<int>(std::ceil(wide_ ? wideWidth() : narrowWidth())) + 8;
+    size_ = QSize(need, heightFor(wide_));
+    setMinimumSize(size_);
+    setMaximumHeight(size_.height());
+    updateGeometry();
+    update();
 }
 
 void MatrixView::drawGrid(QPainter& p, const Grid& g, QPointF tl, const QFont& f, bool numeric) const
@@ -175,7 +171,7 @@ void MatrixView::paintEvent(QPaintEvent*)
         p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("="));
     };
 
-    if (sideBySide(width())) {
+    if (wide_) {
         const double rowsH = std::max(hasSym ? s.height : 0.0, n.height);
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
@@ -209,13 +205,20 @@ MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(8, 8, 8, 8);
     outer->setSpacing(10);
+    // Scalars are what the matrices are built from, so they come first; decisions conclude.
+    auto richLabel = [this] {
+        auto* l = new QLabel(this);
+        l->setWordWrap(true);
+        l->setTextFormat(Qt::RichText);
+        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        return l;
+    };
+    scalars_ = richLabel();
+    outer->addWidget(scalars_);
     matrices_ = new QVBoxLayout;
     matrices_->setSpacing(14);
     outer->addLayout(matrices_);
-    values_ = new QLabel(this);
-    values_->setWordWrap(true);
-    values_->setTextFormat(Qt::RichText);
-    values_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    values_ = richLabel();
     outer->addWidget(values_);
     empty_ = new QLabel(this);
     empty_->setWordWrap(true);
@@ -231,19 +234,20 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
         delete item->widget();
         delete item;
     }
-    QStringList lines;
+    QStringList scalars, lines;
     int count = 0;
     if (step) {
         for (const cg::Record& r : step->records) {
             if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
-                matrices_->addWidget(new MatrixView(*m, label(QString::fromStdString(m->name)), this));
+                auto* view = new MatrixView(*m, label(QString::fromStdString(m->name)), this);
+                matrices_->addWidget(view);
                 ++count;
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
                 const QString name = QString::fromStdString(s->name);
                 QString line = QStringLiteral("<b>%1</b>: %2 = <b>%3</b>")
                                    .arg(label(name).toHtmlEscaped(),
                                         QString::fromStdString(s->formula).toHtmlEscaped(), formatNumber(s->value));
-                lines << line;
+                scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;
                 for (const auto& [k, v] : d->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
@@ -254,15 +258,35 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             }
         }
     }
+    layOutMatrices();
+    scalars_->setText(scalars.join(QStringLiteral("<br/>")));
+    scalars_->setVisible(!scalars.isEmpty());
     values_->setText(lines.join(QStringLiteral("<br/>")));
     values_->setVisible(!lines.isEmpty());
-    hasContent_ = count > 0 || !lines.isEmpty();
+    hasContent_ = count > 0 || !lines.isEmpty() || !scalars.isEmpty();
     empty_->setVisible(!hasContent_);
 }
 
 QList<MatrixView*> MatrixPanel::matrixViews() const { return findChildren<MatrixView*>(); }
 
-QString MatrixPanel::valuesText() const { return values_->text(); }
+QString MatrixPanel::valuesText() const
+{
+    return scalars_->text() + QStringLiteral("<br/>") + values_->text();
+}
+
+void MatrixPanel::layOutMatrices()
+{
+    // The scroll area's viewport, not this panel: the panel grows when a matrix needs more room.
+    const QWidget* area = parentWidget() ? parentWidget() : this;
+    const int w = area->width() - layout()->contentsMargins().left() - layout()->contentsMargins().right();
+    for (MatrixView* v : matrixViews()) v->setAvailableWidth(w);
+}
+
+void MatrixPanel::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    layOutMatrices();
+}
 
 void MatrixPanel::changeEvent(QEvent* e)
 {

@@ -24,10 +24,10 @@ public:
     // The numbers as shown on screen, row by row (what a test compares with the engine's).
     QStringList shownNumbers() const;
 
-    bool hasHeightForWidth() const override { return true; }
-    int heightForWidth(int w) const override;
-    QSize sizeHint() const override;
-    QSize minimumSizeHint() const override;
+    // Lays the matrix out for a panel `w` pixels wide: one row when it fits, else stacked.
+    void setAvailableWidth(int w);
+    QSize sizeHint() const override { return size_; }
+    QSize minimumSizeHint() const override { return size_; }
 
 protected:
     void paintEvent(QPaintEvent*) override;
@@ -43,7 +43,7 @@ private:
     double leftWidth() const;   // "T = T1 · T2 · T3 = " before the matrices, side by side
     double wideWidth() const;   // all on one row
     double narrowWidth() const; // name above, "= symbols" and "= numbers" below
-    bool sideBySide(int w) const;
+    int heightFor(bool wide) const;
     QFont headFont() const;
     QFont numberFont() const;
     QFont symbolFont() const;
@@ -52,6 +52,8 @@ private:
     cg::MatrixRecord m_;
     QString caption_;
     QStringList numbers_, symbols_;
+    bool wide_ = true;
+    QSize size_;
 };
 
 class MatrixPanel : public QWidget {
@@ -66,11 +68,14 @@ public:
 
 protected:
     void changeEvent(QEvent*) override;
+    void resizeEvent(QResizeEvent*) override;
 
 private:
     void retranslate();
+    void layOutMatrices();
     QVBoxLayout* matrices_;
-    QLabel* values_;
+    QLabel* scalars_;
+    QLabel* values_; // decisions
     QLabel* empty_;
     bool hasContent_ = false;
 };

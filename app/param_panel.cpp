@@ -27,7 +27,6 @@ ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent
     none_->setWordWrap(true);
     none_->setStyleSheet(QStringLiteral("color: #777"));
     outer->addWidget(none_);
-    outer->addStretch(1);
     retranslate();
 }
 

@@ -111,8 +111,10 @@ TEST_F(WindowFixture, LanguageSwitchKeepsTheStepAndChangesEveryString)
     EXPECT_EQ(window->stepBar()->positionText(), QStringLiteral("ขั้นที่ 5 จาก 16"));
     EXPECT_NE(window->windowTitle(), enTitle);
     EXPECT_NE(window->menuBar()->actions().first()->text(), enMenu);
-    Language::instance().set(QStringLiteral("en"));
+    // Ctrl+L switches back, as the Language menu does.
+    QTest::keyClick(window.get(), Qt::Key_L, Qt::ControlModifier);
     QCoreApplication::processEvents();
+    EXPECT_EQ(Language::instance().current(), QStringLiteral("en"));
     EXPECT_EQ(window->stepBar()->positionText(), QStringLiteral("Step 5 of 16"));
     EXPECT_EQ(window->menuBar()->actions().first()->text(), enMenu);
 }
