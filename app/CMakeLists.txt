@@ -3,6 +3,7 @@
 add_library(cgstep_app STATIC
   cli.cpp
   export.cpp
+  json_locate.cpp
   language.cpp
   lesson_catalog.cpp
   lesson_session.cpp
@@ -12,6 +13,7 @@ add_library(cgstep_app STATIC
   number_format.cpp
   param_panel.cpp
   plane_view.cpp
+  scene_file.cpp
   step_bar.cpp
   text_panel.cpp
   trace_json.cpp

@@ -6,6 +6,7 @@
 #include "lesson_session.hpp"
 #include "main_window.hpp"
 #include "number_format.hpp"
+#include "scene_file.hpp"
 #include "trace_json.hpp"
 #include "trace_text.hpp"
 
@@ -72,13 +73,14 @@ QString usage()
 {
     return QStringLiteral(
         "Usage:\n"
-        "  cgstep [--lesson ID] [--step STEP] [--set NAME=VALUE]... [--lang th|en]\n"
+        "  cgstep [--lesson ID] [--step STEP] [--set NAME=VALUE]... [--scene FILE] [--lang th|en]\n"
         "      Open the window (on the last lesson and step, or the ones given).\n"
         "  cgstep lessons [--lang th|en]\n"
         "      List the lessons: id and title.\n"
         "  cgstep trace LESSON [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
         "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
-        "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale 2] [--set NAME=VALUE]...\n"
+        "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale 2]\n"
+        "                [--set NAME=VALUE]... [--scene FILE]\n"
         "      Write one PNG of the whole window per step, named in step order.\n"
         "\n"
         "Options:\n"
@@ -88,6 +90,8 @@ QString usage()
         "  -v, --version       show the version\n"
         "\n"
         "A STEP is a step's number (from 1) or its id; a LESSON is an id such as L01.\n"
+        "A scene FILE is JSON: for L02 {\"window\": [xmin, ymin, xmax, ymax], \"segments\": [[x1, y1, x2, y2], ...]},\n"
+        "for L03 {\"zooms\": [[xmin, ymin, xmax, ymax], ...]}. A choice is given by its id (--set display=hercules).\n"
         "Errors in the input print one line and exit with code 2.\n");
 }
 
@@ -116,6 +120,11 @@ struct Options {
 
 QString describeRange(const cg::ParamSpec& p)
 {
+    if (p.kind == cg::ParamKind::Choice) {
+        QStringList ids;
+        for (const auto& c : p.choices) ids << QString::fromStdString(c);
+        return QStringLiteral("one of %1").arg(ids.join(QStringLiteral(", ")));
+    }
     if (p.kind == cg::ParamKind::Integer)
         return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
     return QStringLiteral("%1 to %2%3").arg(formatNumber(p.min), formatNumber(p.max),
@@ -149,6 +158,18 @@ int stepIndex(const LessonSession& s, const QString& step, QString* error)
     return i;
 }
 
+// The scene of --scene FILE, or the lesson's own when the option is not given.
+std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QString* error)
+{
+    const cg::Scene like = lesson.program->defaultScene();
+    if (!o.parser.isSet(o.scene)) return like;
+    if (!lesson.program->takesScene()) {
+        *error = QStringLiteral("%1 takes no scene file (--scene)").arg(lesson.id);
+        return std::nullopt;
+    }
+    return readSceneFile(o.parser.value(o.scene), like, error);
+}
+
 int runLessons(const Options& o)
 {
     const LessonCatalog catalog = loadCatalog(o);
@@ -169,11 +190,12 @@ int runTrace(const Options& o, const QStringList& args)
     if (!lesson) return fail(error);
     const auto params = parseSettings(*lesson, o.parser.values(o.set), &error);
     if (!params) return fail(error);
-    if (o.parser.isSet(o.scene))
-        return fail(QStringLiteral("%1 takes no scene file (--scene)").arg(lesson->id));
+    const auto scene = sceneOption(o, *lesson, &error);
+    if (!scene) return fail(error);
     LessonSession session;
     session.setLesson(lesson);
     session.setParams(*params);
+    session.setScene(*scene);
     int only = -1;
     if (o.parser.isSet(o.step) && (only = stepIndex(session, o.parser.value(o.step), &error)) < 0) return fail(error);
     if (o.parser.isSet(o.json)) {
@@ -234,8 +256,13 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
         return fail(error);
     }
     std::optional<cg::Params> params;
-    if (lessons.size() == 1 && !(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error)))
-        return fail(error);
+    std::optional<cg::Scene> scene;
+    if (lessons.size() == 1) {
+        if (!(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error))) return fail(error);
+        if (!(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
+    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
+        return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
+    }
 
     // Batch mode: the language is set before any widget exists.
     Language::instance().set(opt.lang);
@@ -247,6 +274,7 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
     for (const Lesson* l : lessons) {
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
+        if (scene) window.session()->setScene(*scene);
         const QStringList files = exportLessonSteps(window, *l, opt, &error);
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
@@ -286,10 +314,17 @@ int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
         if (!(params = parseSettings(*lesson, o.parser.values(o.set), &error))) return fail(error);
     }
 
+    std::optional<cg::Scene> scene;
+    if (o.parser.isSet(o.scene)) {
+        if (!lesson) return fail(QStringLiteral("--scene needs --lesson ID to say whose scene it is"));
+        if (!(scene = sceneOption(o, *lesson, &error))) return fail(error);
+    }
+
     Language::instance().set(lang);
     MainWindow window(&catalog, settings.get());
     if (lesson) window.openLesson(lesson->id);
     if (params) window.session()->setParams(*params);
+    if (scene) window.session()->setScene(*scene);
     if (o.parser.isSet(o.step)) {
         if (!lesson) return fail(QStringLiteral("--step needs --lesson ID"));
         const int i = stepIndex(*window.session(), o.parser.value(o.step), &error);
@@ -347,7 +382,17 @@ std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList&
             return std::nullopt;
         }
         bool ok = false;
-        const double v = text.toDouble(&ok); // C locale: a dot for decimals
+        double v = text.toDouble(&ok); // C locale: a dot for decimals
+        if (spec->kind == cg::ParamKind::Choice) {
+            // A choice by its id ("hercules"); its index is accepted too.
+            const int i = program.choiceIndex(spec->name, text.toStdString());
+            if (i >= 0) v = i, ok = true;
+            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
+                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
+                             .arg(lesson.id, text, name, describeRange(*spec));
+                return std::nullopt;
+            }
+        }
         if (!ok) {
             *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
                          .arg(lesson.id, text, name, describeRange(*spec));
@@ -365,7 +410,14 @@ std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList&
         }
         given[spec->name] = v;
     }
-    return program.withDefaults(given);
+    const cg::Params all = program.withDefaults(given);
+    if (const auto o = program.breachedOrder(all)) {
+        *error = QStringLiteral("%1: %2 = %3 must be less than %4 = %5")
+                     .arg(lesson.id, QString::fromStdString(o->lower), formatNumber(all.at(o->lower)),
+                          QString::fromStdString(o->upper), formatNumber(all.at(o->upper)));
+        return std::nullopt;
+    }
+    return all;
 }
 
 int runMain(int argc, char** argv)

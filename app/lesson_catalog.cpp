@@ -1,6 +1,7 @@
 #include "lesson_catalog.hpp"
 
 #include "language.hpp"
+#include "json_locate.hpp"
 #include "loader_text.hpp"
 
 #include <QCoreApplication>
@@ -16,28 +17,6 @@ namespace cgstep {
 
 namespace {
 
-
-// The line of a byte offset in a file's text, counted from 1.
-int lineAt(const QByteArray& text, qsizetype offset)
-{
-    offset = std::clamp<qsizetype>(offset, 0, text.size());
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + offset, '\n'));
-}
-
-// The line where "key" first appears as a JSON string at or after `from`; QJsonDocument keeps
-// no positions, so a problem found after parsing is placed by searching for its key.
-int lineOfKey(const QByteArray& text, const QString& key, qsizetype from = 0)
-{
-    const QByteArray quoted = '"' + key.toUtf8() + '"';
-    const qsizetype at = text.indexOf(quoted, from);
-    return at < 0 ? 1 : lineAt(text, at);
-}
-
-qsizetype offsetOfKey(const QByteArray& text, const QString& key)
-{
-    const qsizetype at = text.indexOf('"' + key.toUtf8() + '"');
-    return at < 0 ? 0 : at;
-}
 
 class LessonReader {
 public:
@@ -81,7 +60,7 @@ private:
         QJsonParseError err;
         const QJsonDocument doc = QJsonDocument::fromJson(json_, &err);
         if (err.error != QJsonParseError::NoError) {
-            problem(file, lineAt(json_, err.offset), LoaderText::tr("JSON syntax: %1").arg(err.errorString()));
+            problem(file, lineAtOffset(json_, err.offset), LoaderText::tr("JSON syntax: %1").arg(err.errorString()));
             return;
         }
         if (!doc.isObject()) {
@@ -91,14 +70,14 @@ private:
         const QJsonObject root = doc.object();
         lesson.id = root.value(QLatin1String("id")).toString();
         if (lesson.id.isEmpty()) {
-            problem(file, lineOfKey(json_, QStringLiteral("id")), LoaderText::tr("field \"id\": a lesson id such as \"L01\" is needed"));
+            problem(file, jsonLine(json_, {QStringLiteral("id")}), LoaderText::tr("field \"id\": a lesson id such as \"L01\" is needed"));
             return;
         }
         lesson.program = cg::findLessonProgram(lesson.id.toStdString());
         if (!lesson.program) {
             QStringList known;
             for (auto* p : cg::lessonPrograms()) known << QString::fromUtf8(p->id().data(), p->id().size());
-            problem(file, lineOfKey(json_, QStringLiteral("id")),
+            problem(file, jsonLine(json_, {QStringLiteral("id")}),
                     LoaderText::tr("field \"id\": the engine has no lesson \"%1\" (it has: %2)").arg(lesson.id, known.join(QLatin1String(", "))));
             return;
         }
@@ -110,16 +89,15 @@ private:
     void readSteps(Lesson& lesson, const QJsonValue& v)
     {
         const QString file = QStringLiteral("lesson.json");
-        const qsizetype at = offsetOfKey(json_, QStringLiteral("steps"));
         if (!v.isObject()) {
-            if (!v.isUndefined()) problem(file, lineAt(json_, at), LoaderText::tr("field \"steps\" must be an object of step kinds"));
+            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("steps")}), LoaderText::tr("field \"steps\" must be an object of step kinds"));
             return;
         }
         const auto kinds = lesson.program->stepKinds();
         const QJsonObject steps = v.toObject();
         for (auto it = steps.begin(); it != steps.end(); ++it) {
             const QString kind = it.key();
-            const int line = lineOfKey(json_, kind, at);
+            const int line = jsonLine(json_, {QStringLiteral("steps"), kind});
             if (std::find(kinds.begin(), kinds.end(), kind.toStdString()) == kinds.end()) {
                 problem(file, line, LoaderText::tr("steps: \"%1\" is not a step of %2").arg(kind, lesson.id));
                 continue;
@@ -130,10 +108,11 @@ private:
                 continue;
             }
             QStringList names;
-            for (const QJsonValue& p : params.toArray()) {
-                const QString name = p.toString();
+            const QJsonArray list = params.toArray();
+            for (int i = 0; i < list.size(); ++i) {
+                const QString name = list[i].toString();
                 if (!lesson.program->param(name.toStdString())) {
-                    problem(file, line, LoaderText::tr("steps.%1.params: %2 has no parameter \"%3\"").arg(kind, lesson.id, name));
+                    problem(file, jsonLine(json_, {QStringLiteral("steps"), kind, QStringLiteral("params"), i}), LoaderText::tr("steps.%1.params: %2 has no parameter \"%3\"").arg(kind, lesson.id, name));
                     continue;
                 }
                 names << name;
@@ -145,9 +124,8 @@ private:
     void readLabels(Lesson& lesson, const QJsonValue& v)
     {
         const QString file = QStringLiteral("lesson.json");
-        const qsizetype at = offsetOfKey(json_, QStringLiteral("labels"));
         if (!v.isObject()) {
-            if (!v.isUndefined()) problem(file, lineAt(json_, at), LoaderText::tr("field \"labels\" must be an object"));
+            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("labels")}), LoaderText::tr("field \"labels\" must be an object"));
             return;
         }
         const QJsonObject labels = v.toObject();
@@ -156,7 +134,7 @@ private:
             for (const QString& lang : Language::codes()) {
                 const QString w = words.value(lang).toString();
                 if (w.isEmpty())
-                    problem(file, lineOfKey(json_, it.key(), at),
+                    problem(file, jsonLine(json_, {QStringLiteral("labels"), it.key()}),
                             LoaderText::tr("labels.%1: no \"%2\" text (every label needs every language)").arg(it.key(), lang));
                 else
                     lesson.labels[it.key()].insert(lang, w);

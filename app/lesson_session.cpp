@@ -9,10 +9,15 @@ namespace cgstep {
 
 void LessonSession::setLesson(const Lesson* lesson)
 {
-    if (lesson_) remembered_.insert(lesson_->id, params_);
+    if (lesson_) {
+        remembered_.insert(lesson_->id, params_);
+        rememberedScenes_.insert(lesson_->id, scene_);
+    }
     lesson_ = lesson;
     index_ = 0;
     params_ = lesson ? lesson->program->withDefaults(remembered_.value(lesson->id)) : cg::Params{};
+    scene_ = !lesson ? cg::Scene{} : rememberedScenes_.contains(lesson->id) ? rememberedScenes_.value(lesson->id)
+                                                                          : lesson->program->defaultScene();
     rerun();
     emit lessonChanged();
     emit stepsChanged();
@@ -31,9 +36,57 @@ void LessonSession::setParam(const QString& name, double value)
     auto it = params_.find(name.toStdString());
     if (it->second == value) return;
     it->second = value;
-    const QString current = step() ? QString::fromStdString(step()->id) : QString();
+    rerunKeepingStep();
+}
+
+void LessonSession::setScene(const cg::Scene& scene)
+{
+    if (!lesson_) return;
+    scene_ = scene;
+    rerunKeepingStep();
+}
+
+std::vector<cg::Handle> LessonSession::handles() const
+{
+    return lesson_ ? lesson_->program->handles(scene_, step()) : std::vector<cg::Handle>{};
+}
+
+bool LessonSession::moveHandle(const QString& id, cg::Vec2 to)
+{
+    if (!lesson_ || !lesson_->program->moveHandle(scene_, id.toStdString(), to)) return false;
+    rerunKeepingStep();
+    return true;
+}
+
+bool LessonSession::rubberBand(const cg::Rect& r)
+{
+    if (!lesson_ || !step()) return false;
+    const auto next = lesson_->program->rubberBand(scene_, params_, *step(), r);
+    if (!next) return false;
     rerun();
-    if (const int i = indexOfStep(current); i >= 0) index_ = i;
+    if (const int i = indexOfStep(QString::fromStdString(*next)); i >= 0) index_ = i;
+    emit stepsChanged();
+    emit stepChanged();
+    return true;
+}
+
+// Reruns and stays on the same step by id; when the run no longer has it (a segment now needs
+// one intersection fewer), on the last step of the same group ("seg4.clip2" → "seg4.result"
+// or the last "seg4." step there is).
+void LessonSession::rerunKeepingStep()
+{
+    const QString current = step() ? QString::fromStdString(step()->id) : QString();
+    const int before = index_;
+    rerun();
+    if (const int i = indexOfStep(current); i >= 0) {
+        index_ = i;
+    } else if (const qsizetype dot = current.indexOf(u'.'); dot > 0) {
+        const QString group = current.left(dot + 1);
+        for (int i = 0; i < stepCount(); ++i)
+            if (QString::fromStdString(steps_[static_cast<std::size_t>(i)].id).startsWith(group)) index_ = i;
+    } else {
+        index_ = std::clamp(before, 0, std::max(0, stepCount() - 1));
+    }
     emit stepsChanged();
     emit stepChanged();
 }
@@ -75,8 +128,17 @@ int LessonSession::indexOfStep(const QString& id) const
 QHash<QString, QString> LessonSession::placeholderValues(int index) const
 {
     QHash<QString, QString> values;
-    for (const auto& [name, value] : params_)
-        values.insert(QString::fromStdString(name), formatNumber(value));
+    for (const auto& [name, value] : params_) {
+        const cg::ParamSpec* spec = lesson_ ? lesson_->program->param(name) : nullptr;
+        QString shown = formatNumber(value);
+        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 && value < static_cast<double>(spec->choices.size())) {
+            // A choice reads as its label ("CGA 640×200"), in the current language.
+            const QString key = QStringLiteral("choice.%1.%2").arg(QString::fromStdString(name),
+                                                                    QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
+            shown = lesson_->label(QString(), key, Language::instance().current());
+        }
+        values.insert(QString::fromStdString(name), shown);
+    }
     if (index >= 0 && index < stepCount())
         for (const auto& [name, value] : steps_[static_cast<std::size_t>(index)].vars)
             values.insert(QString::fromStdString(name), QString::fromStdString(value));
@@ -110,7 +172,7 @@ void LessonSession::rerun()
     steps_.clear();
     if (!lesson_) return;
     cg::Recorder rec;
-    lesson_->program->run(params_, rec);
+    lesson_->program->run(params_, scene_, rec);
     steps_ = rec.takeSteps();
     index_ = std::clamp(index_, 0, std::max(0, stepCount() - 1));
 }

@@ -23,6 +23,15 @@ public:
     void setParam(const QString& name, double value);
     void setParams(const cg::Params& params);
 
+    // The lesson's scene (a window and segments, the zoom windows): its default, a file's, or
+    // what the user dragged it into. Setting it reruns the lesson.
+    const cg::Scene& scene() const { return scene_; }
+    void setScene(const cg::Scene& scene);
+    std::vector<cg::Handle> handles() const;
+    bool moveHandle(const QString& id, cg::Vec2 to);
+    // A rectangle dragged on the canvas of the current step; moves to the step the program names.
+    bool rubberBand(const cg::Rect& r);
+
     const std::vector<cg::Step>& steps() const { return steps_; }
     int stepCount() const { return static_cast<int>(steps_.size()); }
     int stepIndex() const { return index_; }
@@ -43,10 +52,13 @@ signals:
 
 private:
     void rerun();
+    void rerunKeepingStep();
 
     const Lesson* lesson_ = nullptr;
     cg::Params params_;
+    cg::Scene scene_;
     QHash<QString, cg::Params> remembered_; // lesson id → its last parameters
+    QHash<QString, cg::Scene> rememberedScenes_;
     std::vector<cg::Step> steps_;
     int index_ = 0;
 };

@@ -6,6 +6,7 @@
 #include "matrix_panel.hpp"
 #include "param_panel.hpp"
 #include "plane_view.hpp"
+#include "scene_file.hpp"
 #include "step_bar.hpp"
 #include "text_panel.hpp"
 
@@ -14,6 +15,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
+#include <QFile>
 #include <QFileDialog>
 #include <QLabel>
 #include <QListWidget>
@@ -150,6 +152,12 @@ void MainWindow::buildLayout()
     setCentralWidget(body);
 
     connect(stepBar_, &StepBar::stepRequested, this, &MainWindow::goToStep);
+    connect(plane_, &PlaneView::handleDragged, this, [this](const QString& id, QPointF at) {
+        session_->moveHandle(id, {at.x(), at.y()});
+    });
+    connect(plane_, &PlaneView::rectangleDragged, this, [this](QRectF r) {
+        session_->rubberBand({r.left(), r.top(), r.right(), r.bottom()});
+    });
     connect(lessonList_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row >= 0 && row < static_cast<int>(catalog_->lessons.size()))
             openLesson(catalog_->lessons[static_cast<std::size_t>(row)].id);
@@ -168,6 +176,12 @@ void MainWindow::buildMenus()
         return a;
     };
     fileMenu_ = menuBar()->addMenu(QString());
+    openSceneAction_ = action(fileMenu_, {QKeySequence::Open}, [this] { openScene(); });
+    saveSceneAction_ = action(fileMenu_, {QKeySequence::Save}, [this] { saveScene(); });
+    resetSceneAction_ = action(fileMenu_, {}, [this] {
+        if (session_->lesson()) session_->setScene(session_->lesson()->program->defaultScene());
+    });
+    fileMenu_->addSeparator();
     exportAction_ = action(fileMenu_, {QKeySequence(Qt::CTRL | Qt::Key_E)}, [this] { exportCurrentLesson(); });
     fileMenu_->addSeparator();
     quitAction_ = action(fileMenu_, {QKeySequence::Quit}, [this] { close(); });
@@ -231,6 +245,9 @@ void MainWindow::buildMenus()
 void MainWindow::retranslate()
 {
     fileMenu_->setTitle(tr("&File"));
+    openSceneAction_->setText(tr("&Open scene…"));
+    saveSceneAction_->setText(tr("&Save scene…"));
+    resetSceneAction_->setText(tr("&Reset scene"));
     exportAction_->setText(tr("&Export lesson screenshots…"));
     quitAction_->setText(tr("&Quit"));
     viewMenu_->setTitle(tr("&View"));
@@ -287,6 +304,8 @@ void MainWindow::onLessonChanged()
             lessonList_->setCurrentRow(static_cast<int>(i));
         }
     plane_->fit();
+    const bool scene = l && l->program->takesScene();
+    for (QAction* a : {openSceneAction_, saveSceneAction_, resetSceneAction_}) a->setEnabled(scene);
     retranslate();
 }
 
@@ -297,6 +316,7 @@ void MainWindow::onStepChanged()
     const int i = session_->stepIndex();
     auto label = [this](const QString& name) { return session_->label(name); };
     plane_->setStep(session_->step(), label);
+    plane_->setHandles(session_->handles());
     matrices_->setStep(session_->step(), label);
     text_->setStepText(session_->stepTitle(i), session_->stepBody(i));
     params_->refresh();
@@ -330,8 +350,7 @@ void MainWindow::showProblems(const QList<LessonProblem>& problems)
     }
     QStringList lines;
     for (const LessonProblem& p : problems) lines << p.text();
-    problems_->setText(tr("%n lesson file problem(s); the lessons concerned are left out:", nullptr,
-                          static_cast<int>(problems.size())) +
+    problems_->setText(tr("Problems in the lesson files (%1); the lessons concerned are left out:").arg(problems.size()) +
                        u'\n' + lines.join(u'\n'));
     problems_->show();
 }
@@ -357,12 +376,48 @@ void MainWindow::exportCurrentLesson()
     opt.size = size();
     QString error;
     const QStringList files = exportLessonSteps(*this, *l, opt, &error);
+    inform(error.isEmpty() ? QMessageBox::Information : QMessageBox::Warning, tr("Export"),
+           error.isEmpty() ? tr("Screenshots written: %1, in %2.").arg(files.size()).arg(QDir::toNativeSeparators(dir))
+                           : error);
+}
+
+void MainWindow::openScene()
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a scene for %1").arg(l->id), QString(),
+                                                      tr("Scenes (*.json);;All files (*)"));
+    if (path.isEmpty()) return;
+    if (const QString error = loadScene(path); !error.isEmpty())
+        inform(QMessageBox::Warning, tr("Open scene"), tr("The scene was not opened:\n%1").arg(error));
+}
+
+QString MainWindow::loadScene(const QString& path)
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return tr("This lesson takes no scene.");
+    QString error;
+    // A refused file changes nothing: the scene on screen stays as it was.
+    if (const auto scene = readSceneFile(path, l->program->defaultScene(), &error)) session_->setScene(*scene);
+    return error;
+}
+
+void MainWindow::saveScene()
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the scene of %1").arg(l->id), QString(),
+                                                      tr("Scenes (*.json)"));
+    if (path.isEmpty()) return;
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(sceneToJson(session_->scene())) < 0)
+        inform(QMessageBox::Warning, tr("Save scene"), tr("The scene was not saved: %1").arg(f.errorString()));
+}
+
+void MainWindow::inform(QMessageBox::Icon icon, const QString& title, const QString& text)
+{
     // Qt has no Thai catalogue for its own buttons, so the box gets a button of ours.
-    QMessageBox box(error.isEmpty() ? QMessageBox::Information : QMessageBox::Warning, tr("Export"),
-                    error.isEmpty() ? tr("%n screenshot(s) written to %1.", nullptr, static_cast<int>(files.size()))
-                                          .arg(QDir::toNativeSeparators(dir))
-                                    : error,
-                    QMessageBox::NoButton, this);
+    QMessageBox box(icon, title, text, QMessageBox::NoButton, this);
     box.addButton(tr("OK"), QMessageBox::AcceptRole);
     box.exec();
 }

@@ -5,6 +5,7 @@
 #include "lesson_catalog.hpp"
 
 #include <QMainWindow>
+#include <QMessageBox>
 
 class QActionGroup;
 class QLabel;
@@ -28,6 +29,8 @@ public:
     MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidget* parent = nullptr);
 
     bool openLesson(const QString& id);
+    // Reads a scene file into the current lesson; the message when it was refused (and nothing changed).
+    QString loadScene(const QString& path);
     // Shows the problems found in the lesson files above the canvas, until dismissed.
     void showProblems(const QList<LessonProblem>& problems);
     // The whole window drawn into an image at `scale` device pixels per pixel.
@@ -59,6 +62,9 @@ private:
     void onLanguageChanged();
     void goToStep(int index);
     void exportCurrentLesson();
+    void openScene();
+    void saveScene();
+    void inform(QMessageBox::Icon icon, const QString& title, const QString& text);
     void changeTextSize(int delta);
     void remember();
     QLabel* heading(QWidget* parent);
@@ -79,6 +85,7 @@ private:
 
     QMenu *fileMenu_ = nullptr, *viewMenu_ = nullptr, *stepMenu_ = nullptr, *languageMenu_ = nullptr,
           *helpMenu_ = nullptr;
+    QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
     QAction *exportAction_ = nullptr, *quitAction_ = nullptr;
     QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr,
             *largerTextAction_ = nullptr, *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;

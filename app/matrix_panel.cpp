@@ -255,6 +255,13 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
                 lines << QStringLiteral("%1 \u2192 <b>%2</b>")
                              .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(), label(outcome).toHtmlEscaped());
+            } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
+                const QString part = g->visible ? QStringLiteral("(%1, %2) \u2013 (%3, %4)")
+                                                      .arg(formatNumber(g->a.x), formatNumber(g->a.y),
+                                                           formatNumber(g->b.x), formatNumber(g->b.y))
+                                                : label(QStringLiteral("outcome.none"));
+                lines << QStringLiteral("%1: <b>%2</b>").arg(label(QString::fromStdString(g->name)).toHtmlEscaped(),
+                                                             part.toHtmlEscaped());
             }
         }
     }

@@ -3,6 +3,7 @@
 #include "language.hpp"
 #include "lesson_session.hpp"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -49,6 +50,11 @@ void ParamPanel::refresh()
     shownLesson_ = lessonId;
     for (Row& r : rows_) {
         const double v = session_->param(r.name);
+        if (r.combo) {
+            const QSignalBlocker b(r.combo);
+            r.combo->setCurrentIndex(static_cast<int>(v));
+            continue;
+        }
         const QSignalBlocker b1(r.spin), b2(r.slider);
         r.spin->setValue(v);
         r.slider->setValue(static_cast<int>(std::lround(v / r.spec->step)));
@@ -65,6 +71,18 @@ void ParamPanel::rebuild(const QStringList& names)
         const cg::ParamSpec* spec = lesson->program->param(name.toStdString());
         auto* label = new QLabel(labelFor(name), this);
         label->setWordWrap(true);
+        if (spec->kind == cg::ParamKind::Choice) {
+            auto* combo = new QComboBox(this);
+            combo->setObjectName(QStringLiteral("param_") + name);
+            for (std::size_t i = 0; i < spec->choices.size(); ++i) combo->addItem(choiceLabel(*spec, i));
+            form_->addRow(label, combo);
+            connect(combo, &QComboBox::currentIndexChanged, this, [this, name](int i) { session_->setParam(name, i); });
+            Row row{name, label};
+            row.combo = combo;
+            row.spec = spec;
+            rows_.append(row);
+            continue;
+        }
         auto* slider = new QSlider(Qt::Horizontal, this);
         slider->setRange(static_cast<int>(std::lround(spec->min / spec->step)),
                          static_cast<int>(std::lround(spec->max / spec->step)));
@@ -88,9 +106,28 @@ void ParamPanel::rebuild(const QStringList& names)
             session_->setParam(name, std::round(v * step * 1e9) / 1e9); // 3 × 0.1 is 0.3, not 0.30000000000000004
         });
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, name](double v) { session_->setParam(name, v); });
-        rows_.append({name, label, slider, spin, spec});
+        Row row{name, label};
+        row.slider = slider;
+        row.spin = spin;
+        row.spec = spec;
+        rows_.append(row);
     }
     none_->setVisible(names.isEmpty());
+}
+
+QString ParamPanel::choiceLabel(const cg::ParamSpec& spec, std::size_t i) const
+{
+    const QString id = QString::fromStdString(spec.choices[i]);
+    const Lesson* l = session_->lesson();
+    const QString key = QStringLiteral("choice.%1.%2").arg(QString::fromStdString(spec.name), id);
+    return l && l->hasLabel(QString(), key) ? l->label(QString(), key, Language::instance().current()) : id;
+}
+
+QComboBox* ParamPanel::comboBox(const QString& name) const
+{
+    for (const Row& r : rows_)
+        if (r.name == name) return r.combo;
+    return nullptr;
 }
 
 QDoubleSpinBox* ParamPanel::spinBox(const QString& name) const
@@ -109,7 +146,11 @@ void ParamPanel::changeEvent(QEvent* e)
 void ParamPanel::retranslate()
 {
     none_->setText(tr("Nothing to change on this step."));
-    for (Row& r : rows_) r.label->setText(labelFor(r.name));
+    for (Row& r : rows_) {
+        r.label->setText(labelFor(r.name));
+        if (r.combo)
+            for (int i = 0; i < r.combo->count(); ++i) r.combo->setItemText(i, choiceLabel(*r.spec, static_cast<std::size_t>(i)));
+    }
 }
 
 } // namespace cgstep

@@ -6,6 +6,7 @@
 
 #include <QWidget>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
@@ -23,6 +24,7 @@ public:
     // Rebuilds the rows when the step shows other parameters, else only refreshes values.
     void refresh();
     QDoubleSpinBox* spinBox(const QString& name) const;
+    QComboBox* comboBox(const QString& name) const;
 
 protected:
     void changeEvent(QEvent*) override;
@@ -31,13 +33,15 @@ private:
     struct Row {
         QString name;
         QLabel* label;
-        QSlider* slider;
-        QDoubleSpinBox* spin;
+        QSlider* slider = nullptr;    // a number: slider and spin box
+        QDoubleSpinBox* spin = nullptr;
+        QComboBox* combo = nullptr;   // a choice
         const cg::ParamSpec* spec;
     };
     void rebuild(const QStringList& names);
     void retranslate();
     QString labelFor(const QString& name) const;
+    QString choiceLabel(const cg::ParamSpec& spec, std::size_t i) const;
 
     LessonSession* session_;
     QFormLayout* form_;

@@ -46,35 +46,62 @@ PlaneView::PlaneView(QWidget* parent) : QWidget(parent)
 
 void PlaneView::setLessonSteps(const std::vector<cg::Step>& steps)
 {
-    QRectF box;
+    QHash<QString, QRectF> boxes;
     int next = 0;
     colours_.clear();
-    for (const cg::Step& s : steps)
+    auto colourFor = [&](const std::string& n, cg::Emphasis e) {
+        const QString name = QString::fromStdString(n);
+        if (e != cg::Emphasis::Reference && e != cg::Emphasis::Highlight && !colours_.contains(name))
+            colours_.insert(name, kPalette[next++ % std::size(kPalette)]);
+    };
+    for (const cg::Step& s : steps) {
+        QRectF& box = boxes[QString::fromStdString(s.options.frame)];
+        auto grow = [&box](double x, double y) {
+            box = box.united(QRectF(x, y, 0, 0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9));
+        };
         for (const cg::Record& r : s.records) {
-            const auto* pts = std::get_if<cg::PointsRecord>(&r);
-            if (!pts || pts->dim != 2) continue;
-            for (const auto& q : pts->points)
-                if (q) box = box.united(QRectF(xy(*q), QSizeF(0, 0)).adjusted(-1e-9, -1e-9, 1e-9, 1e-9));
-            const QString name = QString::fromStdString(pts->name);
-            if (pts->emphasis != cg::Emphasis::Reference && pts->emphasis != cg::Emphasis::Highlight &&
-                !colours_.contains(name))
-                colours_.insert(name, kPalette[next++ % std::size(kPalette)]);
+            if (const auto* pts = std::get_if<cg::PointsRecord>(&r); pts && pts->dim == 2) {
+                for (const auto& q : pts->points)
+                    if (q) grow(q->x, q->y);
+                colourFor(pts->name, pts->emphasis);
+            } else if (const auto* seg = std::get_if<cg::SegmentRecord>(&r)) {
+                colourFor(seg->name, cg::Emphasis::Result);
+            }
         }
+    }
     // Always show the origin and axes, and never less than a unit square.
-    box = box.united(QRectF(-1, -1, 2, 2));
-    bounds_ = box;
-    if (autoFit_) fit();
+    for (QRectF& box : boxes) box = box.united(QRectF(-1, -1, 2, 2));
+    bounds_ = boxes;
+    if (autoFit_ && drag_ == Drag::None) fit();
 }
 
 void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
 {
     drawings_.clear();
+    const cg::StepOptions before = options_;
+    options_ = step ? step->options : cg::StepOptions{};
     if (step)
-        for (const cg::Record& r : step->records)
+        for (const cg::Record& r : step->records) {
             if (const auto* pts = std::get_if<cg::PointsRecord>(&r); pts && pts->dim == 2) {
-                Drawing d{*pts, label(QString::fromStdString(pts->name)), colourOf(*pts)};
-                drawings_.push_back(std::move(d));
+                drawings_.push_back({*pts, label(QString::fromStdString(pts->name)), colourOf(*pts)});
+            } else if (const auto* seg = std::get_if<cg::SegmentRecord>(&r); seg && seg->visible) {
+                // The visible part of a clipped segment, drawn as the step's result.
+                cg::PointsRecord p{seg->name, 2, {}, cg::Shape::Segments, cg::Emphasis::Result};
+                p.points = {cg::Vec3{seg->a.x, seg->a.y, 0}, cg::Vec3{seg->b.x, seg->b.y, 0}};
+                drawings_.push_back({p, label(QString::fromStdString(seg->name)), colourOf(p)});
             }
+        }
+    const QString frame = QString::fromStdString(options_.frame);
+    if (frame != frame_ || before.yDown != options_.yDown) {
+        frame_ = frame;
+        if (drag_ == Drag::None) fit();
+    }
+    update();
+}
+
+void PlaneView::setHandles(std::vector<cg::Handle> handles)
+{
+    handles_ = std::move(handles);
     update();
 }
 
@@ -88,12 +115,13 @@ QColor PlaneView::colourOf(const cg::PointsRecord& rec) const
 void PlaneView::fit()
 {
     autoFit_ = true;
-    const QRectF b = bounds_.marginsAdded(QMarginsF(bounds_.width() * 0.08, bounds_.height() * 0.08,
-                                                    bounds_.width() * 0.08, bounds_.height() * 0.08));
+    const QRectF bounds = bounds_.value(frame_, QRectF(-5, -5, 10, 10));
+    const QRectF b = bounds.marginsAdded(QMarginsF(bounds.width() * 0.08, bounds.height() * 0.08,
+                                                   bounds.width() * 0.08, bounds.height() * 0.08));
     // Leave the top-left corner free for the legend.
     const double w = std::max(50, width() - 40), h = std::max(50, height() - 60);
     scale_ = std::min(w / b.width(), h / b.height());
-    centre_ = b.center() + QPointF(-18 / scale_, 18 / scale_);
+    centre_ = b.center() + QPointF(-18 / scale_, (options_.yDown ? -18 : 18) / scale_);
     update();
 }
 
@@ -111,12 +139,14 @@ void PlaneView::zoomAbout(double factor, QPointF screen)
 
 QPointF PlaneView::toScreen(QPointF w) const
 {
-    return {width() / 2.0 + (w.x() - centre_.x()) * scale_, height() / 2.0 - (w.y() - centre_.y()) * scale_};
+    const double dy = (w.y() - centre_.y()) * scale_;
+    return {width() / 2.0 + (w.x() - centre_.x()) * scale_, height() / 2.0 + (options_.yDown ? dy : -dy)};
 }
 
 QPointF PlaneView::toWorld(QPointF s) const
 {
-    return {centre_.x() + (s.x() - width() / 2.0) / scale_, centre_.y() - (s.y() - height() / 2.0) / scale_};
+    const double dy = (s.y() - height() / 2.0) / scale_;
+    return {centre_.x() + (s.x() - width() / 2.0) / scale_, centre_.y() + (options_.yDown ? dy : -dy)};
 }
 
 QRectF PlaneView::visibleWorld() const
@@ -136,6 +166,12 @@ void PlaneView::paintEvent(QPaintEvent*)
                           cg::Emphasis::Highlight})
         for (const Drawing& d : drawings_)
             if (d.rec.emphasis == emphasis) drawRecord(p, d);
+    drawHandles(p);
+    if (drag_ == Drag::Rectangle) {
+        p.setPen(QPen(kHighlight, 1.5, Qt::DashLine));
+        p.setBrush(QColor(0xD5, 0x5E, 0x00, 24));
+        p.drawRect(QRectF(dragFrom_, dragNow_).normalized());
+    }
     drawLegend(p);
     drawCursorReadout(p);
     if (!painted_) {
@@ -190,7 +226,7 @@ void PlaneView::drawGrid(QPainter& p) const
     axisFont.setBold(true);
     p.setFont(axisFont);
     p.drawText(QPointF(width() - 16, ay - 6), QStringLiteral("x"));
-    p.drawText(QPointF(ax + 8, 14), QStringLiteral("y"));
+    p.drawText(QPointF(ax + 8, options_.yDown ? height() - 8 : 14), QStringLiteral("y"));
     if (o.x() >= 0 && o.x() < width() && o.y() >= 0 && o.y() < height())
         p.drawText(QPointF(o.x() - 12, o.y() + 14), QStringLiteral("0"));
 }
@@ -214,6 +250,9 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
     case cg::Emphasis::Intermediate:
         pen = QPen(d.colour, 1.8, Qt::DashLine);
         fill = Qt::transparent;
+        break;
+    case cg::Emphasis::Highlight:
+        fill = Qt::transparent; // an outline to look at (a window, a viewport), not a shape
         break;
     default: break;
     }
@@ -253,15 +292,42 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
         QFont f = font();
         f.setPointSizeF(font().pointSizeF() * 0.9);
         p.setFont(f);
-        for (std::size_t i = 0; i < pts.size(); ++i) {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < r.points.size(); ++i) {
+            if (!r.points[i]) continue;
+            const QPointF at = pts[k++];
             p.setPen(QPen(Qt::white, 1.5));
             p.setBrush(pen.color());
-            p.drawEllipse(pts[i], 6, 6);
+            p.drawEllipse(at, 6, 6);
             const auto& q = *r.points[i];
             p.setPen(pen.color().darker(130));
-            p.drawText(pts[i] + QPointF(9, -8),
-                       QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3)));
+            p.drawText(at + QPointF(9, -8), i < r.texts.size() ? QString::fromStdString(r.texts[i])
+                                                               : QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3)));
         }
+        break;
+    }
+    case cg::Shape::Labels: {
+        QFont f = font();
+        f.setBold(r.emphasis != cg::Emphasis::Reference);
+        f.setFamilies({QStringLiteral("DejaVu Sans Mono")});
+        p.setFont(f);
+        p.setPen(r.emphasis == cg::Emphasis::Reference ? QColor(0x70, 0x70, 0x70) : pen.color());
+        const QFontMetricsF fm(f);
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < r.points.size(); ++i) {
+            if (!r.points[i]) continue;
+            const QPointF at = pts[k++];
+            const QString t = i < r.texts.size() ? QString::fromStdString(r.texts[i]) : QString();
+            const QRectF box(at.x() - fm.horizontalAdvance(t) / 2 - 3, at.y() - fm.height() / 2, fm.horizontalAdvance(t) + 6, fm.height());
+            p.fillRect(box, QColor(255, 255, 255, 200));
+            p.drawText(box, Qt::AlignCenter, t);
+        }
+        break;
+    }
+    case cg::Shape::Segments: {
+        p.setPen(pen);
+        p.setBrush(Qt::NoBrush);
+        for (std::size_t i = 0; i + 1 < pts.size(); i += 2) p.drawLine(pts[i], pts[i + 1]);
         break;
     }
     case cg::Shape::Arrows: {
@@ -284,18 +350,23 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
 
 void PlaneView::drawLegend(QPainter& p) const
 {
-    if (drawings_.empty()) return;
+    // Labels carry their own words on the drawing; everything else gets a line here.
+    std::vector<const Drawing*> shown;
+    for (const Drawing& d : drawings_)
+        if (d.rec.shape != cg::Shape::Labels) shown.push_back(&d);
+    if (shown.empty()) return;
     const QFontMetricsF fm(font());
     double w = 0;
-    for (const Drawing& d : drawings_) w = std::max(w, fm.horizontalAdvance(d.label));
+    for (const Drawing* d : shown) w = std::max(w, fm.horizontalAdvance(d->label));
     const double line = fm.height() + 4;
-    const QRectF box(10, 10, w + 46, line * static_cast<double>(drawings_.size()) + 10);
+    const QRectF box(10, 10, w + 46, line * static_cast<double>(shown.size()) + 10);
     p.setPen(QPen(QColor(0, 0, 0, 40), 1));
     p.setBrush(QColor(255, 255, 255, 225));
     p.drawRoundedRect(box, 6, 6);
     double y = box.top() + 5;
     p.setFont(font());
-    for (const Drawing& d : drawings_) {
+    for (const Drawing* dp : shown) {
+        const Drawing& d = *dp;
         const QRectF swatch(box.left() + 10, y + line / 2 - 6, 22, 12);
         if (d.rec.shape == cg::Shape::Markers) {
             p.setPen(Qt::NoPen);
@@ -342,31 +413,93 @@ void PlaneView::wheelEvent(QWheelEvent* e)
     e->accept();
 }
 
+int PlaneView::handleAt(QPointF screen) const
+{
+    if (!options_.dragHandles) return -1;
+    int best = -1;
+    double bestDist = 10; // pixels
+    for (std::size_t i = 0; i < handles_.size(); ++i) {
+        const QPointF d = toScreen({handles_[i].at.x, handles_[i].at.y}) - screen;
+        const double dist = std::hypot(d.x(), d.y());
+        if (dist < bestDist) {
+            bestDist = dist;
+            best = static_cast<int>(i);
+        }
+    }
+    return best;
+}
+
+void PlaneView::updateCursor(QPointF screen)
+{
+    if (drag_ == Drag::Pan) setCursor(Qt::ClosedHandCursor);
+    else if (drag_ == Drag::Handle || handleAt(screen) >= 0) setCursor(Qt::SizeAllCursor);
+    else if (options_.rubberBand) setCursor(Qt::CrossCursor);
+    else setCursor(Qt::OpenHandCursor);
+}
+
 void PlaneView::mousePressEvent(QMouseEvent* e)
 {
-    if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton) {
-        dragging_ = true;
-        dragFrom_ = e->position();
-        setCursor(Qt::ClosedHandCursor);
-    }
+    dragFrom_ = dragNow_ = e->position();
+    if (e->button() == Qt::LeftButton && (dragHandle_ = handleAt(e->position())) >= 0)
+        drag_ = Drag::Handle;
+    else if (e->button() == Qt::LeftButton && options_.rubberBand && !(e->modifiers() & Qt::ControlModifier))
+        drag_ = Drag::Rectangle; // Ctrl+drag still pans
+    else if (e->button() == Qt::LeftButton || e->button() == Qt::MiddleButton || e->button() == Qt::RightButton)
+        drag_ = Drag::Pan;
+    updateCursor(e->position());
 }
 
 void PlaneView::mouseMoveEvent(QMouseEvent* e)
 {
     cursor_ = e->position();
-    if (dragging_) {
-        const QPointF d = e->position() - dragFrom_;
-        centre_ -= QPointF(d.x() / scale_, -d.y() / scale_);
-        dragFrom_ = e->position();
+    switch (drag_) {
+    case Drag::Pan: {
+        const QPointF d = e->position() - dragNow_;
+        centre_ -= QPointF(d.x() / scale_, (options_.yDown ? d.y() : -d.y()) / scale_);
         autoFit_ = false;
+        break;
     }
+    case Drag::Handle:
+        if (dragHandle_ >= 0 && dragHandle_ < static_cast<int>(handles_.size())) {
+            const QPointF w = toWorld(e->position());
+            emit handleDragged(QString::fromStdString(handles_[static_cast<std::size_t>(dragHandle_)].id), w);
+        }
+        break;
+    case Drag::Rectangle:
+    case Drag::None:
+        hoverHandle_ = handleAt(e->position());
+        break;
+    }
+    dragNow_ = e->position();
+    updateCursor(e->position());
     update();
 }
 
-void PlaneView::mouseReleaseEvent(QMouseEvent*)
+void PlaneView::mouseReleaseEvent(QMouseEvent* e)
 {
-    dragging_ = false;
-    setCursor(Qt::OpenHandCursor);
+    if (drag_ == Drag::Rectangle) {
+        const QRectF px = QRectF(dragFrom_, e->position()).normalized();
+        drag_ = Drag::None;
+        if (px.width() > 6 && px.height() > 6)
+            emit rectangleDragged(QRectF(toWorld(px.topLeft()), toWorld(px.bottomRight())).normalized());
+    }
+    drag_ = Drag::None;
+    dragHandle_ = -1;
+    updateCursor(e->position());
+    update();
+}
+
+void PlaneView::drawHandles(QPainter& p) const
+{
+    if (!options_.dragHandles) return;
+    for (std::size_t i = 0; i < handles_.size(); ++i) {
+        const QPointF at = toScreen({handles_[i].at.x, handles_[i].at.y});
+        const bool hot = static_cast<int>(i) == hoverHandle_ || static_cast<int>(i) == dragHandle_;
+        p.setPen(QPen(QColor(0x30, 0x30, 0x30), hot ? 2 : 1.2));
+        p.setBrush(hot ? QColor(0xff, 0xe0, 0x80) : QColor(255, 255, 255, 230));
+        const double r = hot ? 5.5 : 4;
+        p.drawRect(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
+    }
 }
 
 void PlaneView::mouseDoubleClickEvent(QMouseEvent*) { fit(); }
@@ -377,10 +510,5 @@ void PlaneView::leaveEvent(QEvent*)
     update();
 }
 
-void PlaneView::changeEvent(QEvent* e)
-{
-    if (e->type() == QEvent::FontChange) update();
-    QWidget::changeEvent(e);
-}
 
 } // namespace cgstep

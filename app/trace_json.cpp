@@ -25,6 +25,8 @@ QString shapeName(cg::Shape s)
     case cg::Shape::Polyline: return QStringLiteral("polyline");
     case cg::Shape::Markers: return QStringLiteral("markers");
     case cg::Shape::Arrows: return QStringLiteral("arrows");
+    case cg::Shape::Segments: return QStringLiteral("segments");
+    case cg::Shape::Labels: return QStringLiteral("labels");
     }
     return {};
 }
@@ -78,6 +80,18 @@ QJsonObject pointsJson(const cg::PointsRecord& p)
     QJsonObject o{{"type", "points"}, {"name", QString::fromStdString(p.name)}, {"points", pts},
                   {"shape", shapeName(p.shape)}, {"emphasis", emphasisName(p.emphasis)}};
     if (p.shape == cg::Shape::Polygons) o.insert(QStringLiteral("group"), p.group);
+    if (!p.texts.empty()) {
+        QJsonArray t;
+        for (const auto& s : p.texts) t.append(QString::fromStdString(s));
+        o.insert(QStringLiteral("texts"), t);
+    }
+    return o;
+}
+
+QJsonObject inputsJson(const cg::Inputs& inputs)
+{
+    QJsonObject o;
+    for (const auto& [k, v] : inputs) o.insert(QString::fromStdString(k), toJson(v));
     return o;
 }
 
@@ -96,11 +110,17 @@ QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
                 QJsonObject s{{"type", "scalar"}, {"name", QString::fromStdString(r.name)}, {"value", clean(r.value)}};
                 if (!r.formula.empty()) s.insert(QStringLiteral("formula"), QString::fromStdString(r.formula));
                 return s;
-            } else {
-                QJsonObject inputs;
-                for (const auto& [k, v] : r.inputs) inputs.insert(QString::fromStdString(k), toJson(v));
+            } else if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
                 return {{"type", "decision"}, {"test", QString::fromStdString(r.test)},
-                        {"inputs", inputs}, {"outcome", QString::fromStdString(r.outcome)}};
+                        {"inputs", inputsJson(r.inputs)}, {"outcome", QString::fromStdString(r.outcome)}};
+            } else {
+                // The visible part; no "points" at all when nothing is visible.
+                QJsonObject s{{"type", "segment"}, {"name", QString::fromStdString(r.name)},
+                              {"inputs", inputsJson(r.inputs)}, {"visible", r.visible}};
+                if (r.visible)
+                    s.insert(QStringLiteral("points"), QJsonArray{QJsonArray{clean(r.a.x), clean(r.a.y)},
+                                                                  QJsonArray{clean(r.b.x), clean(r.b.y)}});
+                return s;
             }
         },
         record);
@@ -112,7 +132,15 @@ QJsonObject traceToJson(const QString& lessonId, const cg::Params& params,
                         const std::vector<cg::Step>& steps, int onlyStep)
 {
     QJsonObject p;
-    for (const auto& [name, value] : params) p.insert(QString::fromStdString(name), clean(value));
+    const cg::LessonProgram* program = cg::findLessonProgram(lessonId.toStdString());
+    for (const auto& [name, value] : params) {
+        // A choice is shown by its id ("hercules"), not its index.
+        const cg::ParamSpec* spec = program ? program->param(name) : nullptr;
+        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 && value < static_cast<double>(spec->choices.size()))
+            p.insert(QString::fromStdString(name), QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
+        else
+            p.insert(QString::fromStdString(name), clean(value));
+    }
     QJsonArray stepList, records;
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (onlyStep >= 0 && static_cast<std::size_t>(onlyStep) != i) continue;

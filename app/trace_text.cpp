@@ -71,6 +71,11 @@ QString traceToText(const QString& lessonId, const cg::Params& params,
                         out += QStringLiteral("  %1 = %2   %3\n")
                                    .arg(QString::fromStdString(rec.name), formatNumber(rec.value, 6),
                                         QString::fromStdString(rec.formula));
+                    } else if constexpr (std::is_same_v<T, cg::SegmentRecord>) {
+                        out += rec.visible ? QStringLiteral("  segment %1: (%2, %3) \u2013 (%4, %5)\n")
+                                                 .arg(QString::fromStdString(rec.name), formatNumber(rec.a.x), formatNumber(rec.a.y),
+                                                      formatNumber(rec.b.x), formatNumber(rec.b.y))
+                                           : QStringLiteral("  segment %1: nothing visible\n").arg(QString::fromStdString(rec.name));
                     } else {
                         QStringList in;
                         for (const auto& [k, v] : rec.inputs) in << QString::fromStdString(k) + u'=' + formatValue(v);

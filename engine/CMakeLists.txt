@@ -1,12 +1,16 @@
 # cgstep_engine: the algorithms, their records and the lesson programs. No Qt.
 add_library(cgstep_engine STATIC
   angles.cpp
+  clip.cpp
   matrix.hpp
   nest_square.cpp
   program.cpp
   record.cpp
   transform2d.cpp
+  viewport.cpp
   lessons/l01_transforms2d.cpp
+  lessons/l02_clipping.cpp
+  lessons/l03_screen.cpp
   lessons/registry.cpp
 )
 target_include_directories(cgstep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

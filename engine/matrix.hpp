@@ -3,6 +3,8 @@
 // the bottom row.
 #pragma once
 
+#include "geometry.hpp"
+
 #include <array>
 #include <cstddef>
 #include <span>
@@ -10,21 +12,6 @@
 #include <vector>
 
 namespace cg {
-
-struct Vec2 {
-    double x = 0, y = 0;
-    friend bool operator==(const Vec2&, const Vec2&) = default;
-};
-
-struct Vec3 {
-    double x = 0, y = 0, z = 0;
-    friend bool operator==(const Vec3&, const Vec3&) = default;
-};
-
-inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
-inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
-inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
-inline Vec2 lerp(Vec2 a, Vec2 b, double t) { return a + t * (b - a); }
 
 // An N×N matrix stored row by row.
 template <int N>

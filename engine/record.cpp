@@ -6,7 +6,7 @@ void Recorder::beginStep(std::string id, std::string kind,
                          std::vector<std::pair<std::string, std::string>> vars)
 {
     if (kind.empty()) kind = id;
-    steps_.push_back(Step{std::move(id), std::move(kind), std::move(vars), {}});
+    steps_.push_back(Step{std::move(id), std::move(kind), std::move(vars), {}, defaults_});
 }
 
 void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
@@ -26,6 +26,12 @@ void Recorder::scalar(std::string name, double value, std::string formula)
 void Recorder::decision(std::string test, Inputs inputs, std::string outcome)
 {
     add(DecisionRecord{std::move(test), std::move(inputs), std::move(outcome)});
+}
+
+StepOptions& Recorder::options()
+{
+    if (steps_.empty()) beginStep("main");
+    return steps_.back().options;
 }
 
 void Recorder::add(Record r)

@@ -30,8 +30,10 @@ enum class Shape {
     Polygon,   // closed outline, first vertex marked
     Polygons,  // several closed outlines of `group` vertices each
     Polyline,  // open path
-    Markers,   // separate points
+    Markers,   // separate points, labelled with their coordinates or with `texts`
     Arrows,    // pairs of points: from, to
+    Segments,  // pairs of points: separate lines
+    Labels,    // `texts` written at the points
 };
 
 // What role a drawing plays on its step, from background to the point of the step.
@@ -50,6 +52,7 @@ struct PointsRecord {
     Shape shape = Shape::Polygon;
     Emphasis emphasis = Emphasis::Result;
     int group = 0; // vertices per outline for Shape::Polygons
+    std::vector<std::string> texts = {}; // one per point, for Markers and Labels
 };
 
 // One named number with the formula it came from ("α = atan(μ / (1 − μ))").
@@ -69,7 +72,23 @@ struct DecisionRecord {
     std::string outcome;
 };
 
-using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord>;
+// A segment with the part of it that is visible (none when it is rejected).
+struct SegmentRecord {
+    std::string name;
+    Inputs inputs;
+    bool visible = false;
+    Vec2 a, b; // the visible part, when visible
+};
+
+using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord, SegmentRecord>;
+
+// How the canvas shows a step and what the user may do on it.
+struct StepOptions {
+    std::string frame;        // steps of one frame share the canvas's fit region (world, device, …)
+    bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
+    bool dragHandles = false; // the scene's points can be dragged
+    bool rubberBand = false;  // a rectangle dragged on the canvas is handed to the program
+};
 
 // One step of a walk-through: `kind` selects the lesson text, `id` is unique in the run and
 // `vars` fill the text's {placeholders} (a segment number, an edge name).
@@ -78,6 +97,7 @@ struct Step {
     std::string kind;
     std::vector<std::pair<std::string, std::string>> vars;
     std::vector<Record> records;
+    StepOptions options;
 };
 
 // Collects what an algorithm reports. Algorithms take a `Recorder*` that may be null: with no
@@ -104,6 +124,10 @@ public:
     void points(PointsRecord rec) { add(std::move(rec)); }
     void scalar(std::string name, double value, std::string formula = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
+    void segment(SegmentRecord rec) { add(std::move(rec)); }
+    // The options of the step begun last, and those every later step starts with.
+    StepOptions& options();
+    void setStepDefaults(StepOptions o) { defaults_ = o; }
 
     const std::vector<Step>& steps() const { return steps_; }
     std::vector<Step> takeSteps() { return std::move(steps_); }
@@ -111,6 +135,7 @@ public:
 private:
     void add(Record r);
     std::vector<Step> steps_;
+    StepOptions defaults_;
 };
 
 } // namespace cg

@@ -6,9 +6,11 @@ include(GoogleTest)
 # The engine's tests link no Qt, as the engine itself.
 add_executable(engine_tests
   angles_test.cpp
+  clip_test.cpp
   nest_square_test.cpp
   program_test.cpp
   transform2d_test.cpp
+  viewport_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE cgstep_engine GTest::gtest_main)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
@@ -23,8 +25,8 @@ function(cgstep_qt_tests name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endfunction()
 
-cgstep_qt_tests(lessons_tests lesson_catalog_test.cpp lesson_text_test.cpp)
+cgstep_qt_tests(lessons_tests lesson_catalog_test.cpp lesson_text_test.cpp scene_file_test.cpp)
 cgstep_qt_tests(trace_tests trace_json_test.cpp)
-cgstep_qt_tests(app_tests main_window_test.cpp)
+cgstep_qt_tests(app_tests main_window_test.cpp interaction_test.cpp)
 cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp)
 add_dependencies(cli_tests cgstep)

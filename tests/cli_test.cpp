@@ -3,7 +3,9 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QFile>
 #include <QProcess>
+#include <QTemporaryDir>
 #include <gtest/gtest.h>
 
 namespace {
@@ -110,4 +112,98 @@ TEST(Cli, BrokenLessonFolderIsReportedAndTheRestGoesOn)
     const Result r = cgstep({QStringLiteral("lessons"), QStringLiteral("--lessons"), QStringLiteral("/nonexistent-folder")});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent-folder"))) << r.err.toStdString();
+}
+
+namespace {
+
+QString writeTemp(const QString& name, const QByteArray& text)
+{
+    static QTemporaryDir dir;
+    const QString path = dir.filePath(name);
+    QFile f(path);
+    EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write(text);
+    return path;
+}
+
+QJsonObject traceJson(const QStringList& args)
+{
+    const Result r = cgstep(QStringList{QStringLiteral("trace")} + args + QStringList{QStringLiteral("--json")});
+    EXPECT_EQ(r.code, 0) << r.err.toStdString();
+    return QJsonDocument::fromJson(r.out.toUtf8()).object();
+}
+
+} // namespace
+
+TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
+{
+    // Segment 0 crosses from left (0001) to above (1000) and is cut to (2, 6)–(4, 8);
+    // segment 1 lies above (1000, 1000); segment 2 is a point inside; segment 3 runs along the
+    // bottom edge, which counts as inside.
+    const QString scene = writeTemp(QStringLiteral("s.json"),
+        R"({"window": [2, 2, 10, 8], "segments": [[0, 4, 8, 12], [3, 9, 9, 11], [5, 5, 5, 5], [0, 2, 12, 2]]})");
+    const QJsonArray records = traceJson({QStringLiteral("L02"), QStringLiteral("--scene"), scene})[QStringLiteral("records")].toArray();
+    QMap<int, QJsonObject> codes, clipped;
+    for (const QJsonValue& v : records) {
+        const QJsonObject r = v.toObject();
+        if (r[QStringLiteral("type")] == QStringLiteral("decision") && r[QStringLiteral("test")] == QStringLiteral("outcode")) {
+            const int i = r[QStringLiteral("inputs")][QStringLiteral("segment")].toInt();
+            EXPECT_FALSE(codes.contains(i)) << "one outcode decision per segment";
+            codes.insert(i, r);
+        }
+        if (r[QStringLiteral("type")] == QStringLiteral("segment") && r[QStringLiteral("name")] == QStringLiteral("clipped")) {
+            const int i = r[QStringLiteral("inputs")][QStringLiteral("segment")].toInt();
+            EXPECT_FALSE(clipped.contains(i)) << "one clipped record per segment";
+            clipped.insert(i, r);
+        }
+    }
+    ASSERT_EQ(codes.size(), 4);
+    ASSERT_EQ(clipped.size(), 4);
+    auto expectCodes = [&](int i, const char* c1, const char* c2, const char* outcome) {
+        const QJsonObject in = codes[i][QStringLiteral("inputs")].toObject();
+        EXPECT_EQ(in[QStringLiteral("code1")].toString(), QLatin1String(c1)) << i;
+        EXPECT_EQ(in[QStringLiteral("code2")].toString(), QLatin1String(c2)) << i;
+        EXPECT_EQ(codes[i][QStringLiteral("outcome")].toString(), QLatin1String(outcome)) << i;
+    };
+    expectCodes(0, "0001", "1000", "partial");
+    expectCodes(1, "1000", "1000", "outside");
+    expectCodes(2, "0000", "0000", "inside");
+    expectCodes(3, "0001", "0010", "partial");
+    EXPECT_EQ(clipped[0][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 6}, QJsonArray{4, 8}}));
+    EXPECT_FALSE(clipped[1][QStringLiteral("visible")].toBool());
+    EXPECT_FALSE(clipped[1].contains(QStringLiteral("points")));
+    EXPECT_EQ(clipped[2][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{5, 5}, QJsonArray{5, 5}}));
+    EXPECT_EQ(clipped[3][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 2}, QJsonArray{10, 2}}));
+}
+
+TEST(Cli, BadSceneFileIsNamedWithItsLine)
+{
+    const QString scene = writeTemp(QStringLiteral("bad.json"), "{\"window\": [10, 2, 2, 8],\n\"segments\": []}");
+    expectRefused({QStringLiteral("trace"), QStringLiteral("L02"), QStringLiteral("--scene"), scene},
+                  {QStringLiteral("bad.json:1: window: xmin (10) must be less than xmax (2)")});
+    expectRefused({QStringLiteral("trace"), QStringLiteral("L02"), QStringLiteral("--scene"), QStringLiteral("/no/such.json")},
+                  {QStringLiteral("/no/such.json"), QStringLiteral("cannot be read")});
+}
+
+TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
+{
+    const QJsonObject t = traceJson({QStringLiteral("L03"), QStringLiteral("--set"), QStringLiteral("display=hercules"),
+                                     QStringLiteral("--set"), QStringLiteral("M=348")});
+    EXPECT_EQ(t[QStringLiteral("params")][QStringLiteral("display")].toString(), QStringLiteral("hercules"));
+    QMap<QString, QJsonObject> byName;
+    for (const QJsonValue& v : t[QStringLiteral("records")].toArray())
+        if (v[QStringLiteral("type")] == QStringLiteral("matrix") && !byName.contains(v[QStringLiteral("name")].toString()))
+            byName.insert(v[QStringLiteral("name")].toString(), v.toObject());
+    for (const char* n : {"Tw", "S", "Tv", "W", "F", "O"}) EXPECT_TRUE(byName.contains(QLatin1String(n))) << n;
+    // Defaults by hand: S = diag(56, 50, 1); W's bottom row (40, 40); O = translate(0, 348).
+    EXPECT_EQ(byName[QStringLiteral("S")][QStringLiteral("rows")].toArray()[0].toArray()[0].toDouble(), 56);
+    EXPECT_EQ(byName[QStringLiteral("W")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{40, 40, 1}));
+    EXPECT_EQ(byName[QStringLiteral("O")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{0, 348, 1}));
+    EXPECT_EQ(byName[QStringLiteral("F")][QStringLiteral("rows")].toArray()[1].toArray(), (QJsonArray{0, -1, 0}));
+}
+
+TEST(Cli, ChoiceAndOrderErrors)
+{
+    expectRefused({"trace", "L03", "--set", "display=vga"}, {"vga", "cga, hercules, digiimage, square"});
+    expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 10"});
 }

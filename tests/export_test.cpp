@@ -59,3 +59,24 @@ TEST(Export, ScaleTwoDoublesThePixels)
     const QImage img(dir.filePath(QStringLiteral("L01-05-rotate.png")));
     EXPECT_EQ(img.size(), QSize(1600, 1200));
 }
+
+TEST(Export, AllLessonsInOneFolderSortInLessonAndStepOrder)
+{
+    QTemporaryDir dir;
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(CGSTEP_BINARY), {QStringLiteral("export"), QStringLiteral("all"), QStringLiteral("--lang"),
+                                            QStringLiteral("th"), QStringLiteral("--size"), QStringLiteral("800x600"),
+                                            QStringLiteral("--out"), dir.path()});
+    ASSERT_TRUE(p.waitForFinished(180000));
+    ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
+    const QStringList files = QDir(dir.path()).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+    // Every lesson's steps, each lesson's first step right after the previous lesson's last.
+    EXPECT_GT(files.size(), 40);
+    EXPECT_TRUE(files.contains(QStringLiteral("L02-01-window.png")));
+    EXPECT_TRUE(files.contains(QStringLiteral("L03-01-picture.png")));
+    EXPECT_LT(files.indexOf(QStringLiteral("L01-16-nest_many.png")), files.indexOf(QStringLiteral("L02-01-window.png")));
+    for (const QString& f : files) EXPECT_GT(distinctColours(QImage(dir.filePath(f))), 20) << f.toStdString();
+}

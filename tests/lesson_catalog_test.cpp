@@ -99,7 +99,7 @@ TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
     const LessonCatalog c = loadLessonCatalog(kSource);
     for (const Lesson& l : c.lessons) {
         cg::Recorder rec;
-        l.program->run(l.program->defaults(), rec);
+        l.program->run(l.program->defaults(), l.program->defaultScene(), rec);
         for (const cg::Step& s : rec.steps()) {
             const QString kind = QString::fromStdString(s.kind);
             for (const cg::Record& r : s.records) {

@@ -70,7 +70,9 @@ TEST_F(WindowFixture, OpensOnTheFirstLessonAtItsFirstStep)
 TEST_F(WindowFixture, EveryStepInBothLanguagesShowsTheEnginesMatrices)
 {
     LessonSession* s = window->session();
+    for (const Lesson& lesson : catalog().lessons)
     for (const QString& lang : Language::codes()) {
+        ASSERT_TRUE(window->openLesson(lesson.id));
         Language::instance().set(lang);
         QCoreApplication::processEvents();
         for (int i = 0; i < s->stepCount(); ++i) {
@@ -94,7 +96,8 @@ TEST_F(WindowFixture, EveryStepInBothLanguagesShowsTheEnginesMatrices)
             EXPECT_GT(md.size(), 100) << step.id;
             const bool thai = md.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")));
             EXPECT_EQ(thai, lang == QStringLiteral("th")) << step.id;
-            EXPECT_FALSE(md.contains(QStringLiteral("{theta}"))) << "placeholders are filled";
+            EXPECT_FALSE(md.contains(QRegularExpression(QStringLiteral("\\{[a-z_]+\\}")))) << "placeholders are filled: " << step.id;
+            EXPECT_FALSE(window->stepBar()->positionText().isEmpty());
         }
     }
 }
@@ -180,7 +183,8 @@ TEST(WindowSettings, LessonStepAndLanguageAreRemembered)
 TEST_F(WindowFixture, ThePlaneIsNotBlankOnAnyStep)
 {
     LessonSession* s = window->session();
-    for (int i = 0; i < s->stepCount(); ++i) {
+    for (const Lesson& lesson : catalog().lessons)
+    for (int i = (window->openLesson(lesson.id), 0); i < s->stepCount(); ++i) {
         s->setStepIndex(i);
         const QImage img = window->planeView()->grab().toImage();
         // Count pixels that are neither white nor grid grey: the drawing itself.

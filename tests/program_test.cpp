@@ -32,7 +32,7 @@ TEST(LessonPrograms, EveryStepOfARunIsOfADeclaredKind)
 {
     for (const LessonProgram* p : lessonPrograms()) {
         Recorder rec;
-        p->run(p->defaults(), rec);
+        p->run(p->defaults(), p->defaultScene(), rec);
         const auto kinds = p->stepKinds();
         ASSERT_FALSE(rec.steps().empty()) << p->id();
         for (const Step& s : rec.steps())
@@ -65,7 +65,7 @@ TEST(L01, CompositeStepHasT1T2T3AndTheirProduct)
     // T3 = translate(−3, −2), T's bottom row (L cosθ − M sinθ − L, L sinθ + M cosθ − M) = (−5, 1).
     Recorder rec;
     const LessonProgram& p = transforms2dLesson();
-    p.run(p.withDefaults({{"theta", 90}, {"L", 3}, {"M", 2}}), rec);
+    p.run(p.withDefaults({{"theta", 90}, {"L", 3}, {"M", 2}}), NoScene{}, rec);
     const Step* s = findStep(rec.steps(), "composite_t3");
     ASSERT_NE(s, nullptr);
     const MatrixRecord *T1 = findMatrix(*s, "T1"), *T2 = findMatrix(*s, "T2"), *T3 = findMatrix(*s, "T3"),
@@ -84,7 +84,7 @@ TEST(L01, FixedPointDecisionsNameMinusLMAsFixed)
 {
     Recorder rec;
     const LessonProgram& p = transforms2dLesson();
-    p.run(p.withDefaults({{"theta", 30}, {"L", 3}, {"M", 2}}), rec);
+    p.run(p.withDefaults({{"theta", 30}, {"L", 3}, {"M", 2}}), NoScene{}, rec);
     const Step* s = findStep(rec.steps(), "fixed_point");
     ASSERT_NE(s, nullptr);
     std::vector<std::string> outcomes;
@@ -97,7 +97,7 @@ TEST(L01, NestManyDrawsCountPlusOneSquares)
 {
     Recorder rec;
     const LessonProgram& p = transforms2dLesson();
-    p.run(p.withDefaults({{"count", 7}}), rec);
+    p.run(p.withDefaults({{"count", 7}}), NoScene{}, rec);
     const Step* s = findStep(rec.steps(), "nest_many");
     ASSERT_NE(s, nullptr);
     for (const Record& r : s->records)

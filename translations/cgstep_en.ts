@@ -100,6 +100,65 @@
     </message>
 </context>
 <context>
+    <name>SceneFile</name>
+    <message>
+        <source>JSON syntax: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a scene is one JSON object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needs %1 numbers %2, not %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>needs %1 numbers %2; %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>it is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>found no list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not a finite number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>xmin (%1) must be less than xmax (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ymin (%1) must be less than ymax (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is missing</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>must be a list</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>this lesson takes no scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be read: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>cgstep::MainWindow</name>
     <message>
         <source>About cgstep</source>
@@ -207,13 +266,6 @@
         <extracomment>Window title: the lesson id and its title.</extracomment>
         <translation type="unfinished"></translation>
     </message>
-    <message numerus="yes">
-        <source>%n lesson file problem(s); the lessons concerned are left out:</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
-    </message>
     <message>
         <source>Export the screenshots of %1 to</source>
         <translation type="unfinished"></translation>
@@ -222,15 +274,61 @@
         <source>Export</source>
         <translation type="unfinished"></translation>
     </message>
-    <message numerus="yes">
-        <source>%n screenshot(s) written to %1.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
-        </translation>
-    </message>
     <message>
         <source>OK</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Open scene…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Save scene…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Reset scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Problems in the lesson files (%1); the lessons concerned are left out:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Screenshots written: %1, in %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open a scene for %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenes (*.json);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Open scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The scene was not opened:
+%1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the scene of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scenes (*.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save scene</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The scene was not saved: %1</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -100,6 +100,65 @@
     </message>
 </context>
 <context>
+    <name>SceneFile</name>
+    <message>
+        <source>JSON syntax: %1</source>
+        <translation>ไวยากรณ์ JSON ผิด: %1</translation>
+    </message>
+    <message>
+        <source>a scene is one JSON object</source>
+        <translation>ฉากต้องเป็นออบเจกต์ JSON หนึ่งออบเจกต์</translation>
+    </message>
+    <message>
+        <source>needs %1 numbers %2, not %3</source>
+        <translation>ต้องมีตัวเลข %1 ตัว %2 แต่มี %3 ตัว</translation>
+    </message>
+    <message>
+        <source>needs %1 numbers %2; %3</source>
+        <translation>ต้องมีตัวเลข %1 ตัว %2 แต่%3</translation>
+    </message>
+    <message>
+        <source>it is missing</source>
+        <translation>ไม่มีค่านี้</translation>
+    </message>
+    <message>
+        <source>found no list</source>
+        <translation>ไม่ได้เป็นรายการ</translation>
+    </message>
+    <message>
+        <source>is not a number</source>
+        <translation>ไม่ใช่ตัวเลข</translation>
+    </message>
+    <message>
+        <source>is not a finite number</source>
+        <translation>ไม่ใช่ตัวเลขที่มีค่าจำกัด</translation>
+    </message>
+    <message>
+        <source>xmin (%1) must be less than xmax (%2)</source>
+        <translation>xmin (%1) ต้องน้อยกว่า xmax (%2)</translation>
+    </message>
+    <message>
+        <source>ymin (%1) must be less than ymax (%2)</source>
+        <translation>ymin (%1) ต้องน้อยกว่า ymax (%2)</translation>
+    </message>
+    <message>
+        <source>is missing</source>
+        <translation>ไม่มีอยู่ในไฟล์</translation>
+    </message>
+    <message>
+        <source>must be a list</source>
+        <translation>ต้องเป็นรายการ</translation>
+    </message>
+    <message>
+        <source>this lesson takes no scene</source>
+        <translation>บทเรียนนี้ไม่ใช้ไฟล์ฉาก</translation>
+    </message>
+    <message>
+        <source>cannot be read: %1</source>
+        <translation>อ่านไฟล์ไม่ได้: %1</translation>
+    </message>
+</context>
+<context>
     <name>cgstep::MainWindow</name>
     <message>
         <source>About cgstep</source>
@@ -207,10 +266,6 @@
         <extracomment>Window title: the lesson id and its title.</extracomment>
         <translation>cgstep — %1 · %2</translation>
     </message>
-    <message numerus="yes">
-        <source>%n lesson file problem(s); the lessons concerned are left out:</source>
-        <translation><numerusform>ไฟล์บทเรียนมีปัญหา %n จุด บทเรียนที่เกี่ยวข้องจึงไม่ได้เปิดให้ใช้:</numerusform></translation>
-    </message>
     <message>
         <source>Export the screenshots of %1 to</source>
         <translation>ส่งออกภาพหน้าจอของ %1 ไปไว้ที่</translation>
@@ -219,13 +274,63 @@
         <source>Export</source>
         <translation>ส่งออก</translation>
     </message>
-    <message numerus="yes">
-        <source>%n screenshot(s) written to %1.</source>
-        <translation><numerusform>บันทึกภาพหน้าจอ %n ภาพไว้ที่ %1 แล้ว</numerusform></translation>
-    </message>
     <message>
         <source>OK</source>
         <translation>ตกลง</translation>
+    </message>
+    <message>
+        <source>&amp;Open scene…</source>
+        <translation>เปิดฉาก… (&amp;O)</translation>
+    </message>
+    <message>
+        <source>&amp;Save scene…</source>
+        <translation>บันทึกฉาก… (&amp;S)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset scene</source>
+        <translation>คืนฉากเริ่มต้น (&amp;R)</translation>
+    </message>
+    <message>
+        <source>Problems in the lesson files (%1); the lessons concerned are left out:</source>
+        <translation>พบปัญหาในไฟล์บทเรียน %1 จุด บทเรียนที่เกี่ยวข้องจึงไม่ได้เปิดให้ใช้:</translation>
+    </message>
+    <message>
+        <source>Screenshots written: %1, in %2.</source>
+        <translation>บันทึกภาพหน้าจอ %1 ภาพไว้ที่ %2 แล้ว</translation>
+    </message>
+    <message>
+        <source>Open a scene for %1</source>
+        <translation>เปิดฉากสำหรับ %1</translation>
+    </message>
+    <message>
+        <source>Scenes (*.json);;All files (*)</source>
+        <translation>ไฟล์ฉาก (*.json);;ทุกไฟล์ (*)</translation>
+    </message>
+    <message>
+        <source>Open scene</source>
+        <translation>เปิดฉาก</translation>
+    </message>
+    <message>
+        <source>The scene was not opened:
+%1</source>
+        <translation>ไม่ได้เปิดฉากนี้:
+%1</translation>
+    </message>
+    <message>
+        <source>Save the scene of %1</source>
+        <translation>บันทึกฉากของ %1</translation>
+    </message>
+    <message>
+        <source>Scenes (*.json)</source>
+        <translation>ไฟล์ฉาก (*.json)</translation>
+    </message>
+    <message>
+        <source>Save scene</source>
+        <translation>บันทึกฉาก</translation>
+    </message>
+    <message>
+        <source>The scene was not saved: %1</source>
+        <translation>บันทึกฉากไม่สำเร็จ: %1</translation>
     </message>
 </context>
 <context>

@@ -49,7 +49,7 @@ public:
                 "about_lm",     "scale_about",  "nest_one",     "nest_many"};
     }
 
-    void run(const Params& p, Recorder& rec) const override
+    void run(const Params& p, const Scene&, Recorder& rec) const override
     {
         const double theta = p.at("theta"), sx = p.at("sx"), sy = p.at("sy");
         const double L = p.at("L"), M = p.at("M"), mu = p.at("mu");

@@ -6,5 +6,7 @@
 namespace cg {
 
 const LessonProgram& transforms2dLesson(); // L01
+const LessonProgram& clippingLesson();     // L02
+const LessonProgram& screenLesson();       // L03
 
 } // namespace cg

@@ -6,6 +6,8 @@ const std::vector<const LessonProgram*>& lessonPrograms()
 {
     static const std::vector<const LessonProgram*> all = {
         &transforms2dLesson(),
+        &clippingLesson(),
+        &screenLesson(),
     };
     return all;
 }

@@ -1,0 +1,4 @@
+# Google Benchmark programs: run by hand (build/bench/clip_bench), never as tests.
+find_package(benchmark REQUIRED)
+add_executable(clip_bench clip_bench.cpp)
+target_link_libraries(clip_bench PRIVATE cgstep_engine benchmark::benchmark)

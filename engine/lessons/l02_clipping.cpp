@@ -1,0 +1,157 @@
+// L02 · Window clipping with outcodes (§2.1.4.1, figs 2.5, 2.6): a window and six segments,
+// one for each case the thesis names, each walked through its outcode decisions.
+#include "lessons.hpp"
+
+#include "../clip.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <string>
+
+namespace cg {
+
+namespace {
+
+// Fig 2.6 is lost; this reconstruction has one segment per case the text names, with numbers
+// that work out by hand: 1 inside; 2 and 3 outside; 4 one end inside; 5 crossing the window
+// with both ends outside; 6 both ends outside, missing it.
+ClipScene figure26()
+{
+    ClipScene s;
+    s.window = {2, 2, 10, 8};
+    s.segments = {
+        {{3, 3}, {8, 6}},   // 1: 0000 0000
+        {{3, 9}, {9, 11}},  // 2: 1000 1000
+        {{11, 1}, {12, 6}}, // 3: 0110 0010
+        {{6, 5}, {12, 8}},  // 4: 0000 0010 → (10, 7)
+        {{0, 4}, {8, 12}},  // 5: 0001 1000 → (2, 6)–(4, 8)
+        {{-1, 6}, {3, 10}}, // 6: 0001 1000 → cut to (2, 9), 1000: rejected
+    };
+    return s;
+}
+
+std::array<Vec2, 4> corners(const Rect& w)
+{
+    return {{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}}};
+}
+
+class ClippingLesson final : public LessonProgram {
+public:
+    std::string_view id() const override { return "L02"; }
+
+    const std::vector<ParamSpec>& params() const override
+    {
+        static const std::vector<ParamSpec> none;
+        return none;
+    }
+
+    std::vector<std::string> stepKinds() const override
+    {
+        return {"window", "regions", "clip_outcodes", "clip_or", "clip_and", "clip_edge", "clip_result", "summary"};
+    }
+
+    Scene defaultScene() const override { return figure26(); }
+
+    void run(const Params&, const Scene& scene, Recorder& rec) const override
+    {
+        const auto* s = std::get_if<ClipScene>(&scene);
+        const ClipScene fallback = figure26();
+        const ClipScene& sc = s ? *s : fallback;
+        StepOptions editable;
+        editable.dragHandles = true;
+        rec.setStepDefaults(editable);
+        const auto win = corners(sc.window);
+
+        std::vector<Vec2> ends, mids;
+        PointsRecord numbers{"numbers", 2, {}, Shape::Labels, Emphasis::Result};
+        for (std::size_t i = 0; i < sc.segments.size(); ++i) {
+            const auto& g = sc.segments[i];
+            ends.push_back(g.a);
+            ends.push_back(g.b);
+            const Vec2 m = lerp(g.a, g.b, 0.5);
+            numbers.points.emplace_back(Vec3{m.x, m.y, 0});
+            numbers.texts.push_back(std::to_string(i + 1));
+        }
+
+        rec.beginStep("window");
+        rec.points("window", win, Shape::Polygon, Emphasis::Reference);
+        rec.points("segments", ends, Shape::Segments, Emphasis::Result);
+        rec.points(numbers);
+
+        rec.beginStep("regions");
+        rec.points("segments", ends, Shape::Segments, Emphasis::Intermediate);
+        recordWindowRegions(rec, sc.window);
+
+        std::vector<Vec2> visible;
+        for (std::size_t i = 0; i < sc.segments.size(); ++i) {
+            const ClipResult r = clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, &rec, static_cast<int>(i));
+            if (r.visible) {
+                visible.push_back(r.a);
+                visible.push_back(r.b);
+            }
+        }
+
+        rec.beginStep("summary");
+        rec.points("window", win, Shape::Polygon, Emphasis::Reference);
+        rec.points("segments", ends, Shape::Segments, Emphasis::Reference);
+        rec.points("visible_parts", visible, Shape::Segments, Emphasis::Result);
+        rec.points(numbers);
+    }
+
+    std::vector<Handle> handles(const Scene& scene, const Step* step) const override
+    {
+        std::vector<Handle> out;
+        const auto* s = std::get_if<ClipScene>(&scene);
+        if (!s) return out;
+        const auto c = corners(s->window);
+        const char* names[4] = {"window.x0y0", "window.x1y0", "window.x1y1", "window.x0y1"};
+        for (int i = 0; i < 4; ++i) out.push_back({names[i], c[static_cast<std::size_t>(i)]});
+        // On a segment's own steps only that segment's ends can be dragged.
+        std::size_t only = s->segments.size();
+        if (step)
+            for (const auto& [k, v] : step->vars)
+                if (k == "segment") only = static_cast<std::size_t>(std::atoi(v.c_str()) - 1);
+        for (std::size_t i = 0; i < s->segments.size(); ++i) {
+            if (only < s->segments.size() && i != only) continue;
+            out.push_back({"segment." + std::to_string(i) + ".a", s->segments[i].a});
+            out.push_back({"segment." + std::to_string(i) + ".b", s->segments[i].b});
+        }
+        return out;
+    }
+
+    bool moveHandle(Scene& scene, std::string_view id, Vec2 to) const override
+    {
+        auto* s = std::get_if<ClipScene>(&scene);
+        if (!s) return false;
+        const std::string h(id);
+        if (h.rfind("window.", 0) == 0 && h.size() == 11) {
+            // A corner keeps the window a window: its sides stay at least a little apart.
+            Rect& w = s->window;
+            const double gap = 1e-3 * std::max(1.0, std::max(w.width(), w.height()));
+            if (h[8] == '0') w.xmin = std::min(to.x, w.xmax - gap); else w.xmax = std::max(to.x, w.xmin + gap);
+            if (h[10] == '0') w.ymin = std::min(to.y, w.ymax - gap); else w.ymax = std::max(to.y, w.ymin + gap);
+            return true;
+        }
+        if (h.rfind("segment.", 0) == 0) {
+            const std::size_t dot = h.find('.', 8);
+            if (dot == std::string::npos) return false;
+            const std::size_t i = static_cast<std::size_t>(std::atoi(h.substr(8, dot - 8).c_str()));
+            if (i >= s->segments.size()) return false;
+            (h.substr(dot + 1) == "a" ? s->segments[i].a : s->segments[i].b) = to;
+            return true;
+        }
+        return false;
+    }
+
+};
+
+} // namespace
+
+const LessonProgram& clippingLesson()
+{
+    static const ClippingLesson lesson;
+    return lesson;
+}
+
+} // namespace cg

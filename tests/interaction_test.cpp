@@ -1,0 +1,175 @@
+// What the user does with the mouse on L02 and L03: drag an endpoint or a window corner and the
+// outcodes follow; draw a rectangle to zoom and step back to undo it; open a scene file.
+#include "language.hpp"
+#include "lesson_catalog.hpp"
+#include "lesson_session.hpp"
+#include "main_window.hpp"
+#include "matrix_panel.hpp"
+#include "plane_view.hpp"
+
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <gtest/gtest.h>
+
+namespace cgstep {
+
+namespace {
+
+const LessonCatalog& catalog()
+{
+    static const LessonCatalog c = loadLessonCatalog();
+    return c;
+}
+
+std::string outcodeDecision(const cg::Step& s)
+{
+    for (const cg::Record& r : s.records)
+        if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && d->test == "outcode") return d->outcome;
+    return {};
+}
+
+struct Window : ::testing::Test {
+    void SetUp() override
+    {
+        Language::instance().set(QStringLiteral("en"));
+        window = std::make_unique<MainWindow>(&catalog(), nullptr);
+        window->resize(1440, 900);
+        window->show();
+        QCoreApplication::processEvents();
+    }
+    void go(const QString& lesson, const QString& step)
+    {
+        ASSERT_TRUE(window->openLesson(lesson));
+        const int i = window->session()->indexOfStep(step);
+        ASSERT_GE(i, 0) << step.toStdString();
+        window->session()->setStepIndex(i);
+        QCoreApplication::processEvents();
+    }
+    QPoint screenOf(double x, double y) const { return window->planeView()->toScreen({x, y}).toPoint(); }
+    std::unique_ptr<MainWindow> window;
+};
+
+} // namespace
+
+TEST_F(Window, DraggingAnEndpointInsideMakesTheSegmentInside)
+{
+    // Segment 4, (6, 5)–(12, 8), is partial; drag its outside end to (9, 7) inside the window.
+    go(QStringLiteral("L02"), QStringLiteral("seg4.and"));
+    LessonSession* s = window->session();
+    EXPECT_EQ(outcodeDecision(*s->step()), "partial");
+    PlaneView* plane = window->planeView();
+    QTest::mousePress(plane, Qt::LeftButton, {}, screenOf(12, 8));
+    QTest::mouseMove(plane, screenOf(10.5, 7.5));
+    QTest::mouseMove(plane, screenOf(9, 7));
+    QTest::mouseRelease(plane, Qt::LeftButton, {}, screenOf(9, 7));
+    const auto& scene = std::get<cg::ClipScene>(s->scene());
+    EXPECT_NEAR(scene.segments[3].b.x, 9, 0.1);
+    EXPECT_NEAR(scene.segments[3].b.y, 7, 0.1);
+    // The AND step no longer exists for an inside segment: the walk stays on segment 4.
+    EXPECT_EQ(QString::fromStdString(s->step()->id).left(5), QStringLiteral("seg4."));
+    const int or4 = s->indexOfStep(QStringLiteral("seg4.or"));
+    ASSERT_GE(or4, 0);
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or4)]), "inside");
+    EXPECT_LT(s->indexOfStep(QStringLiteral("seg4.and")), 0);
+}
+
+TEST_F(Window, DraggingAWindowCornerChangesTheCodes)
+{
+    // Move the top-right corner (10, 8) to (13, 12): segment 2 (3, 9)–(9, 11) is then inside.
+    go(QStringLiteral("L02"), QStringLiteral("seg2.outcodes"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x1y1"), {13, 12}));
+    EXPECT_EQ(std::get<cg::ClipScene>(s->scene()).window, (cg::Rect{2, 2, 13, 12}));
+    const int or2 = s->indexOfStep(QStringLiteral("seg2.or"));
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or2)]), "inside");
+    // A corner cannot turn the window inside out: it stops just short of the other side.
+    ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x0y0"), {20, 20}));
+    const cg::Rect w = std::get<cg::ClipScene>(s->scene()).window;
+    EXPECT_LT(w.xmin, w.xmax);
+    EXPECT_LT(w.ymin, w.ymax);
+}
+
+TEST_F(Window, RectangleZoomsAndAStepBackRestores)
+{
+    go(QStringLiteral("L03"), QStringLiteral("zoom_select"));
+    LessonSession* s = window->session();
+    const int select = s->stepIndex();
+    // Drag a rectangle around the house's door, (1, 0.5)–(4, 3.5) in world units.
+    PlaneView* plane = window->planeView();
+    QTest::mousePress(plane, Qt::LeftButton, {}, screenOf(1, 3.5));
+    QTest::mouseMove(plane, screenOf(2.5, 2));
+    QTest::mouseMove(plane, screenOf(4, 0.5));
+    QTest::mouseRelease(plane, Qt::LeftButton, {}, screenOf(4, 0.5));
+    QCoreApplication::processEvents();
+    ASSERT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom1"));
+    const cg::Rect z = std::get<cg::ZoomScene>(s->scene()).zooms.at(0);
+    EXPECT_NEAR(z.xmin, 1, 0.1);
+    EXPECT_NEAR(z.xmax, 4, 0.1);
+    EXPECT_NEAR(z.ymin, 0.5, 0.1);
+    // The mapping's matrices changed: S1 = 560 / 3 for a zoom window 3 wide.
+    bool seen = false;
+    for (const cg::Record& r : s->step()->records)
+        if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "S1") {
+            EXPECT_NEAR(sc->value, 560 / (z.xmax - z.xmin), 1e-9);
+            seen = true;
+        }
+    EXPECT_TRUE(seen);
+    // A step back shows the unzoomed window again.
+    QTest::keyClick(window.get(), Qt::Key_Left);
+    EXPECT_EQ(s->stepIndex(), select);
+}
+
+TEST_F(Window, ZoomingFurtherFromAZoomStepNestsTheWindows)
+{
+    // On zoom 1 (window [4, 3]–[10, 8], S1 = 560/6, S2 = 80) a rectangle in viewport units
+    // (40 + 560/6, 120)–(40 + 3·560/6, 200) is the world window [5, 4]–[7, 5].
+    go(QStringLiteral("L03"), QStringLiteral("zoom1"));
+    LessonSession* s = window->session();
+    const double s1 = 560.0 / 6;
+    ASSERT_TRUE(s->rubberBand({40 + s1, 120, 40 + 3 * s1, 200}));
+    EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom2"));
+    const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
+    ASSERT_EQ(zooms.size(), 2u);
+    EXPECT_NEAR(zooms[1].xmin, 5, 1e-9);
+    EXPECT_NEAR(zooms[1].ymin, 4, 1e-9);
+    EXPECT_NEAR(zooms[1].xmax, 7, 1e-9);
+    EXPECT_NEAR(zooms[1].ymax, 5, 1e-9);
+}
+
+TEST_F(Window, OpeningABadSceneChangesNothing)
+{
+    go(QStringLiteral("L02"), QStringLiteral("window"));
+    QTemporaryDir dir;
+    const QString bad = dir.filePath(QStringLiteral("bad.json")), good = dir.filePath(QStringLiteral("good.json"));
+    QFile f(bad);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("{\"window\": [0, 0, 4, 4],\n \"segments\": [[1, 1, 2]]}");
+    f.close();
+    const cg::Scene before = window->session()->scene();
+    const QString error = window->loadScene(bad);
+    EXPECT_TRUE(error.contains(QStringLiteral("bad.json:2: segments[0]"))) << error.toStdString();
+    EXPECT_TRUE(window->session()->scene() == before);
+    QFile g(good);
+    ASSERT_TRUE(g.open(QIODevice::WriteOnly));
+    g.write("{\"window\": [0, 0, 4, 4], \"segments\": [[1, 1, 2, 2], [5, 5, 6, 6]]}");
+    g.close();
+    EXPECT_TRUE(window->loadScene(good).isEmpty());
+    EXPECT_EQ(std::get<cg::ClipScene>(window->session()->scene()).segments.size(), 2u);
+}
+
+TEST_F(Window, ChoiceParameterIsAListOfDisplays)
+{
+    go(QStringLiteral("L03"), QStringLiteral("aspect"));
+    LessonSession* s = window->session();
+    s->setParam(QStringLiteral("display"), 1); // Hercules
+    bool seen = false;
+    for (const cg::Record& r : s->step()->records)
+        if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "SCF") {
+            EXPECT_NEAR(sc->value, (3.0 / 348) / (4.0 / 720), 1e-12);
+            seen = true;
+        }
+    EXPECT_TRUE(seen);
+}
+
+} // namespace cgstep

@@ -1,0 +1,99 @@
+// Scene files (--scene, File → Open scene…): a good file read exactly; a bad one refused with
+// one message that names the file, the line and the field.
+#include "json_locate.hpp"
+#include "scene_file.hpp"
+
+#include <gtest/gtest.h>
+
+namespace cgstep {
+
+namespace {
+
+const cg::Scene kClip = cg::ClipScene{};
+const cg::Scene kZoom = cg::ZoomScene{};
+
+// The message for `text`, or "" when it was accepted.
+std::string refusal(const char* text, const cg::Scene& like = kClip)
+{
+    QString error;
+    const auto s = parseScene(QByteArray(text), like, QStringLiteral("scene.json"), &error);
+    EXPECT_EQ(s.has_value(), error.isEmpty());
+    return error.toStdString();
+}
+
+} // namespace
+
+TEST(SceneFile, GoodClipScene)
+{
+    QString error;
+    const auto s = parseScene(R"({"window": [2, 2, 10, 8],
+        "segments": [[3, 3, 8, 6], [0, 4, 8, 12], [5, 5, 5, 5]]})", kClip, QStringLiteral("s.json"), &error);
+    ASSERT_TRUE(s) << error.toStdString();
+    const auto& c = std::get<cg::ClipScene>(*s);
+    EXPECT_EQ(c.window, (cg::Rect{2, 2, 10, 8}));
+    ASSERT_EQ(c.segments.size(), 3u);
+    EXPECT_EQ(c.segments[1].b, (cg::Vec2{8, 12}));
+    // What a file holds reads back as the same scene.
+    const auto again = parseScene(sceneToJson(*s), kClip, QStringLiteral("again.json"), &error);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(std::get<cg::ClipScene>(*again), c);
+}
+
+TEST(SceneFile, SyntaxErrorNamesTheLine)
+{
+    EXPECT_EQ(refusal("{\n  \"window\": [2, 2, 10, 8],\n  \"segments\": [[1, 2, 3, 4]\n}"),
+              "scene.json:4: JSON syntax: unterminated array");
+}
+
+TEST(SceneFile, WindowMustHaveExtent)
+{
+    const std::string e = refusal("{\n\"window\": [10, 2, 2, 8],\n\"segments\": []}");
+    EXPECT_EQ(e, "scene.json:2: window: xmin (10) must be less than xmax (2)");
+    EXPECT_EQ(refusal(R"({"window": [0, 5, 10, 5], "segments": []})"),
+              "scene.json:1: window: ymin (5) must be less than ymax (5)");
+}
+
+TEST(SceneFile, SegmentWithoutFourNumbers)
+{
+    const std::string e = refusal("{\"window\": [2, 2, 10, 8],\n \"segments\": [\n  [1, 2, 3, 4],\n  [1, 2, 3]\n ]}");
+    EXPECT_EQ(e, "scene.json:4: segments[1]: needs 4 numbers [x1, y1, x2, y2], not 3");
+}
+
+TEST(SceneFile, NumberThatIsNotANumberOrNotFinite)
+{
+    EXPECT_EQ(refusal("{\"window\": [2, 2, 10, 8], \"segments\": [\n[1, \"two\", 3, 4]]}"),
+              "scene.json:2: segments[0][1]: is not a number");
+    // 1e999 would overflow to infinity: Qt's parser refuses it as a number.
+    const std::string inf = refusal("{\"window\": [2, 2, 1e999, 8], \"segments\": []}");
+    EXPECT_EQ(inf, "scene.json:1: JSON syntax: illegal number");
+}
+
+TEST(SceneFile, MissingPartsAndWrongKinds)
+{
+    EXPECT_EQ(refusal(R"({"segments": []})"), "scene.json:1: window: needs 4 numbers [xmin, ymin, xmax, ymax]; it is missing");
+    EXPECT_EQ(refusal(R"({"window": [2, 2, 10, 8]})"), "scene.json:1: segments: is missing");
+    EXPECT_EQ(refusal(R"([1, 2])"), "scene.json:1: a scene is one JSON object");
+    EXPECT_EQ(refusal(R"({"zooms": [[1, 1, 2]]})", kZoom), "scene.json:1: zooms[0]: needs 4 numbers [xmin, ymin, xmax, ymax], not 3");
+}
+
+TEST(SceneFile, GoodZoomScene)
+{
+    QString error;
+    const auto s = parseScene(R"({"zooms": [[4, 3, 10, 8], [5, 4, 7, 5]]})", kZoom, QStringLiteral("z.json"), &error);
+    ASSERT_TRUE(s) << error.toStdString();
+    EXPECT_EQ(std::get<cg::ZoomScene>(*s).zooms.size(), 2u);
+}
+
+TEST(JsonLocate, PathsToLines)
+{
+    const QByteArray t = "{\n \"a\": [1,\n  {\"b\": \"x\"},\n  [3, 4]],\n \"c\": {\"d\": 5}\n}";
+    EXPECT_EQ(jsonLine(t, {QStringLiteral("a")}), 2);
+    EXPECT_EQ(jsonLine(t, {QStringLiteral("a"), 1}), 3);
+    EXPECT_EQ(jsonLine(t, {QStringLiteral("a"), 1, QStringLiteral("b")}), 3);
+    EXPECT_EQ(jsonLine(t, {QStringLiteral("a"), 2, 1}), 4);
+    EXPECT_EQ(jsonLine(t, {QStringLiteral("c"), QStringLiteral("d")}), 5);
+    EXPECT_EQ(jsonOffset(t, {QStringLiteral("zz")}), -1);
+    EXPECT_EQ(jsonPathText({QStringLiteral("segments"), 2, 1}), QStringLiteral("segments[2][1]"));
+}
+
+} // namespace cgstep
