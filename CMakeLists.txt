@@ -20,6 +20,8 @@ option(CGSTEP_BUILD_TESTS "Build the tests and benchmarks" ON)
 add_subdirectory(engine)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg LinguistTools)
+# After Qt: the Qt 6 build of QCustomPlot (QCustomPlot without the suffix is the Qt 5 one).
+find_package(QCustomPlotQt6 REQUIRED)
 qt_standard_project_setup()
 add_subdirectory(app)
 

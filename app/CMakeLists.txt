@@ -1,6 +1,7 @@
 # cgstep_app: the Qt side (lesson files, views, command line), as a library so that the
 # tests drive the same code as the `cgstep` binary.
 add_library(cgstep_app STATIC
+  chart_view.cpp
   cli.cpp
   export.cpp
   json_locate.cpp
@@ -11,16 +12,19 @@ add_library(cgstep_app STATIC
   main_window.cpp
   matrix_panel.cpp
   number_format.cpp
+  drawing_style.cpp
   param_panel.cpp
   plane_view.cpp
   scene_file.cpp
+  space_view.cpp
   step_bar.cpp
   text_panel.cpp
   trace_json.cpp
   trace_text.cpp
 )
 target_include_directories(cgstep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgstep_app PUBLIC cgstep_engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg)
+target_link_libraries(cgstep_app PUBLIC cgstep_engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 target_compile_definitions(cgstep_app PRIVATE CGSTEP_VERSION="${PROJECT_VERSION}")
 target_compile_options(cgstep_app PRIVATE -Wall -Wextra)
 

@@ -1,5 +1,6 @@
 #include "main_window.hpp"
 
+#include "chart_view.hpp"
 #include "export.hpp"
 #include "language.hpp"
 #include "lesson_session.hpp"
@@ -7,6 +8,7 @@
 #include "param_panel.hpp"
 #include "plane_view.hpp"
 #include "scene_file.hpp"
+#include "space_view.hpp"
 #include "step_bar.hpp"
 #include "text_panel.hpp"
 
@@ -106,8 +108,17 @@ void MainWindow::buildLayout()
     problems_->setStyleSheet(QStringLiteral("background: #fff4d6; color: #5a4000; padding: 6px; border-bottom: 1px solid #e0c870"));
     problems_->hide();
     cv->addWidget(problems_);
+    views_ = new QSplitter(Qt::Horizontal);
+    space_ = new SpaceView;
     plane_ = new PlaneView;
-    cv->addWidget(plane_, 1);
+    chart_ = new ChartView;
+    views_->addWidget(space_);
+    views_->addWidget(plane_);
+    views_->addWidget(chart_);
+    views_->setChildrenCollapsible(false);
+    space_->hide();
+    chart_->hide();
+    cv->addWidget(views_, 1);
 
     // The parameters take the room their rows need; the matrices take the rest.
     auto* right = new QWidget;
@@ -137,7 +148,7 @@ void MainWindow::buildLayout()
     columns_->setStretchFactor(0, 0);
     columns_->setStretchFactor(1, 1);
     columns_->setStretchFactor(2, 0);
-    columns_->setSizes({340, 600, 500});
+    columns_->setSizes({310, 670, 460});
     columns_->setChildrenCollapsible(false);
 
     auto* body = new QWidget;
@@ -304,17 +315,33 @@ void MainWindow::onLessonChanged()
             lessonList_->setCurrentRow(static_cast<int>(i));
         }
     plane_->fit();
+    space_->resetCamera();
+    // The world view takes the larger share beside the screen view.
+    const int w = std::max(views_->width(), 600);
+    views_->setSizes({w * 3 / 5, w * 2 / 5, w});
     const bool scene = l && l->program->takesScene();
     for (QAction* a : {openSceneAction_, saveSceneAction_, resetSceneAction_}) a->setEnabled(scene);
     retranslate();
 }
 
-void MainWindow::onStepsChanged() { plane_->setLessonSteps(session_->steps()); }
+void MainWindow::onStepsChanged()
+{
+    plane_->setLessonSteps(session_->steps());
+    space_->setLessonSteps(session_->steps());
+    chart_->setLessonSteps(session_->steps());
+}
 
 void MainWindow::onStepChanged()
 {
     const int i = session_->stepIndex();
     auto label = [this](const QString& name) { return session_->label(name); };
+    // A 3D step shows the world beside the screen; a chart step, the chart alone.
+    const std::string view = session_->step() ? session_->step()->options.view : std::string();
+    space_->setVisible(view == "space");
+    plane_->setVisible(view != "chart");
+    chart_->setVisible(view == "chart");
+    if (view == "space") space_->setStep(session_->step(), label);
+    if (view == "chart") chart_->setStep(session_->step(), label);
     plane_->setStep(session_->step(), label);
     plane_->setHandles(session_->handles());
     matrices_->setStep(session_->step(), label);
@@ -357,6 +384,7 @@ void MainWindow::showProblems(const QList<LessonProblem>& problems)
 
 QImage MainWindow::grabImage(qreal scale) const
 {
+    if (chart_->isVisible()) chart_->prepareGrab(scale);
     QImage img((QSizeF(size()) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
     img.setDevicePixelRatio(scale);
     img.fill(palette().window().color());

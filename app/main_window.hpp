@@ -15,10 +15,12 @@ class QSplitter;
 
 namespace cgstep {
 
+class ChartView;
 class LessonSession;
 class MatrixPanel;
 class ParamPanel;
 class PlaneView;
+class SpaceView;
 class StepBar;
 class TextPanel;
 
@@ -38,6 +40,8 @@ public:
 
     LessonSession* session() const { return session_; }
     PlaneView* planeView() const { return plane_; }
+    SpaceView* spaceView() const { return space_; }
+    ChartView* chartView() const { return chart_; }
     MatrixPanel* matrixPanel() const { return matrices_; }
     TextPanel* textPanel() const { return text_; }
     ParamPanel* paramPanel() const { return params_; }
@@ -76,6 +80,9 @@ private:
     QListWidget* lessonList_ = nullptr;
     TextPanel* text_ = nullptr;
     PlaneView* plane_ = nullptr;
+    SpaceView* space_ = nullptr;
+    ChartView* chart_ = nullptr;
+    QSplitter* views_ = nullptr; // the world view, the plane (or screen) and the chart, as a step needs
     MatrixPanel* matrices_ = nullptr;
     ParamPanel* params_ = nullptr;
     StepBar* stepBar_ = nullptr;

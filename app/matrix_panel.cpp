@@ -200,6 +200,27 @@ void MatrixView::paintEvent(QPaintEvent*)
     drawGrid(p, n, QPointF(kIndent, y), numberFont(), true);
 }
 
+// A points record as a table, one row per point, "—" for a point with no value; the columns
+// are named by the label NAME.columns ("Xe, Ye, Ze") or x, y, z.
+static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFor& label)
+{
+    const QString name = QString::fromStdString(t.name);
+    QStringList cols = label(name + QStringLiteral(".columns")).split(QStringLiteral(", "));
+    if (cols.size() != t.dim) cols = t.dim == 3 ? QStringList{"x", "y", "z"} : QStringList{"x", "y"};
+    QString html = QStringLiteral("<b>%1</b><table cellspacing='0' cellpadding='2'><tr><th align='right'>#</th>").arg(label(name).toHtmlEscaped());
+    for (const QString& c : cols) html += QStringLiteral("<th align='right'>&nbsp;&nbsp;%1</th>").arg(c.toHtmlEscaped());
+    html += QStringLiteral("</tr>");
+    for (std::size_t i = 0; i < t.points.size(); ++i) {
+        html += QStringLiteral("<tr><td align='right'>%1</td>").arg(i);
+        const auto& q = t.points[i];
+        const double v[3] = {q ? q->x : 0, q ? q->y : 0, q ? q->z : 0};
+        for (int k = 0; k < t.dim; ++k)
+            html += QStringLiteral("<td align='right'>&nbsp;&nbsp;%1</td>").arg(q ? formatNumber(v[k], 3) : QStringLiteral("\u2014"));
+        html += QStringLiteral("</tr>");
+    }
+    return html + QStringLiteral("</table>");
+}
+
 MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
 {
     auto* outer = new QVBoxLayout(this);
@@ -255,6 +276,8 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
                 lines << QStringLiteral("%1 \u2192 <b>%2</b>")
                              .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(), label(outcome).toHtmlEscaped());
+            } else if (const auto* t = std::get_if<cg::PointsRecord>(&r); t && t->table) {
+                lines << pointsTable(*t, label);
             } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
                 const QString part = g->visible ? QStringLiteral("(%1, %2) \u2013 (%3, %4)")
                                                       .arg(formatNumber(g->a.x), formatNumber(g->a.y),

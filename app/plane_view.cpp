@@ -1,5 +1,6 @@
 #include "plane_view.hpp"
 
+#include "drawing_style.hpp"
 #include "number_format.hpp"
 
 #include <QEvent>
@@ -14,11 +15,8 @@ namespace cgstep {
 
 namespace {
 
-// Okabe–Ito colours: told apart by most colour-blind students, and on a washed-out projector.
-const QColor kPalette[] = {QColor(0x00, 0x72, 0xB2), QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
-                           QColor(0xE6, 0x9F, 0x00), QColor(0x56, 0xB4, 0xE9), QColor(0x7A, 0x5C, 0x00)};
-const QColor kReference(0x8a, 0x8a, 0x8a);
-const QColor kHighlight(0xD5, 0x5E, 0x00);
+const QColor kReference = kReferenceColour;
+const QColor kHighlight = kHighlightColour;
 const QColor kGrid(0xe4, 0xe4, 0xe4);
 const QColor kAxis(0x40, 0x40, 0x40);
 
@@ -47,31 +45,21 @@ PlaneView::PlaneView(QWidget* parent) : QWidget(parent)
 void PlaneView::setLessonSteps(const std::vector<cg::Step>& steps)
 {
     QHash<QString, QRectF> boxes;
-    int next = 0;
-    colours_.clear();
-    auto colourFor = [&](const std::string& n, cg::Emphasis e) {
-        const QString name = QString::fromStdString(n);
-        if (e != cg::Emphasis::Reference && e != cg::Emphasis::Highlight && !colours_.contains(name))
-            colours_.insert(name, kPalette[next++ % std::size(kPalette)]);
-    };
     for (const cg::Step& s : steps) {
         QRectF& box = boxes[QString::fromStdString(s.options.frame)];
-        auto grow = [&box](double x, double y) {
-            box = box.united(QRectF(x, y, 0, 0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9));
-        };
         for (const cg::Record& r : s.records) {
-            if (const auto* pts = std::get_if<cg::PointsRecord>(&r); pts && pts->dim == 2) {
-                for (const auto& q : pts->points)
-                    if (q) grow(q->x, q->y);
-                colourFor(pts->name, pts->emphasis);
-            } else if (const auto* seg = std::get_if<cg::SegmentRecord>(&r)) {
-                colourFor(seg->name, cg::Emphasis::Result);
-            }
+            const auto* pts = std::get_if<cg::PointsRecord>(&r);
+            if (!pts || pts->dim != 2) continue;
+            // A step that names a record to fit (the screen's edge) fits that alone.
+            if (!s.options.fitRecord.empty() && pts->name != s.options.fitRecord) continue;
+            for (const auto& q : pts->points)
+                if (q) box = box.united(QRectF(q->x, q->y, 0, 0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9));
         }
     }
     // Always show the origin and axes, and never less than a unit square.
     for (QRectF& box : boxes) box = box.united(QRectF(-1, -1, 2, 2));
     bounds_ = boxes;
+    colours_ = assignColours(steps);
     if (autoFit_ && drag_ == Drag::None) fit();
 }
 
@@ -107,9 +95,7 @@ void PlaneView::setHandles(std::vector<cg::Handle> handles)
 
 QColor PlaneView::colourOf(const cg::PointsRecord& rec) const
 {
-    if (rec.emphasis == cg::Emphasis::Reference) return kReference;
-    if (rec.emphasis == cg::Emphasis::Highlight) return kHighlight;
-    return colours_.value(QString::fromStdString(rec.name), kPalette[0]);
+    return colourFor(colours_, rec.name, rec.emphasis);
 }
 
 void PlaneView::fit()
@@ -236,7 +222,11 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
     const cg::PointsRecord& r = d.rec;
     std::vector<QPointF> pts;
     for (const auto& q : r.points)
-        if (q) pts.push_back(toScreen(xy(*q)));
+        if (q) {
+            // A point just in front of the eye projects very far out; keep the painter's numbers sane.
+            const QPointF s = toScreen(xy(*q));
+            pts.push_back({std::clamp(s.x(), -1e6, 1e6), std::clamp(s.y(), -1e6, 1e6)});
+        }
     if (pts.empty()) return;
 
     QPen pen(d.colour, 2.6);
@@ -351,39 +341,11 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
 void PlaneView::drawLegend(QPainter& p) const
 {
     // Labels carry their own words on the drawing; everything else gets a line here.
-    std::vector<const Drawing*> shown;
+    QList<LegendEntry> entries;
     for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels) shown.push_back(&d);
-    if (shown.empty()) return;
-    const QFontMetricsF fm(font());
-    double w = 0;
-    for (const Drawing* d : shown) w = std::max(w, fm.horizontalAdvance(d->label));
-    const double line = fm.height() + 4;
-    const QRectF box(10, 10, w + 46, line * static_cast<double>(shown.size()) + 10);
-    p.setPen(QPen(QColor(0, 0, 0, 40), 1));
-    p.setBrush(QColor(255, 255, 255, 225));
-    p.drawRoundedRect(box, 6, 6);
-    double y = box.top() + 5;
-    p.setFont(font());
-    for (const Drawing* dp : shown) {
-        const Drawing& d = *dp;
-        const QRectF swatch(box.left() + 10, y + line / 2 - 6, 22, 12);
-        if (d.rec.shape == cg::Shape::Markers) {
-            p.setPen(Qt::NoPen);
-            p.setBrush(d.colour);
-            p.drawEllipse(swatch.center(), 5, 5);
-        } else {
-            QPen pen(d.colour, d.rec.emphasis == cg::Emphasis::Result ? 2.6 : 1.8,
-                     d.rec.emphasis == cg::Emphasis::Reference || d.rec.emphasis == cg::Emphasis::Intermediate
-                         ? Qt::DashLine : Qt::SolidLine);
-            p.setPen(pen);
-            p.setBrush(Qt::NoBrush);
-            p.drawLine(QPointF(swatch.left(), swatch.center().y()), QPointF(swatch.right(), swatch.center().y()));
-        }
-        p.setPen(QColor(0x20, 0x20, 0x20));
-        p.drawText(QPointF(swatch.right() + 8, y + (line + fm.ascent() - fm.descent()) / 2), d.label);
-        y += line;
-    }
+        if (d.rec.shape != cg::Shape::Labels)
+            entries.append({d.label, d.colour, d.rec.emphasis, d.rec.shape == cg::Shape::Markers});
+    cgstep::drawLegend(p, font(), entries);
 }
 
 void PlaneView::drawCursorReadout(QPainter& p) const

@@ -6,11 +6,21 @@ add_library(cgstep_engine STATIC
   nest_square.cpp
   program.cpp
   record.cpp
+  spherical.cpp
+  text.cpp
   transform2d.cpp
+  transform3d.cpp
+  viewing.cpp
   viewport.cpp
+  wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp
   lessons/l03_screen.cpp
+  lessons/l04_transforms3d.cpp
+  lessons/l05_axes.cpp
+  lessons/l06_viewing.cpp
+  lessons/l07_depth.cpp
+  lessons/space_records.cpp
   lessons/registry.cpp
 )
 target_include_directories(cgstep_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

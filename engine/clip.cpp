@@ -1,4 +1,5 @@
 #include "clip.hpp"
+#include "text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -48,14 +49,6 @@ void recordWindowRegions(Recorder& rec, const Rect& w)
 
 namespace {
 
-std::string num(double v)
-{
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v == 0 ? 0.0 : v);
-    std::string s = buf;
-    if (s[0] == '-') s.replace(0, 1, "\u2212");
-    return s;
-}
 
 // The drawings every step of a segment shares: the window, its nine regions, the segment.
 void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2)
@@ -100,6 +93,15 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
     rec->decision("and_test", {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
                   andCode != 0 ? "nonzero" : "zero");
     return v;
+}
+
+// "x = x1 + (x2 − x1)·(ymax − y1) / (y2 − y1)" with the numbers in: where the segment meets an
+// edge's line, `u` running along the edge and `v` across it.
+std::string cutFormula(const char* u, double u1, double u2, double bound, double v1, double v2)
+{
+    const std::string m = " \u2212 ";
+    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaNumber(u1) + ")\u00b7(" +
+           formulaNumber(bound) + m + formulaNumber(v1) + ") / (" + formulaNumber(v2) + m + formulaNumber(v1) + ")";
 }
 
 const char* verdictName(OutcodeVerdict v)
@@ -159,19 +161,19 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
         if (c & kTop) {
             edge = "T";
             q = {a.x + (b.x - a.x) * (w.ymax - a.y) / (b.y - a.y), w.ymax};
-            if (rec) formula = "x = " + num(a.x) + " + (" + num(b.x) + " \u2212 " + num(a.x) + ")\u00b7(" + num(w.ymax) + " \u2212 " + num(a.y) + ") / (" + num(b.y) + " \u2212 " + num(a.y) + ")";
+            if (rec) formula = cutFormula("x", a.x, b.x, w.ymax, a.y, b.y);
         } else if (c & kBottom) {
             edge = "B";
             q = {a.x + (b.x - a.x) * (w.ymin - a.y) / (b.y - a.y), w.ymin};
-            if (rec) formula = "x = " + num(a.x) + " + (" + num(b.x) + " \u2212 " + num(a.x) + ")\u00b7(" + num(w.ymin) + " \u2212 " + num(a.y) + ") / (" + num(b.y) + " \u2212 " + num(a.y) + ")";
+            if (rec) formula = cutFormula("x", a.x, b.x, w.ymin, a.y, b.y);
         } else if (c & kRight) {
             edge = "R";
             q = {w.xmax, a.y + (b.y - a.y) * (w.xmax - a.x) / (b.x - a.x)};
-            if (rec) formula = "y = " + num(a.y) + " + (" + num(b.y) + " \u2212 " + num(a.y) + ")\u00b7(" + num(w.xmax) + " \u2212 " + num(a.x) + ") / (" + num(b.x) + " \u2212 " + num(a.x) + ")";
+            if (rec) formula = cutFormula("y", a.y, b.y, w.xmax, a.x, b.x);
         } else {
             edge = "L";
             q = {w.xmin, a.y + (b.y - a.y) * (w.xmin - a.x) / (b.x - a.x)};
-            if (rec) formula = "y = " + num(a.y) + " + (" + num(b.y) + " \u2212 " + num(a.y) + ")\u00b7(" + num(w.xmin) + " \u2212 " + num(a.x) + ") / (" + num(b.x) + " \u2212 " + num(a.x) + ")";
+            if (rec) formula = cutFormula("y", a.y, b.y, w.xmin, a.x, b.x);
         }
         p = q;
         c = outcode(p, w);

@@ -53,6 +53,7 @@ struct PointsRecord {
     Emphasis emphasis = Emphasis::Result;
     int group = 0; // vertices per outline for Shape::Polygons
     std::vector<std::string> texts = {}; // one per point, for Markers and Labels
+    bool table = false; // also listed as a table of coordinates beside the matrices
 };
 
 // One named number with the formula it came from ("α = atan(μ / (1 − μ))").
@@ -84,7 +85,10 @@ using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRe
 
 // How the canvas shows a step and what the user may do on it.
 struct StepOptions {
+    std::string view;         // "" the plane; "space" the 3D world beside the screen; "chart"
     std::string frame;        // steps of one frame share the canvas's fit region (world, device, …)
+    std::string xAxis, yAxis; // a chart's axis titles, as label ids
+    std::string fitRecord;    // when set, the plane fits this record (the screen's edge), not all
     bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
     bool dragHandles = false; // the scene's points can be dragged
     bool rubberBand = false;  // a rectangle dragged on the canvas is handed to the program

@@ -10,6 +10,8 @@ add_executable(engine_tests
   nest_square_test.cpp
   program_test.cpp
   transform2d_test.cpp
+  transform3d_test.cpp
+  viewing_test.cpp
   viewport_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE cgstep_engine GTest::gtest_main)

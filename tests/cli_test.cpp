@@ -207,3 +207,39 @@ TEST(Cli, ChoiceAndOrderErrors)
     expectRefused({"trace", "L03", "--set", "display=vga"}, {"vga", "cga, hercules, digiimage, square"});
     expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 10"});
 }
+
+TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)
+{
+    // θ = 35, φ = 65, D = 3 (the eye close enough that some vertices are behind it), d = 6.
+    const QJsonObject t = traceJson({QStringLiteral("L06"), QStringLiteral("--set"), QStringLiteral("theta=35"),
+                                     QStringLiteral("--set"), QStringLiteral("phi=65"), QStringLiteral("--set"),
+                                     QStringLiteral("D=3"), QStringLiteral("--set"), QStringLiteral("d=6")});
+    QSet<QString> matrices;
+    QJsonArray eye, screen;
+    for (const QJsonValue& v : t[QStringLiteral("records")].toArray()) {
+        const QJsonObject r = v.toObject();
+        if (r[QStringLiteral("type")] == QStringLiteral("matrix")) matrices.insert(r[QStringLiteral("name")].toString());
+        if (r[QStringLiteral("type")] == QStringLiteral("points") && r[QStringLiteral("name")] == QStringLiteral("eye"))
+            eye = r[QStringLiteral("points")].toArray();
+        if (r[QStringLiteral("type")] == QStringLiteral("points") && r[QStringLiteral("name")] == QStringLiteral("screen"))
+            screen = r[QStringLiteral("points")].toArray();
+    }
+    for (const char* n : {"T1", "T2", "T3", "T4", "T"}) EXPECT_TRUE(matrices.contains(QLatin1String(n))) << n;
+    ASSERT_EQ(eye.size(), 18);
+    ASSERT_EQ(screen.size(), eye.size());
+    int nulls = 0;
+    for (qsizetype i = 0; i < eye.size(); ++i) {
+        const QJsonArray e = eye[i].toArray(), s = screen[i].toArray();
+        ASSERT_EQ(e.size(), 3);
+        ASSERT_EQ(s.size(), 2);
+        const double ze = e[2].toDouble();
+        if (ze <= 0) {
+            EXPECT_TRUE(s[0].isNull() && s[1].isNull()) << i;
+            ++nulls;
+        } else {
+            EXPECT_NEAR(s[0].toDouble(), 6 * e[0].toDouble() / ze, 1e-9);
+            EXPECT_NEAR(s[1].toDouble(), 6 * e[1].toDouble() / ze, 1e-9);
+        }
+    }
+    EXPECT_GT(nulls, 0);
+}

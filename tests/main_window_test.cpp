@@ -6,7 +6,9 @@
 #include "main_window.hpp"
 #include "matrix_panel.hpp"
 #include "param_panel.hpp"
+#include "chart_view.hpp"
 #include "plane_view.hpp"
+#include "space_view.hpp"
 #include "step_bar.hpp"
 #include "text_panel.hpp"
 
@@ -180,21 +182,29 @@ TEST(WindowSettings, LessonStepAndLanguageAreRemembered)
     EXPECT_EQ(QString::fromStdString(again.session()->step()->id), QStringLiteral("fixed_point"));
 }
 
-TEST_F(WindowFixture, ThePlaneIsNotBlankOnAnyStep)
+TEST_F(WindowFixture, TheViewsAreNotBlankOnAnyStep)
 {
     LessonSession* s = window->session();
+    QWidget* views[] = {window->planeView(), window->spaceView(),
+                        window->chartView()};
     for (const Lesson& lesson : catalog().lessons)
     for (int i = (window->openLesson(lesson.id), 0); i < s->stepCount(); ++i) {
         s->setStepIndex(i);
-        const QImage img = window->planeView()->grab().toImage();
-        // Count pixels that are neither white nor grid grey: the drawing itself.
-        int coloured = 0;
-        for (int y = 0; y < img.height(); y += 3)
-            for (int x = 0; x < img.width(); x += 3) {
-                const QColor c = img.pixelColor(x, y);
-                if (std::abs(c.red() - c.blue()) > 40 || std::abs(c.green() - c.blue()) > 40) ++coloured;
-            }
-        EXPECT_GT(coloured, 30) << s->steps()[static_cast<std::size_t>(i)].id;
+        QCoreApplication::processEvents();
+        // Count pixels that are neither white nor grey in the views the step shows: the drawing itself.
+        int coloured = 0, shown = 0;
+        for (QWidget* v : views) {
+            if (!v->isVisible()) continue;
+            ++shown;
+            const QImage img = v->grab().toImage();
+            for (int y = 0; y < img.height(); y += 2)
+                for (int x = 0; x < img.width(); x += 2) {
+                    const QColor c = img.pixelColor(x, y);
+                    if (std::abs(c.red() - c.blue()) > 40 || std::abs(c.green() - c.blue()) > 40) ++coloured;
+                }
+        }
+        EXPECT_GE(shown, 1);
+        EXPECT_GT(coloured, 30) << lesson.id.toStdString() << " " << s->steps()[static_cast<std::size_t>(i)].id;
     }
 }
 

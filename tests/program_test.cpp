@@ -108,3 +108,93 @@ TEST(L01, NestManyDrawsCountPlusOneSquares)
 }
 
 } // namespace cg
+
+namespace cg {
+
+namespace {
+std::vector<Step> runLesson(const char* id, const Params& given)
+{
+    const LessonProgram* p = findLessonProgram(id);
+    Recorder rec;
+    p->run(p->withDefaults(given), p->defaultScene(), rec);
+    return rec.takeSteps();
+}
+std::string outcomeOf(const Step& s, const std::string& test)
+{
+    for (const Record& r : s.records)
+        if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == test) return d->outcome;
+    return {};
+}
+const PointsRecord* pointsOf(const Step& s, const std::string& name)
+{
+    for (const Record& r : s.records)
+        if (const auto* p = std::get_if<PointsRecord>(&r); p && p->name == name) return p;
+    return nullptr;
+}
+} // namespace
+
+TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)
+{
+    const auto steps = runLesson("L05", {});
+    const Step* move = findStep(steps, "move_axes");
+    ASSERT_NE(move, nullptr);
+    EXPECT_EQ(outcomeOf(*move, "printed_matrix"), "loses_x");
+    for (const Record& r : move->records)
+        if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == "new_coordinates") {
+            // P = (5, 4, 2), origin moved to (3, 2, 1): P's new coordinates (2, 2, 1).
+            EXPECT_EQ(std::get<double>(d->inputs[3].second), 2);
+            EXPECT_EQ(std::get<double>(d->inputs[4].second), 2);
+            EXPECT_EQ(std::get<double>(d->inputs[5].second), 1);
+        }
+    EXPECT_EQ(outcomeOf(*findStep(steps, "turn_points"), "same_numbers"), "equal");
+}
+
+TEST(L06, EyeAndScreenRecordsKeepEveryVertexInOrder)
+{
+    // D = 3 puts the eye inside the house's reach: some vertices are behind it.
+    const auto steps = runLesson("L06", {{"D", 3}, {"theta", 35}, {"phi", 65}});
+    const PointsRecord* eye = pointsOf(*findStep(steps, "eye_coords"), "eye");
+    const PointsRecord* screen = pointsOf(*findStep(steps, "screen_point"), "screen");
+    ASSERT_TRUE(eye && screen);
+    ASSERT_EQ(eye->points.size(), screen->points.size());
+    int behind = 0;
+    for (std::size_t i = 0; i < eye->points.size(); ++i) {
+        const Vec3 e = *eye->points[i];
+        if (e.z <= 0) {
+            ++behind;
+            EXPECT_FALSE(screen->points[i]) << "vertex " << i << " is behind the eye and has no screen point";
+        } else {
+            ASSERT_TRUE(screen->points[i]);
+            EXPECT_NEAR(screen->points[i]->x, 6 * e.x / e.z, 1e-12);
+            EXPECT_NEAR(screen->points[i]->y, 6 * e.y / e.z, 1e-12);
+        }
+    }
+    EXPECT_GT(behind, 0);
+    // Each such vertex is a decision the student sees.
+    int reported = 0;
+    for (const Record& r : findStep(steps, "eye_coords")->records)
+        if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == "in_front") ++reported;
+    EXPECT_EQ(reported, behind);
+}
+
+TEST(L06, ChecksOfTHold)
+{
+    const auto steps = runLesson("L06", {{"theta", 200}, {"phi", 170}});
+    const Step* t4 = findStep(steps, "t4");
+    ASSERT_NE(t4, nullptr);
+    EXPECT_EQ(outcomeOf(*t4, "eye_to_origin"), "holds");
+    EXPECT_EQ(outcomeOf(*t4, "origin_to_D"), "holds");
+    EXPECT_EQ(outcomeOf(*t4, "printed_bottom_row"), "misses_D");
+}
+
+TEST(L07, DepthEndsAndCrowding)
+{
+    const auto steps = runLesson("L07", {{"K1", 1}, {"K2", 10}});
+    EXPECT_EQ(outcomeOf(*findStep(steps, "normalise"), "ends"), "zero_and_one");
+    EXPECT_EQ(outcomeOf(*findStep(steps, "precision"), "crowding"), "near_K1");
+    const auto bad = runLesson("L07", {{"K1", 5}, {"K2", 2}});
+    ASSERT_NE(findStep(bad, "degenerate"), nullptr);
+    EXPECT_EQ(outcomeOf(*findStep(bad, "degenerate"), "depth_range"), "degenerate");
+}
+
+} // namespace cg

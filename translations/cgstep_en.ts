@@ -331,6 +331,10 @@
         <source>The scene was not saved: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>This lesson takes no scene.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>

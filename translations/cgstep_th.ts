@@ -1,4 +1,4 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="th_TH">
 <context>
@@ -27,36 +27,36 @@
         <translation>ต้องมีออบเจกต์ JSON หนึ่งออบเจกต์</translation>
     </message>
     <message>
-        <source>field "id": a lesson id such as "L01" is needed</source>
-        <translation>ช่อง "id": ต้องระบุรหัสบทเรียน เช่น "L01"</translation>
+        <source>field &quot;id&quot;: a lesson id such as &quot;L01&quot; is needed</source>
+        <translation>ช่อง &quot;id&quot;: ต้องระบุรหัสบทเรียน เช่น &quot;L01&quot;</translation>
     </message>
     <message>
-        <source>field "id": the engine has no lesson "%1" (it has: %2)</source>
-        <translation>ช่อง "id": เอนจินไม่มีบทเรียน "%1" (บทเรียนที่มีคือ %2)</translation>
+        <source>field &quot;id&quot;: the engine has no lesson &quot;%1&quot; (it has: %2)</source>
+        <translation>ช่อง &quot;id&quot;: เอนจินไม่มีบทเรียน &quot;%1&quot; (บทเรียนที่มีคือ %2)</translation>
     </message>
     <message>
-        <source>field "steps" must be an object of step kinds</source>
-        <translation>ช่อง "steps" ต้องเป็นออบเจกต์ที่มีชนิดของขั้นตอนเป็นคีย์</translation>
+        <source>field &quot;steps&quot; must be an object of step kinds</source>
+        <translation>ช่อง &quot;steps&quot; ต้องเป็นออบเจกต์ที่มีชนิดของขั้นตอนเป็นคีย์</translation>
     </message>
     <message>
-        <source>steps: "%1" is not a step of %2</source>
-        <translation>steps: "%1" ไม่ใช่ขั้นตอนของ %2</translation>
+        <source>steps: &quot;%1&quot; is not a step of %2</source>
+        <translation>steps: &quot;%1&quot; ไม่ใช่ขั้นตอนของ %2</translation>
     </message>
     <message>
         <source>steps.%1.params must be a list of parameter names</source>
         <translation>steps.%1.params ต้องเป็นรายการชื่อพารามิเตอร์</translation>
     </message>
     <message>
-        <source>steps.%1.params: %2 has no parameter "%3"</source>
-        <translation>steps.%1.params: %2 ไม่มีพารามิเตอร์ "%3"</translation>
+        <source>steps.%1.params: %2 has no parameter &quot;%3&quot;</source>
+        <translation>steps.%1.params: %2 ไม่มีพารามิเตอร์ &quot;%3&quot;</translation>
     </message>
     <message>
-        <source>field "labels" must be an object</source>
-        <translation>ช่อง "labels" ต้องเป็นออบเจกต์</translation>
+        <source>field &quot;labels&quot; must be an object</source>
+        <translation>ช่อง &quot;labels&quot; ต้องเป็นออบเจกต์</translation>
     </message>
     <message>
-        <source>labels.%1: no "%2" text (every label needs every language)</source>
-        <translation>labels.%1: ไม่มีข้อความภาษา "%2" (ป้ายทุกป้ายต้องมีครบทุกภาษา)</translation>
+        <source>labels.%1: no &quot;%2&quot; text (every label needs every language)</source>
+        <translation>labels.%1: ไม่มีข้อความภาษา &quot;%2&quot; (ป้ายทุกป้ายต้องมีครบทุกภาษา)</translation>
     </message>
     <message>
         <source>{#%1} is not a step of %2</source>
@@ -91,12 +91,12 @@
         <translation>ไม่มีโฟลเดอร์บทเรียนอยู่เลย (โฟลเดอร์บทเรียนคือโฟลเดอร์ที่มีไฟล์ lesson.json)</translation>
     </message>
     <message>
-        <source>a step heading must end with its kind, as in "## Title {#kind}"</source>
-        <translation>หัวข้อของขั้นตอนต้องลงท้ายด้วยชนิดของขั้นตอน เช่น "## ชื่อขั้นตอน {#kind}"</translation>
+        <source>a step heading must end with its kind, as in &quot;## Title {#kind}&quot;</source>
+        <translation>หัวข้อของขั้นตอนต้องลงท้ายด้วยชนิดของขั้นตอน เช่น &quot;## ชื่อขั้นตอน {#kind}&quot;</translation>
     </message>
     <message>
-        <source>the first line must be the lesson's title, "# Title"</source>
-        <translation>บรรทัดแรกต้องเป็นชื่อบทเรียนในรูป "# ชื่อบทเรียน"</translation>
+        <source>the first line must be the lesson&apos;s title, &quot;# Title&quot;</source>
+        <translation>บรรทัดแรกต้องเป็นชื่อบทเรียนในรูป &quot;# ชื่อบทเรียน&quot;</translation>
     </message>
 </context>
 <context>
@@ -165,7 +165,7 @@
         <translation>เกี่ยวกับ cgstep</translation>
     </message>
     <message>
-        <source>&lt;h3&gt;cgstep %1&lt;/h3&gt;&lt;p&gt;The computer-graphics pipeline, step by step: how a point becomes a pixel.&lt;/p&gt;&lt;p&gt;Built on the 1988 thesis &lt;i&gt;คอมพิวเตอร์กราฟิก (Computer Graphics)&lt;/i&gt; by Thanawin Thanyanurak and Winij Panamaeta, advised by Dr. Boonwat Attachoo, King Mongkut's Institute of Technology Ladkrabang. The thesis is cited by section and figure; the lesson text is written anew.&lt;/p&gt;</source>
+        <source>&lt;h3&gt;cgstep %1&lt;/h3&gt;&lt;p&gt;The computer-graphics pipeline, step by step: how a point becomes a pixel.&lt;/p&gt;&lt;p&gt;Built on the 1988 thesis &lt;i&gt;คอมพิวเตอร์กราฟิก (Computer Graphics)&lt;/i&gt; by Thanawin Thanyanurak and Winij Panamaeta, advised by Dr. Boonwat Attachoo, King Mongkut&apos;s Institute of Technology Ladkrabang. The thesis is cited by section and figure; the lesson text is written anew.&lt;/p&gt;</source>
         <translation>&lt;h3&gt;cgstep %1&lt;/h3&gt;&lt;p&gt;ขั้นตอนของคอมพิวเตอร์กราฟิกทีละขั้น ตั้งแต่จุดหนึ่งจุดจนกลายเป็นพิกเซลบนจอภาพ&lt;/p&gt;&lt;p&gt;สร้างจากปริญญานิพนธ์ &lt;i&gt;คอมพิวเตอร์กราฟิก (Computer Graphics)&lt;/i&gt; ปีการศึกษา 2531 (ค.ศ. 1988) โดย Thanawin Thanyanurak และ Winij Panamaeta อาจารย์ที่ปรึกษา Dr. Boonwat Attachoo ภาควิชาวิศวกรรมคอมพิวเตอร์ คณะวิศวกรรมศาสตร์ สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง โปรแกรมอ้างอิงปริญญานิพนธ์ตามหัวข้อและหมายเลขรูป ส่วนเนื้อหาบทเรียนเรียบเรียงขึ้นใหม่&lt;/p&gt;</translation>
     </message>
     <message>
@@ -332,6 +332,10 @@
         <source>The scene was not saved: %1</source>
         <translation>บันทึกฉากไม่สำเร็จ: %1</translation>
     </message>
+    <message>
+        <source>This lesson takes no scene.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
@@ -367,7 +371,7 @@
     </message>
     <message>
         <source>Step %1 of %2</source>
-        <extracomment>The position in the lesson's walk-through, e.g. "Step 3 of 16".</extracomment>
+        <extracomment>The position in the lesson&apos;s walk-through, e.g. &quot;Step 3 of 16&quot;.</extracomment>
         <translation>ขั้นที่ %1 จาก %2</translation>
     </message>
     <message>

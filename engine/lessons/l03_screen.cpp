@@ -2,6 +2,7 @@
 // distortion when S1 ≠ S2, the y flip and the origin at (L, M), the Screen Coordinate Factor
 // of non-square dots, and zooming by shrinking the window.
 #include "lessons.hpp"
+#include "../text.hpp"
 
 #include "../angles.hpp"
 #include "../clip.hpp"
@@ -204,7 +205,7 @@ public:
             appendClosed(fixed, circleOnScreen(e, screenCoordinateFactor(e), at, unit));
             names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
             names.texts.push_back(e.id + "  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
-                                  "   SCF = " + fmt(screenCoordinateFactor(e)));
+                                  "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
         }
         rec.points("screens", screens, Shape::Polygons, Emphasis::Reference, 4);
         rec.points("circle_plain", plain, Shape::Segments, Emphasis::Intermediate);
@@ -269,12 +270,6 @@ public:
     }
 
 private:
-    static std::string fmt(double v)
-    {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.4g", v);
-        return buf;
-    }
 
     static void appendClosed(std::vector<Vec2>& out, const std::vector<Vec2>& loop)
     {

@@ -8,5 +8,9 @@ namespace cg {
 const LessonProgram& transforms2dLesson(); // L01
 const LessonProgram& clippingLesson();     // L02
 const LessonProgram& screenLesson();       // L03
+const LessonProgram& transforms3dLesson(); // L04
+const LessonProgram& axesLesson();         // L05
+const LessonProgram& viewingLesson();      // L06
+const LessonProgram& depthLesson();        // L07
 
 } // namespace cg

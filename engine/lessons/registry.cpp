@@ -8,6 +8,10 @@ const std::vector<const LessonProgram*>& lessonPrograms()
         &transforms2dLesson(),
         &clippingLesson(),
         &screenLesson(),
+        &transforms3dLesson(),
+        &axesLesson(),
+        &viewingLesson(),
+        &depthLesson(),
     };
     return all;
 }

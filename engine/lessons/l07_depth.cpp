@@ -1,0 +1,125 @@
+// L07 · Perspective depth (§2.2.4): with eye-space depth in [K1, K2], Z' = α − β/Ze maps K1 to
+// 0 and K2 to 1. It is a function of 1/Ze, linear across the screen, and it crowds its
+// precision near K1.
+#include "lessons.hpp"
+#include "../text.hpp"
+
+#include "../viewing.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace cg {
+
+namespace {
+
+
+class DepthLesson final : public LessonProgram {
+public:
+    std::string_view id() const override { return "L07"; }
+
+    const std::vector<ParamSpec>& params() const override
+    {
+        static const std::vector<ParamSpec> specs = {
+            {"K1", ParamKind::Real, 0.1, 100, 1, 0.1},
+            {"K2", ParamKind::Real, 0.2, 1000, 10, 0.5},
+            {"levels", ParamKind::Integer, 2, 64, 16, 1},
+        };
+        return specs;
+    }
+
+    std::vector<ParamOrder> orders() const override { return {{"K1", "K2"}}; }
+
+    std::vector<std::string> stepKinds() const override
+    {
+        return {"size_with_depth", "normalise", "precision", "reciprocal", "degenerate"};
+    }
+
+    void run(const Params& p, const Scene&, Recorder& rec) const override
+    {
+        const double K1 = p.at("K1"), K2 = p.at("K2");
+        const int levels = static_cast<int>(p.at("levels"));
+        auto chart = [&rec](const char* id, const char* x, const char* y) {
+            rec.beginStep(id);
+            rec.options().view = "chart";
+            rec.options().xAxis = x;
+            rec.options().yAxis = y;
+        };
+
+        // Depth changes a picture's size in perspective, not in parallel projection.
+        chart("size_with_depth", "axis.ze", "axis.size");
+        std::vector<Vec2> persp, par;
+        for (int i = 0; i <= 100; ++i) {
+            const double ze = 1 + 19.0 * i / 100;
+            persp.push_back({ze, 1 / ze});
+            par.push_back({ze, 1.0 / 10});
+        }
+        rec.points("perspective_size", persp, Shape::Polyline, Emphasis::Result);
+        rec.points("parallel_size", par, Shape::Polyline, Emphasis::Intermediate);
+
+        if (!(K1 > 0) || !(K1 < K2)) {
+            rec.beginStep("degenerate");
+            rec.options().view = "chart";
+            rec.decision("depth_range", {{"K1", K1}, {"K2", K2}}, "degenerate");
+            return;
+        }
+        const double alpha = K2 / (K2 - K1), beta = K1 * K2 / (K2 - K1);
+
+        chart("normalise", "axis.ze", "axis.zprime");
+        scalars(rec, K1, K2, alpha, beta);
+        std::vector<Vec2> curve;
+        for (int i = 0; i <= 200; ++i) {
+            const double ze = K1 + (K2 - K1) * i / 200.0;
+            curve.push_back({ze, normalisedDepth(ze, K1, K2)});
+        }
+        rec.points("zprime", curve, Shape::Polyline, Emphasis::Result);
+        const std::array<Vec2, 2> ends = {{{K1, normalisedDepth(K1, K1, K2)}, {K2, normalisedDepth(K2, K1, K2)}}};
+        rec.points("ends", ends, Shape::Markers, Emphasis::Highlight);
+        rec.decision("ends", {{"at_K1", ends[0].y}, {"at_K2", ends[1].y}},
+                     std::abs(ends[0].y) < 1e-12 && std::abs(ends[1].y - 1) < 1e-12 ? "zero_and_one" : "off");
+
+        // Where the precision goes: equal steps of Z', mapped back to Ze = β / (α − Z').
+        chart("precision", "axis.ze", "axis.zprime");
+        scalars(rec, K1, K2, alpha, beta);
+        rec.points("zprime", curve, Shape::Polyline, Emphasis::Reference);
+        std::vector<Vec2> steps, ticks;
+        for (int k = 0; k <= levels; ++k) {
+            const double zp = double(k) / levels, ze = beta / (alpha - zp);
+            steps.push_back({ze, zp});
+            ticks.push_back({ze, 0});
+        }
+        rec.points("levels", steps, Shape::Markers, Emphasis::Highlight);
+        rec.points("level_depths", ticks, Shape::Markers, Emphasis::Result);
+        const double half = beta / (alpha - 0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
+        rec.scalar("ze_half", half, "Ze at Z\u2032 = \u00bd: 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
+        rec.scalar("share_half", (half - K1) / (K2 - K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
+        const double first = beta / (alpha - 1.0 / levels) - K1, last = K2 - beta / (alpha - double(levels - 1) / levels);
+        rec.scalar("first_step", first, "depth covered by the first level");
+        rec.scalar("last_step", last, "depth covered by the last level");
+        rec.decision("crowding", {{"first_step", first}, {"last_step", last}}, first < last ? "near_K1" : "even");
+
+        // Z' against 1/Ze is a straight line: it can be interpolated linearly across the screen.
+        chart("reciprocal", "axis.inverse_ze", "axis.zprime");
+        scalars(rec, K1, K2, alpha, beta);
+        std::vector<Vec2> line;
+        for (const Vec2& q : curve) line.push_back({1 / q.x, q.y});
+        rec.points("zprime_of_inverse", line, Shape::Polyline, Emphasis::Result);
+    }
+
+private:
+    static void scalars(Recorder& rec, double K1, double K2, double alpha, double beta)
+    {
+        rec.scalar("alpha", alpha, "\u03b1 = K2 / (K2 \u2212 K1) = " + formulaNumber(K2) + " / " + formulaNumber(K2 - K1));
+        rec.scalar("beta", beta, "\u03b2 = K1\u00b7K2 / (K2 \u2212 K1) = " + formulaNumber(K1 * K2) + " / " + formulaNumber(K2 - K1));
+    }
+};
+
+} // namespace
+
+const LessonProgram& depthLesson()
+{
+    static const DepthLesson lesson;
+    return lesson;
+}
+
+} // namespace cg

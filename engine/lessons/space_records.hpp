@@ -1,0 +1,43 @@
+// What the 3D lessons draw on every step: the world's axes, a wireframe in world space (for
+// the world view) and as the eye sees it on the screen (for the screen view).
+#pragma once
+
+#include "../record.hpp"
+#include "../viewing.hpp"
+#include "../wireframe.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cg {
+
+// An eye that draws the screen view: the viewing transform, d, and the near plane at which
+// edges that reach behind the eye are cut.
+struct Viewer {
+    double theta = 35, phi = 65, D = 25, d = 6, S = 2, near = 0.6; // near = d / 10
+    ViewingTransform v() const { return eyeFromWorld(theta, phi, D); }
+};
+
+// The options of a 3D step: the world view beside the screen view, which fits the screen's edge.
+StepOptions spaceStep();
+
+// The X, Y, Z axes from the origin, `length` long, with their names at the tips.
+void recordWorldAxes(Recorder& rec, double length);
+
+// `points` as a 3D record, and, with a viewer, as its 2D screen picture under the same name:
+// each edge through T, cut at the near plane, then (d·Xe/Ze, d·Ye/Ze).
+void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Emphasis emphasis,
+                 const Viewer* viewer);
+
+// The same for a wireframe whose vertices are at `at` (the house moved by some matrix).
+void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w, const std::vector<Vec3>& at,
+                     Emphasis emphasis, const Viewer* viewer);
+
+// The screen's edge, ±S about the centre in screen units: what the screen view fits.
+void recordScreenEdge(Recorder& rec, double S);
+
+// A 3D point record (markers, arrows, a polygon) with `texts` when given.
+void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Emphasis emphasis,
+             std::vector<std::string> texts = {});
+
+} // namespace cg
