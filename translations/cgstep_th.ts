@@ -334,7 +334,7 @@
     </message>
     <message>
         <source>This lesson takes no scene.</source>
-        <translation type="unfinished"></translation>
+        <translation>บทเรียนนี้ไม่ใช้ไฟล์ฉาก</translation>
     </message>
 </context>
 <context>
