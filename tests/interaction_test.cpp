@@ -5,7 +5,9 @@
 #include "lesson_session.hpp"
 #include "main_window.hpp"
 #include "matrix_panel.hpp"
+#include "chart_view.hpp"
 #include "plane_view.hpp"
+#include "space_view.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>
@@ -170,6 +172,39 @@ TEST_F(Window, ChoiceParameterIsAListOfDisplays)
             seen = true;
         }
     EXPECT_TRUE(seen);
+}
+
+} // namespace cgstep
+
+namespace cgstep {
+
+TEST_F(Window, TheWorldViewOrbitsWithTheMouseAndStepsKeepTheCamera)
+{
+    go(QStringLiteral("L06"), QStringLiteral("t1"));
+    SpaceView* space = window->spaceView();
+    ASSERT_TRUE(space->isVisible());
+    EXPECT_TRUE(window->planeView()->isVisible()); // the screen view beside it
+    const double theta = space->cameraTheta(), phi = space->cameraPhi();
+    const QPoint c = space->rect().center();
+    QTest::mousePress(space, Qt::LeftButton, {}, c);
+    QTest::mouseMove(space, c + QPoint(50, 20));
+    QTest::mouseRelease(space, Qt::LeftButton, {}, c + QPoint(50, 20));
+    EXPECT_NE(space->cameraTheta(), theta);
+    EXPECT_NE(space->cameraPhi(), phi);
+    const double orbited = space->cameraTheta();
+    QTest::keyClick(window.get(), Qt::Key_Right); // the next step keeps the user's camera
+    EXPECT_EQ(space->cameraTheta(), orbited);
+    // A 2D lesson hides the world view again.
+    go(QStringLiteral("L01"), QStringLiteral("figure"));
+    EXPECT_FALSE(space->isVisible());
+}
+
+TEST_F(Window, ChartStepsShowTheChartAlone)
+{
+    go(QStringLiteral("L07"), QStringLiteral("normalise"));
+    EXPECT_TRUE(window->chartView()->isVisible());
+    EXPECT_FALSE(window->planeView()->isVisible());
+    EXPECT_EQ(window->chartView()->curveCount(), 2); // Z′ and its two ends
 }
 
 } // namespace cgstep

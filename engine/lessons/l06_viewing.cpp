@@ -162,9 +162,10 @@ public:
         rec.beginStep("screen_point");
         PointsRecord screen{"screen", 2, {}, Shape::Markers, Emphasis::Highlight};
         screen.table = true;
-        for (const Vec3& e : E) {
-            const auto s = project(e, d);
+        for (std::size_t i = 0; i < E.size(); ++i) {
+            const auto s = project(E[i], d);
             screen.points.push_back(s ? std::optional<Vec3>(Vec3{s->x, s->y, 0}) : std::nullopt);
+            screen.texts.push_back(std::to_string(i)); // the vertex number; the table has the values
         }
         rec.points(screen);
         for (std::size_t i = 0; i < E.size(); ++i) eyeDecision(rec, E[i], static_cast<int>(i), false);
