@@ -280,7 +280,6 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
         if (!error.isEmpty()) return fail(error);
         printOut(QStringLiteral("%1: %2 screenshots in %3\n").arg(l->id).arg(files.size()).arg(QDir::toNativeSeparators(opt.outDir)));
     }
-    Q_UNUSED(app);
     return total > 0 ? 0 : fail(QStringLiteral("no lesson to export"));
 }
 

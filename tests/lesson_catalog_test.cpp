@@ -98,27 +98,42 @@ TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
 {
     const LessonCatalog c = loadLessonCatalog(kSource);
     for (const Lesson& l : c.lessons) {
-        cg::Recorder rec;
-        l.program->run(l.program->defaults(), l.program->defaultScene(), rec);
-        for (const cg::Step& s : rec.steps()) {
-            const QString kind = QString::fromStdString(s.kind);
-            for (const cg::Record& r : s.records) {
+        // The defaults, and each parameter at its least and greatest value: the runs reach the
+        // rarer steps and decisions (a vertex behind the eye, a window with no width).
+        std::vector<cg::Params> runs = {l.program->defaults()};
+        for (const auto& p : l.program->params())
+            for (double v : {p.min, p.max}) runs.push_back(l.program->withDefaults({{p.name, v}}));
+        for (const cg::Params& params : runs) {
+            cg::Recorder rec;
+            l.program->run(params, l.program->defaultScene(), rec);
+            for (const cg::Step& s : rec.steps()) {
+                const QString kind = QString::fromStdString(s.kind);
                 QStringList keys;
-                std::visit([&](const auto& x) {
-                    using T = std::decay_t<decltype(x)>;
-                    if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
-                        keys << QStringLiteral("test.") + QString::fromStdString(x.test)
-                             << QStringLiteral("outcome.") + QString::fromStdString(x.outcome);
-                    } else {
-                        keys << QString::fromStdString(x.name);
-                    }
-                }, r);
+                for (const std::string& axis : {s.options.xAxis, s.options.yAxis})
+                    if (!axis.empty()) keys << QString::fromStdString(axis);
+                for (const cg::Record& r : s.records) {
+                    std::visit([&](const auto& x) {
+                        using T = std::decay_t<decltype(x)>;
+                        if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
+                            keys << QStringLiteral("test.") + QString::fromStdString(x.test)
+                                 << QStringLiteral("outcome.") + QString::fromStdString(x.outcome);
+                        } else {
+                            keys << QString::fromStdString(x.name);
+                            if constexpr (std::is_same_v<T, cg::SegmentRecord>)
+                                if (!x.visible) keys << QStringLiteral("outcome.none");
+                        }
+                    }, r);
+                }
                 for (const QString& key : keys)
                     EXPECT_TRUE(l.hasLabel(kind, key)) << l.id.toStdString() << " step " << s.id << ": no label " << key.toStdString();
             }
         }
-        for (const auto& p : l.program->params())
+        for (const auto& p : l.program->params()) {
             EXPECT_TRUE(l.hasLabel({}, QStringLiteral("param.") + QString::fromStdString(p.name))) << p.name;
+            for (const auto& choice : p.choices)
+                EXPECT_TRUE(l.hasLabel({}, QStringLiteral("choice.%1.%2").arg(QString::fromStdString(p.name), QString::fromStdString(choice))))
+                    << p.name << " " << choice;
+        }
     }
 }
 
