@@ -1,5 +1,7 @@
 // What the user does with the mouse on L02 and L03: drag an endpoint or a window corner and the
 // outcodes follow; draw a rectangle to zoom and step back to undo it; open a scene file.
+#include "window_fixture.hpp"
+
 #include "language.hpp"
 #include "lesson_catalog.hpp"
 #include "lesson_session.hpp"
@@ -18,12 +20,6 @@ namespace cgstep {
 
 namespace {
 
-const LessonCatalog& catalog()
-{
-    static const LessonCatalog c = loadLessonCatalog();
-    return c;
-}
-
 std::string outcodeDecision(const cg::Step& s)
 {
     for (const cg::Record& r : s.records)
@@ -31,25 +27,8 @@ std::string outcodeDecision(const cg::Step& s)
     return {};
 }
 
-struct Window : ::testing::Test {
-    void SetUp() override
-    {
-        Language::instance().set(QStringLiteral("en"));
-        window = std::make_unique<MainWindow>(&catalog(), nullptr);
-        window->resize(1440, 900);
-        window->show();
-        QCoreApplication::processEvents();
-    }
-    void go(const QString& lesson, const QString& step)
-    {
-        ASSERT_TRUE(window->openLesson(lesson));
-        const int i = window->session()->indexOfStep(step);
-        ASSERT_GE(i, 0) << step.toStdString();
-        window->session()->setStepIndex(i);
-        QCoreApplication::processEvents();
-    }
+struct Window : WindowTest {
     QPoint screenOf(double x, double y) const { return window->planeView()->toScreen({x, y}).toPoint(); }
-    std::unique_ptr<MainWindow> window;
 };
 
 } // namespace

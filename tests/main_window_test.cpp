@@ -1,5 +1,7 @@
 // The window, offscreen: L01 walked step by step in both languages, the matrix panel showing
 // the engine's numbers, the keys, the live language switch and what is remembered.
+#include "window_fixture.hpp"
+
 #include "language.hpp"
 #include "lesson_catalog.hpp"
 #include "lesson_session.hpp"
@@ -25,11 +27,7 @@ namespace cgstep {
 
 namespace {
 
-const LessonCatalog& catalog()
-{
-    static const LessonCatalog c = loadLessonCatalog();
-    return c;
-}
+const LessonCatalog& catalog() { return builtInCatalog(); }
 
 // The number a student reads on screen, back to a double (with the real minus sign).
 double parseShown(QString s)
@@ -41,22 +39,7 @@ double parseShown(QString s)
     return v;
 }
 
-struct WindowFixture : ::testing::Test {
-    void SetUp() override
-    {
-        Language::instance().set(QStringLiteral("en"));
-        window = std::make_unique<MainWindow>(&catalog(), nullptr);
-        window->resize(1440, 900);
-        window->show();
-        QCoreApplication::processEvents();
-    }
-    void TearDown() override
-    {
-        window.reset();
-        Language::instance().set(QStringLiteral("en"));
-    }
-    std::unique_ptr<MainWindow> window;
-};
+using WindowFixture = WindowTest;
 
 } // namespace
 
