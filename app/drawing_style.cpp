@@ -3,6 +3,8 @@
 #include <QFontMetricsF>
 #include <QPainter>
 
+#include <cmath>
+
 namespace cgstep {
 
 QColor paletteColour(int i)
@@ -47,6 +49,18 @@ QPen penFor(cg::Emphasis e, const QColor& colour)
     pen.setJoinStyle(Qt::RoundJoin);
     pen.setCapStyle(Qt::RoundCap);
     return pen;
+}
+
+void drawArrowHead(QPainter& p, QPointF from, QPointF to)
+{
+    const QPointF dir = to - from;
+    const double len = std::hypot(dir.x(), dir.y());
+    if (len < 4) return;
+    const QPointF u = dir / len, n(-u.y(), u.x());
+    p.save();
+    p.setBrush(p.pen().color());
+    p.drawPolygon(QPolygonF{to, to - 11 * u + 4.5 * n, to - 11 * u - 4.5 * n});
+    p.restore();
 }
 
 void drawLegend(QPainter& p, const QFont& font, const QList<LegendEntry>& entries)

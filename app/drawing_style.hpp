@@ -26,6 +26,9 @@ QColor colourFor(const QHash<QString, QColor>& colours, const std::string& name,
 // The pen a line of this emphasis is drawn with.
 QPen penFor(cg::Emphasis e, const QColor& colour);
 
+// A filled arrowhead at `to`, pointing away from `from`, in the painter's pen colour.
+void drawArrowHead(QPainter& p, QPointF from, QPointF to);
+
 struct LegendEntry {
     QString label;
     QColor colour;

@@ -36,7 +36,7 @@ private:
         QSlider* slider = nullptr;    // a number: slider and spin box
         QDoubleSpinBox* spin = nullptr;
         QComboBox* combo = nullptr;   // a choice
-        const cg::ParamSpec* spec;
+        const cg::ParamSpec* spec = nullptr;
     };
     void rebuild(const QStringList& names);
     void retranslate();

@@ -15,7 +15,6 @@ namespace cgstep {
 
 namespace {
 
-const QColor kReference = kReferenceColour;
 const QColor kHighlight = kHighlightColour;
 const QColor kGrid(0xe4, 0xe4, 0xe4);
 const QColor kAxis(0x40, 0x40, 0x40);
@@ -229,24 +228,12 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
         }
     if (pts.empty()) return;
 
-    QPen pen(d.colour, 2.6);
+    QPen pen = penFor(r.emphasis, d.colour);
     QColor fill = d.colour;
     fill.setAlpha(44);
-    switch (r.emphasis) {
-    case cg::Emphasis::Reference:
-        pen = QPen(kReference, 1.6, Qt::DashLine);
-        fill = QColor(0, 0, 0, 14);
-        break;
-    case cg::Emphasis::Intermediate:
-        pen = QPen(d.colour, 1.8, Qt::DashLine);
-        fill = Qt::transparent;
-        break;
-    case cg::Emphasis::Highlight:
-        fill = Qt::transparent; // an outline to look at (a window, a viewport), not a shape
-        break;
-    default: break;
-    }
-    pen.setJoinStyle(Qt::RoundJoin);
+    if (r.emphasis == cg::Emphasis::Reference) fill = QColor(0, 0, 0, 14);
+    // Stages on the way and highlighted outlines (a window, a viewport) are lines, not shapes.
+    if (r.emphasis == cg::Emphasis::Intermediate || r.emphasis == cg::Emphasis::Highlight) fill = Qt::transparent;
 
     auto outline = [&](std::size_t from, std::size_t n, bool markFirst) {
         QPolygonF poly;
@@ -323,15 +310,9 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
     case cg::Shape::Arrows: {
         pen.setStyle(Qt::SolidLine);
         p.setPen(pen);
-        p.setBrush(pen.color());
         for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
-            const QPointF a = pts[i], b = pts[i + 1];
-            p.drawLine(a, b);
-            const QPointF dir = b - a;
-            const double len = std::hypot(dir.x(), dir.y());
-            if (len < 1) continue;
-            const QPointF u = dir / len, n(-u.y(), u.x());
-            p.drawPolygon(QPolygonF{b, b - 12 * u + 5 * n, b - 12 * u - 5 * n});
+            p.drawLine(pts[i], pts[i + 1]);
+            drawArrowHead(p, pts[i], pts[i + 1]);
         }
         break;
     }

@@ -143,13 +143,7 @@ void SpaceView::drawRecord(QPainter& p, const Drawing& d) const
             if (r.shape != cg::Shape::Arrows) continue;
             const cg::Vec3 ea = toEye(pts[i]), eb = toEye(pts[i + 1]);
             if (ea.z <= 0.05 * radius_ || eb.z <= 0.05 * radius_) continue;
-            const QPointF a = toPixels(ea), b = toPixels(eb), dir = b - a;
-            const double len = std::hypot(dir.x(), dir.y());
-            if (len < 4) continue;
-            const QPointF u = dir / len, n(-u.y(), u.x());
-            p.setBrush(pen.color());
-            p.drawPolygon(QPolygonF{b, b - 11 * u + 4.5 * n, b - 11 * u - 4.5 * n});
-            p.setBrush(Qt::NoBrush);
+            drawArrowHead(p, toPixels(ea), toPixels(eb));
         }
         break;
     case cg::Shape::Polygon:

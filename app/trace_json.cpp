@@ -42,6 +42,13 @@ QString emphasisName(cg::Emphasis e)
     return {};
 }
 
+QJsonArray strings(const std::vector<std::string>& v)
+{
+    QJsonArray a;
+    for (const auto& s : v) a.append(QString::fromStdString(s));
+    return a;
+}
+
 QJsonObject matrixJson(const cg::MatrixRecord& m)
 {
     QJsonArray rows, symbolic;
@@ -56,11 +63,7 @@ QJsonObject matrixJson(const cg::MatrixRecord& m)
     }
     QJsonObject o{{"type", "matrix"}, {"name", QString::fromStdString(m.name)}, {"rows", rows}};
     if (!m.symbolic.empty()) o.insert(QStringLiteral("symbolic"), symbolic);
-    if (m.isProduct()) {
-        QJsonArray f;
-        for (const auto& n : m.factors) f.append(QString::fromStdString(n));
-        o.insert(QStringLiteral("product_of"), f);
-    }
+    if (m.isProduct()) o.insert(QStringLiteral("product_of"), strings(m.factors));
     return o;
 }
 
@@ -80,11 +83,7 @@ QJsonObject pointsJson(const cg::PointsRecord& p)
     QJsonObject o{{"type", "points"}, {"name", QString::fromStdString(p.name)}, {"points", pts},
                   {"shape", shapeName(p.shape)}, {"emphasis", emphasisName(p.emphasis)}};
     if (p.shape == cg::Shape::Polygons) o.insert(QStringLiteral("group"), p.group);
-    if (!p.texts.empty()) {
-        QJsonArray t;
-        for (const auto& s : p.texts) t.append(QString::fromStdString(s));
-        o.insert(QStringLiteral("texts"), t);
-    }
+    if (!p.texts.empty()) o.insert(QStringLiteral("texts"), strings(p.texts));
     return o;
 }
 

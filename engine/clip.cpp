@@ -25,8 +25,7 @@ std::string outcodeBits(std::uint8_t c)
 
 void recordWindowRegions(Recorder& rec, const Rect& w)
 {
-    const std::array<Vec2, 4> window = {{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}}};
-    rec.points("window", window, Shape::Polygon, Emphasis::Reference);
+    rec.points("window", corners(w), Shape::Polygon, Emphasis::Reference);
     // The edges' lines reach a little past the window: enough to show the nine regions.
     const double reach = 0.6 * std::max(w.width(), w.height()), ex = reach, ey = reach;
     const std::array<Vec2, 8> lines = {{{w.xmin, w.ymin - ey}, {w.xmin, w.ymax + ey},

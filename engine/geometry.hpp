@@ -1,6 +1,8 @@
 // Points and rectangles of the plane and of space.
 #pragma once
 
+#include <array>
+
 namespace cg {
 
 struct Vec2 {
@@ -25,5 +27,11 @@ struct Rect {
     double height() const { return ymax - ymin; }
     friend bool operator==(const Rect&, const Rect&) = default;
 };
+
+// A rectangle's corners counter-clockwise from (xmin, ymin), as a polygon.
+inline std::array<Vec2, 4> corners(const Rect& r)
+{
+    return {{{r.xmin, r.ymin}, {r.xmax, r.ymin}, {r.xmax, r.ymax}, {r.xmin, r.ymax}}};
+}
 
 } // namespace cg

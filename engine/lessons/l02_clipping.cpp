@@ -31,11 +31,6 @@ ClipScene figure26()
     return s;
 }
 
-std::array<Vec2, 4> corners(const Rect& w)
-{
-    return {{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}}};
-}
-
 class ClippingLesson final : public LessonProgram {
 public:
     std::string_view id() const override { return "L02"; }

@@ -46,11 +46,6 @@ std::vector<Vec2> picture()
     return e;
 }
 
-std::array<Vec2, 4> corners(const Rect& w)
-{
-    return {{{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}}};
-}
-
 // A circle of `r` dots about the screen's centre, drawn in physical units (dots × dot size),
 // with x multiplied by `factor`: 1 draws what the program thinks is a circle, SCF a circle.
 std::vector<Vec2> circleOnScreen(const Display& d, double factor, Vec2 offset, double unit)

@@ -192,8 +192,7 @@ public:
         const double L = 320, M = 240;
         rec.scalar("L", L, "L = 640 / 2");
         rec.scalar("M", M, "M = 480 / 2");
-        const std::array<Vec2, 4> frame = {{{0, 0}, {640, 0}, {640, 480}, {0, 480}}};
-        rec.points("screen_640", frame, Shape::Polygon, Emphasis::Reference);
+        rec.points("screen_640", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
         std::vector<Vec2> px;
         for (Vec2 q : scaled(projectEdges(h, E, d, 0.1 * d), 1 / S)) px.push_back({L + L * q.x, M - L * q.y});
         rec.points("house_pixels", px, Shape::Segments, Emphasis::Result);
@@ -208,7 +207,7 @@ public:
         for (auto [name, k] : {std::pair{"perspective", 1.0}, std::pair{"farther", 4.0}}) {
             const Viewer far{theta, phi, k * D, k * d, S, 0.1 * k * d};
             rec.points(name, projectEdges(h, applyAll(V, far.v().T), k * d, 0.1 * k * d), Shape::Segments,
-                       k == 1.0 ? Emphasis::Intermediate : Emphasis::Intermediate);
+                       Emphasis::Intermediate);
         }
         std::vector<Vec2> par;
         for (const Vec3& q : h.edgePoints(E)) par.push_back({d / D * q.x, d / D * q.y});

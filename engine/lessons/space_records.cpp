@@ -27,8 +27,7 @@ StepOptions spaceStep()
 
 void recordScreenEdge(Recorder& rec, double S)
 {
-    const std::array<Vec2, 4> edge = {{{-S, -S}, {S, -S}, {S, S}, {-S, S}}};
-    rec.points("screen_edge", edge, Shape::Polygon, Emphasis::Reference);
+    rec.points("screen_edge", corners({-S, -S, S, S}), Shape::Polygon, Emphasis::Reference);
 }
 
 void recordWorldAxes(Recorder& rec, double length)
