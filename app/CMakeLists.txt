@@ -1,26 +1,27 @@
-# cgstep_app: the Qt side (lesson files, views, command line), as a library so that the
-# tests drive the same code as the `cgstep` binary.
+# cgstep_app: the Qt side, as a library so that the tests drive the same code as the `cgstep`
+# binary. Folders by role: session (lesson files, the walk, languages), views, panels, window,
+# cli; includes are rooted here ("views/plane_view.hpp").
 add_library(cgstep_app STATIC
-  chart_view.cpp
-  cli.cpp
-  export.cpp
-  json_locate.cpp
-  language.cpp
-  lesson_catalog.cpp
-  lesson_session.cpp
-  lesson_text.cpp
-  main_window.cpp
-  matrix_panel.cpp
-  number_format.cpp
-  drawing_style.cpp
-  param_panel.cpp
-  plane_view.cpp
-  scene_file.cpp
-  space_view.cpp
-  step_bar.cpp
-  text_panel.cpp
-  trace_json.cpp
-  trace_text.cpp
+  cli/cli.cpp
+  cli/trace_json.cpp
+  cli/trace_text.cpp
+  panels/matrix_panel.cpp
+  panels/param_panel.cpp
+  panels/step_bar.cpp
+  panels/text_panel.cpp
+  session/json_locate.cpp
+  session/language.cpp
+  session/lesson_catalog.cpp
+  session/lesson_session.cpp
+  session/lesson_text.cpp
+  session/number_format.cpp
+  session/scene_file.cpp
+  views/chart_view.cpp
+  views/drawing_style.cpp
+  views/plane_view.cpp
+  views/space_view.cpp
+  window/export.cpp
+  window/main_window.cpp
 )
 target_include_directories(cgstep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgstep_app PUBLIC cgstep_engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg
@@ -48,5 +49,5 @@ qt_add_translations(cgstep_app
   LUPDATE_OPTIONS -no-obsolete -locations none
 )
 
-qt_add_executable(cgstep main.cpp)
+qt_add_executable(cgstep cli/main.cpp)
 target_link_libraries(cgstep PRIVATE cgstep_app)

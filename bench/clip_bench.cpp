@@ -1,6 +1,6 @@
 // Clipping throughput (segments per second), with and without the recorder: the same
 // clipSegment, so the difference is what the stepped walk costs.
-#include "clip.hpp"
+#include "algorithms/clip.hpp"
 
 #include <benchmark/benchmark.h>
 #include <random>

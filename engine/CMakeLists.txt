@@ -1,18 +1,20 @@
 # cgstep_engine: the algorithms, their records and the lesson programs. No Qt.
+# Folders by role: core (geometry, matrices, records, programs), transforms, algorithms,
+# models, lessons; includes are rooted here ("core/record.hpp").
 add_library(cgstep_engine STATIC
-  angles.cpp
-  clip.cpp
-  matrix.hpp
-  nest_square.cpp
-  program.cpp
-  record.cpp
-  spherical.cpp
-  text.cpp
-  transform2d.cpp
-  transform3d.cpp
-  viewing.cpp
-  viewport.cpp
-  wireframe.cpp
+  core/angles.cpp
+  algorithms/clip.cpp
+  core/matrix.hpp
+  algorithms/nest_square.cpp
+  core/program.cpp
+  core/record.cpp
+  transforms/spherical.cpp
+  core/text.cpp
+  transforms/transform2d.cpp
+  transforms/transform3d.cpp
+  transforms/viewing.cpp
+  transforms/viewport.cpp
+  models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp
   lessons/l03_screen.cpp

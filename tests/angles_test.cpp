@@ -1,5 +1,5 @@
 // sinDeg and cosDeg: exact where a student checks by hand, std::sin elsewhere.
-#include "angles.hpp"
+#include "core/angles.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // L02's outcode clipping (§2.1.4.1): codes in the nine regions and on every edge and corner,
 // fig 2.6's six cases worked by hand, awkward segments, and thousands of seeded random segments
 // against an independent parametric clip written here.
-#include "clip.hpp"
+#include "algorithms/clip.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

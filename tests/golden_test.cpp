@@ -2,11 +2,11 @@
 // parameters, compared with tests/golden/Lxx.json (strings exactly, numbers to 1e-12). They
 // guard the lessons' numbers through refactors; CGSTEP_UPDATE_GOLDEN=1 rewrites the files, and
 // the commit that does so says which records changed and why.
-#include "cli.hpp"
-#include "lesson_catalog.hpp"
-#include "lesson_session.hpp"
-#include "scene_file.hpp"
-#include "trace_json.hpp"
+#include "cli/cli.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "session/scene_file.hpp"
+#include "cli/trace_json.hpp"
 
 #include <QDir>
 #include <QFile>

@@ -2,14 +2,14 @@
 // outcodes follow; draw a rectangle to zoom and step back to undo it; open a scene file.
 #include "window_fixture.hpp"
 
-#include "language.hpp"
-#include "lesson_catalog.hpp"
-#include "lesson_session.hpp"
-#include "main_window.hpp"
-#include "matrix_panel.hpp"
-#include "chart_view.hpp"
-#include "plane_view.hpp"
-#include "space_view.hpp"
+#include "session/language.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "window/main_window.hpp"
+#include "panels/matrix_panel.hpp"
+#include "views/chart_view.hpp"
+#include "views/plane_view.hpp"
+#include "views/space_view.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>

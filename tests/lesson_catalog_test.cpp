@@ -1,7 +1,7 @@
 // The lesson loader on the built-in lessons and on broken copies of them: a broken file is
 // named with its line and problem, and the lessons that are fine still load.
-#include "language.hpp"
-#include "lesson_catalog.hpp"
+#include "session/language.hpp"
+#include "session/lesson_catalog.hpp"
 
 #include <QDir>
 #include <QFile>

@@ -1,5 +1,5 @@
 // The Markdown side of a lesson: titles, step sections and their lines, placeholders.
-#include "lesson_text.hpp"
+#include "session/lesson_text.hpp"
 
 #include <gtest/gtest.h>
 

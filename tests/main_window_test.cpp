@@ -2,17 +2,17 @@
 // the engine's numbers, the keys, the live language switch and what is remembered.
 #include "window_fixture.hpp"
 
-#include "language.hpp"
-#include "lesson_catalog.hpp"
-#include "lesson_session.hpp"
-#include "main_window.hpp"
-#include "matrix_panel.hpp"
-#include "param_panel.hpp"
-#include "chart_view.hpp"
-#include "plane_view.hpp"
-#include "space_view.hpp"
-#include "step_bar.hpp"
-#include "text_panel.hpp"
+#include "session/language.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "window/main_window.hpp"
+#include "panels/matrix_panel.hpp"
+#include "panels/param_panel.hpp"
+#include "views/chart_view.hpp"
+#include "views/plane_view.hpp"
+#include "views/space_view.hpp"
+#include "panels/step_bar.hpp"
+#include "panels/text_panel.hpp"
 
 #include <QDoubleSpinBox>
 #include <QListWidget>

@@ -1,7 +1,7 @@
 // Fig 3.1, the nest: each square's corners lie on the previous square's edges at fraction μ.
-#include "nest_square.hpp"
+#include "algorithms/nest_square.hpp"
 
-#include "angles.hpp"
+#include "core/angles.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

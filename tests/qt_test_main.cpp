@@ -1,6 +1,6 @@
 // The main of every Qt-side test binary: a QApplication on the offscreen platform, set here
 // because gtest_discover_tests runs the binary at build time, where CTest's environment is not.
-#include "language.hpp"
+#include "session/language.hpp"
 
 #include <QApplication>
 #include <QFont>

@@ -1,7 +1,7 @@
 // Scene files (--scene, File → Open scene…): a good file read exactly; a bad one refused with
 // one message that names the file, the line and the field.
-#include "json_locate.hpp"
-#include "scene_file.hpp"
+#include "session/json_locate.hpp"
+#include "session/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The JSON trace's schema (what `cgstep trace L01 --json` prints) and L01's matrices in it.
-#include "lesson_catalog.hpp"
-#include "lesson_session.hpp"
-#include "trace_json.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "cli/trace_json.hpp"
 
 #include <QJsonArray>
 #include <QJsonDocument>

@@ -1,7 +1,7 @@
 // L01's matrices (§2.1.1–2.1.3) against values worked by hand, and the composite's fixed point.
-#include "transform2d.hpp"
+#include "transforms/transform2d.hpp"
 
-#include "angles.hpp"
+#include "core/angles.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

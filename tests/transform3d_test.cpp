@@ -1,7 +1,7 @@
 // L04: spherical ↔ rectangular coordinates (§2.2, fig 2.8) and each 4×4 matrix of §2.2.1
 // against a case worked by hand.
-#include "spherical.hpp"
-#include "transform3d.hpp"
+#include "transforms/spherical.hpp"
+#include "transforms/transform3d.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

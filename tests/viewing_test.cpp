@@ -1,10 +1,10 @@
 // L06 and L07: the viewing transform T = T1·T2·T3·T4 against its closed form (§2.2.3.2), its
 // checks (eye to the origin, origin to (0, 0, D), det −1, an orthonormal 3×3), the central
 // projection, points at and behind the eye, and the normalised depth (§2.2.4).
-#include "viewing.hpp"
+#include "transforms/viewing.hpp"
 
-#include "angles.hpp"
-#include "transform3d.hpp"
+#include "core/angles.hpp"
+#include "transforms/transform3d.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // L03: window → viewport (§2.1.4.2), the y flip (§2.1.4.3) and the Screen Coordinate Factor,
 // against mappings worked by hand.
-#include "viewport.hpp"
+#include "transforms/viewport.hpp"
 
 #include <gtest/gtest.h>
 #include <random>

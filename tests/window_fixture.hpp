@@ -2,10 +2,10 @@
 // tests that drive the app as a user does.
 #pragma once
 
-#include "language.hpp"
-#include "lesson_catalog.hpp"
-#include "lesson_session.hpp"
-#include "main_window.hpp"
+#include "session/language.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "window/main_window.hpp"
 
 #include <QCoreApplication>
 #include <gtest/gtest.h>

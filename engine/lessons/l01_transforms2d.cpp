@@ -1,9 +1,9 @@
 // L01 · 2D transforms (§2.1.1–2.1.3, figs 2.1–2.4, fig 3.1): the 2×2 forms, translation as
 // an addition, the 3×3 homogeneous forms, the composite T1·T2·T3 and the nested square.
-#include "lessons.hpp"
+#include "lessons/lessons.hpp"
 
-#include "../nest_square.hpp"
-#include "../transform2d.hpp"
+#include "algorithms/nest_square.hpp"
+#include "transforms/transform2d.hpp"
 
 #include <array>
 #include <cmath>

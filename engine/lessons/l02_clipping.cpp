@@ -1,8 +1,8 @@
 // L02 · Window clipping with outcodes (§2.1.4.1, figs 2.5, 2.6): a window and six segments,
 // one for each case the thesis names, each walked through its outcode decisions.
-#include "lessons.hpp"
+#include "lessons/lessons.hpp"
 
-#include "../clip.hpp"
+#include "algorithms/clip.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,13 +1,13 @@
 // L03 · To the screen (§2.1.4.2–2.1.4.4, fig 2.7): window → viewport as Tw · S · Tv, the
 // distortion when S1 ≠ S2, the y flip and the origin at (L, M), the Screen Coordinate Factor
 // of non-square dots, and zooming by shrinking the window.
-#include "lessons.hpp"
-#include "../text.hpp"
+#include "lessons/lessons.hpp"
+#include "core/text.hpp"
 
-#include "../angles.hpp"
-#include "../clip.hpp"
-#include "../transform2d.hpp"
-#include "../viewport.hpp"
+#include "core/angles.hpp"
+#include "algorithms/clip.hpp"
+#include "transforms/transform2d.hpp"
+#include "transforms/viewport.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,12 +1,12 @@
 // L04 · 3D coordinates and 4×4 transforms (§2.2, §2.2.1, fig 2.8): rectangular and spherical
 // coordinates both ways; the 4×4 matrix in its three parts; translation, scaling, the three
 // reflections, the three rotations and a sequence of them, each applied to the house.
-#include "lessons.hpp"
-#include "../text.hpp"
+#include "lessons/lessons.hpp"
+#include "core/text.hpp"
 
-#include "../spherical.hpp"
-#include "../transform3d.hpp"
-#include "space_records.hpp"
+#include "transforms/spherical.hpp"
+#include "transforms/transform3d.hpp"
+#include "lessons/space_records.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,9 +1,9 @@
 // L05 · Moving the axes instead of the points (§2.2.2, figs 2.9, 2.10): holding a point still
 // and moving the coordinate system is the inverse transform.
-#include "lessons.hpp"
+#include "lessons/lessons.hpp"
 
-#include "../transform3d.hpp"
-#include "space_records.hpp"
+#include "transforms/transform3d.hpp"
+#include "lessons/space_records.hpp"
 
 #include <cmath>
 

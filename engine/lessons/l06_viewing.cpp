@@ -2,11 +2,11 @@
 // triangles; T1, T2, T3, T4 one at a time with the eye's axes moving as in fig 2.13; the
 // composite T; every vertex in eye coordinates and on the screen; d/S, pixels, and the
 // parallel projection as the limit. Nothing at or behind the eye is divided blindly.
-#include "lessons.hpp"
-#include "../text.hpp"
+#include "lessons/lessons.hpp"
+#include "core/text.hpp"
 
-#include "../transform3d.hpp"
-#include "space_records.hpp"
+#include "transforms/transform3d.hpp"
+#include "lessons/space_records.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,10 +1,10 @@
 // L07 · Perspective depth (§2.2.4): with eye-space depth in [K1, K2], Z' = α − β/Ze maps K1 to
 // 0 and K2 to 1. It is a function of 1/Ze, linear across the screen, and it crowds its
 // precision near K1.
-#include "lessons.hpp"
-#include "../text.hpp"
+#include "lessons/lessons.hpp"
+#include "core/text.hpp"
 
-#include "../viewing.hpp"
+#include "transforms/viewing.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,7 +1,7 @@
 // One function per lesson program; registry.cpp lists them in lesson order.
 #pragma once
 
-#include "../program.hpp"
+#include "core/program.hpp"
 
 namespace cg {
 

@@ -1,6 +1,6 @@
-#include "space_records.hpp"
+#include "lessons/space_records.hpp"
 
-#include "../transform3d.hpp"
+#include "transforms/transform3d.hpp"
 
 #include <array>
 

@@ -2,9 +2,9 @@
 // the world view) and as the eye sees it on the screen (for the screen view).
 #pragma once
 
-#include "../record.hpp"
-#include "../viewing.hpp"
-#include "../wireframe.hpp"
+#include "core/record.hpp"
+#include "transforms/viewing.hpp"
+#include "models/wireframe.hpp"
 
 #include <string>
 #include <vector>

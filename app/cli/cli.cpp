@@ -1,0 +1,481 @@
+#include "cli/cli.hpp"
+
+#include "window/export.hpp"
+#include "session/language.hpp"
+#include "session/lesson_catalog.hpp"
+#include "session/lesson_session.hpp"
+#include "window/main_window.hpp"
+#include "session/number_format.hpp"
+#include "session/scene_file.hpp"
+#include "cli/trace_json.hpp"
+#include "cli/trace_text.hpp"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFont>
+#include <QJsonDocument>
+#include <QLocale>
+#include <QRegularExpression>
+#include <QSettings>
+#include <QTimer>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <unistd.h>
+
+namespace cgstep {
+
+namespace {
+
+constexpr int kBadInput = 2;
+
+// Options that take a value, so that the command word can be found before Qt starts.
+const QStringList kValueOptions = {"--lessons", "--lang", "--lesson", "--step", "--set",
+                                   "--scene",   "--out",  "--size",   "--scale"};
+const QStringList kCommands = {"lessons", "trace", "export"};
+
+void printOut(const QString& s) { std::fputs(s.toUtf8().constData(), stdout); }
+void printErr(const QString& s) { std::fputs(s.toUtf8().constData(), stderr); }
+
+int fail(const QString& message)
+{
+    printErr(QStringLiteral("cgstep: ") + message + u'\n');
+    return kBadInput;
+}
+
+// The first argument that is neither an option nor an option's value.
+QString commandWord(int argc, char** argv)
+{
+    for (int i = 1; i < argc; ++i) {
+        const QString a = QString::fromLocal8Bit(argv[i]);
+        if (a.startsWith(u'-')) {
+            if (kValueOptions.contains(a)) ++i;
+            continue;
+        }
+        return a;
+    }
+    return {};
+}
+
+bool hasFlag(int argc, char** argv, std::initializer_list<const char*> names)
+{
+    for (int i = 1; i < argc; ++i)
+        for (const char* n : names)
+            if (qstrcmp(argv[i], n) == 0) return true;
+    return false;
+}
+
+QString usage()
+{
+    return QStringLiteral(
+        "Usage:\n"
+        "  cgstep [--lesson ID] [--step STEP] [--set NAME=VALUE]... [--scene FILE] [--lang th|en]\n"
+        "      Open the window (on the last lesson and step, or the ones given).\n"
+        "  cgstep lessons [--lang th|en]\n"
+        "      List the lessons: id and title.\n"
+        "  cgstep trace LESSON [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
+        "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
+        "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale 2]\n"
+        "                [--set NAME=VALUE]... [--scene FILE]\n"
+        "      Write one PNG of the whole window per step, named in step order.\n"
+        "\n"
+        "Options:\n"
+        "  --lessons DIR       read the lessons from DIR instead of the built-in ones\n"
+        "  --measure-startup   open the window, print the time to its first frame, and quit\n"
+        "  -h, --help          show this help\n"
+        "  -v, --version       show the version\n"
+        "\n"
+        "A STEP is a step's number (from 1) or its id; a LESSON is an id such as L01.\n"
+        "A scene FILE is JSON: for L02 {\"window\": [xmin, ymin, xmax, ymax], \"segments\": [[x1, y1, x2, y2], ...]},\n"
+        "for L03 {\"zooms\": [[xmin, ymin, xmax, ymax], ...]}. A choice is given by its id (--set display=hercules).\n"
+        "Errors in the input print one line and exit with code 2.\n");
+}
+
+struct Options {
+    QCommandLineParser parser;
+    QCommandLineOption lessons{QStringLiteral("lessons"), {}, QStringLiteral("DIR")};
+    QCommandLineOption lang{QStringLiteral("lang"), {}, QStringLiteral("LANG")};
+    QCommandLineOption lesson{QStringLiteral("lesson"), {}, QStringLiteral("ID")};
+    QCommandLineOption step{QStringLiteral("step"), {}, QStringLiteral("STEP")};
+    QCommandLineOption set{QStringLiteral("set"), {}, QStringLiteral("NAME=VALUE")};
+    QCommandLineOption scene{QStringLiteral("scene"), {}, QStringLiteral("FILE")};
+    QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
+    QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
+    QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
+    QCommandLineOption json{QStringLiteral("json")};
+    QCommandLineOption measure{QStringLiteral("measure-startup")};
+    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
+    QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};
+
+    Options()
+    {
+        parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+        parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, json, measure, help, version});
+    }
+};
+
+QString describeRange(const cg::ParamSpec& p)
+{
+    if (p.kind == cg::ParamKind::Choice) {
+        QStringList ids;
+        for (const auto& c : p.choices) ids << QString::fromStdString(c);
+        return QStringLiteral("one of %1").arg(ids.join(QStringLiteral(", ")));
+    }
+    if (p.kind == cg::ParamKind::Integer)
+        return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
+    return QStringLiteral("%1 to %2%3").arg(formatNumber(p.min), formatNumber(p.max),
+                                            p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
+}
+
+QStringList paramNames(const cg::LessonProgram& program)
+{
+    QStringList out;
+    for (const auto& p : program.params()) out << QString::fromStdString(p.name);
+    return out;
+}
+
+LessonCatalog loadCatalog(const Options& o)
+{
+    LessonCatalog c = loadLessonCatalog(o.parser.isSet(o.lessons) ? o.parser.value(o.lessons) : QStringLiteral(":/lessons"));
+    for (const LessonProblem& p : c.problems) printErr(QStringLiteral("cgstep: ") + p.text() + u'\n');
+    return c;
+}
+
+// The step index for STEP (a number from 1 or an id), or −1 with *error set.
+int stepIndex(const LessonSession& s, const QString& step, QString* error)
+{
+    const int i = s.indexOfStep(step);
+    if (i < 0) {
+        QStringList ids;
+        for (const cg::Step& st : s.steps()) ids << QString::fromStdString(st.id);
+        *error = QStringLiteral("%1 has no step '%2' (steps: 1 to %3, or %4)")
+                     .arg(s.lesson()->id, step).arg(s.stepCount()).arg(ids.join(QStringLiteral(", ")));
+    }
+    return i;
+}
+
+// The scene of --scene FILE, or the lesson's own when the option is not given.
+std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QString* error)
+{
+    const cg::Scene like = lesson.program->defaultScene();
+    if (!o.parser.isSet(o.scene)) return like;
+    if (!lesson.program->takesScene()) {
+        *error = QStringLiteral("%1 takes no scene file (--scene)").arg(lesson.id);
+        return std::nullopt;
+    }
+    return readSceneFile(o.parser.value(o.scene), like, error);
+}
+
+int runLessons(const Options& o)
+{
+    const LessonCatalog catalog = loadCatalog(o);
+    const QString lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
+    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
+    for (const Lesson& l : catalog.lessons)
+        printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
+    return 0;
+}
+
+int runTrace(const Options& o, const QStringList& args)
+{
+    if (args.size() < 2) return fail(QStringLiteral("trace needs a lesson id, as in: cgstep trace L01 --json"));
+    if (args.size() > 2) return fail(QStringLiteral("trace takes one lesson; unexpected '%1'").arg(args[2]));
+    const LessonCatalog catalog = loadCatalog(o);
+    QString error;
+    const Lesson* lesson = findLessonOrExplain(catalog, args[1], &error);
+    if (!lesson) return fail(error);
+    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error);
+    if (!params) return fail(error);
+    const auto scene = sceneOption(o, *lesson, &error);
+    if (!scene) return fail(error);
+    LessonSession session;
+    session.setLesson(lesson);
+    session.setParams(*params);
+    session.setScene(*scene);
+    int only = -1;
+    if (o.parser.isSet(o.step) && (only = stepIndex(session, o.parser.value(o.step), &error)) < 0) return fail(error);
+    if (o.parser.isSet(o.json)) {
+        const QJsonObject j = traceToJson(lesson->id, session.params(), session.steps(), only);
+        printOut(QString::fromUtf8(QJsonDocument(j).toJson(QJsonDocument::Indented)));
+    } else {
+        printOut(traceToText(lesson->id, session.params(), session.steps(), only));
+    }
+    return 0;
+}
+
+bool parseSize(const QString& s, QSize* size)
+{
+    static const QRegularExpression re(QStringLiteral("^(\\d{2,5})[xX](\\d{2,5})$"));
+    const auto m = re.match(s);
+    if (!m.hasMatch()) return false;
+    *size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    return size->width() >= 320 && size->height() >= 240 && size->width() <= 8000 && size->height() <= 8000;
+}
+
+void setUpApplicationLook(QApplication& app)
+{
+    // A Latin family first and Thai ones after it, so that both scripts look the same everywhere.
+    QFont f = app.font();
+    f.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("Waree"), QStringLiteral("Loma"),
+                   QStringLiteral("Garuda"), QStringLiteral("Noto Sans Thai")});
+    f.setPointSizeF(std::max(10.5, f.pointSizeF()));
+    app.setFont(f);
+}
+
+int runExport(QApplication& app, const Options& o, const QStringList& args)
+{
+    setUpApplicationLook(app);
+    if (args.size() < 2) return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
+    if (args.size() > 2) return fail(QStringLiteral("export takes one lesson or 'all'; unexpected '%1'").arg(args[2]));
+    if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
+    ExportOptions opt;
+    opt.outDir = o.parser.value(o.out);
+    opt.lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
+    if (!Language::isKnown(opt.lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
+    if (o.parser.isSet(o.size) && !parseSize(o.parser.value(o.size), &opt.size))
+        return fail(QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)")
+                        .arg(o.parser.value(o.size)));
+    if (o.parser.isSet(o.scale)) {
+        bool ok = false;
+        opt.scale = o.parser.value(o.scale).toDouble(&ok);
+        if (!ok || !(opt.scale >= 0.5 && opt.scale <= 4))
+            return fail(QStringLiteral("--scale '%1' is not a number from 0.5 to 4").arg(o.parser.value(o.scale)));
+    }
+    const LessonCatalog catalog = loadCatalog(o);
+    std::vector<const Lesson*> lessons;
+    QString error;
+    if (args[1] == QLatin1String("all")) {
+        for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
+    } else if (const Lesson* l = findLessonOrExplain(catalog, args[1], &error)) {
+        lessons.push_back(l);
+    } else {
+        return fail(error);
+    }
+    std::optional<cg::Params> params;
+    std::optional<cg::Scene> scene;
+    if (lessons.size() == 1) {
+        if (!(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error))) return fail(error);
+        if (!(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
+    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
+        return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
+    }
+
+    // Batch mode: the language is set before any widget exists.
+    Language::instance().set(opt.lang);
+    MainWindow window(&catalog, nullptr);
+    window.setAttribute(Qt::WA_DontShowOnScreen);
+    window.resize(opt.size);
+    window.show();
+    int total = 0;
+    for (const Lesson* l : lessons) {
+        window.openLesson(l->id);
+        if (params) window.session()->setParams(*params);
+        if (scene) window.session()->setScene(*scene);
+        const QStringList files = exportLessonSteps(window, *l, opt, &error);
+        total += static_cast<int>(files.size());
+        if (!error.isEmpty()) return fail(error);
+        printOut(QStringLiteral("%1: %2 screenshots in %3\n").arg(l->id).arg(files.size()).arg(QDir::toNativeSeparators(opt.outDir)));
+    }
+    return total > 0 ? 0 : fail(QStringLiteral("no lesson to export"));
+}
+
+QString initialLanguage(const Options& o, QSettings* settings)
+{
+    if (o.parser.isSet(o.lang)) return o.parser.value(o.lang);
+    if (settings && settings->contains(QStringLiteral("language"))) return settings->value(QStringLiteral("language")).toString();
+    return QLocale::system().language() == QLocale::Thai ? QStringLiteral("th") : QStringLiteral("en");
+}
+
+int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
+{
+    setUpApplicationLook(app);
+    const LessonCatalog catalog = loadCatalog(o);
+    // Tests and lesson recorders point CGSTEP_SETTINGS at a file of their own.
+    std::unique_ptr<QSettings> settings;
+    if (const QString path = qEnvironmentVariable("CGSTEP_SETTINGS"); !path.isEmpty())
+        settings = std::make_unique<QSettings>(path, QSettings::IniFormat);
+    else
+        settings = std::make_unique<QSettings>();
+    const QString lang = initialLanguage(o, settings.get());
+    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
+
+    QString error;
+    const Lesson* lesson = nullptr;
+    if (o.parser.isSet(o.lesson) && !(lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), &error)))
+        return fail(error);
+    std::optional<cg::Params> params;
+    if (o.parser.isSet(o.set)) {
+        if (!lesson) return fail(QStringLiteral("--set needs --lesson ID to say whose parameters they are"));
+        if (!(params = parseSettings(*lesson, o.parser.values(o.set), &error))) return fail(error);
+    }
+
+    std::optional<cg::Scene> scene;
+    if (o.parser.isSet(o.scene)) {
+        if (!lesson) return fail(QStringLiteral("--scene needs --lesson ID to say whose scene it is"));
+        if (!(scene = sceneOption(o, *lesson, &error))) return fail(error);
+    }
+
+    Language::instance().set(lang);
+    MainWindow window(&catalog, settings.get());
+    if (lesson) window.openLesson(lesson->id);
+    if (params) window.session()->setParams(*params);
+    if (scene) window.session()->setScene(*scene);
+    if (o.parser.isSet(o.step)) {
+        if (!lesson) return fail(QStringLiteral("--step needs --lesson ID"));
+        const int i = stepIndex(*window.session(), o.parser.value(o.step), &error);
+        if (i < 0) return fail(error);
+        window.session()->setStepIndex(i);
+    }
+    window.showProblems(catalog.problems);
+    if (o.parser.isSet(o.measure)) {
+        QObject::connect(&window, &MainWindow::firstFramePainted, &app, [&clock] {
+            printOut(QStringLiteral("first frame after %1 ms\n").arg(clock.elapsed()));
+            QTimer::singleShot(0, qApp, &QCoreApplication::quit);
+        });
+    }
+    window.show();
+    return app.exec();
+}
+
+// The offscreen platform says, at every window resize, that it "does not support
+// propagateSizeHints()": true and harmless, and it would bury cgstep's own messages.
+QtMessageHandler previousHandler = nullptr;
+
+void quietOffscreenNoise(QtMsgType type, const QMessageLogContext& context, const QString& message)
+{
+    if (message.contains(QLatin1String("propagateSizeHints"))) return;
+    if (previousHandler)
+        previousHandler(type, context, message);
+    else
+        std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
+}
+
+} // namespace
+
+const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error)
+{
+    if (const Lesson* l = catalog.find(id)) return l;
+    *error = QStringLiteral("unknown lesson '%1' (lessons: %2)").arg(id, catalog.ids().join(QStringLiteral(", ")));
+    return nullptr;
+}
+
+std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error)
+{
+    const cg::LessonProgram& program = *lesson.program;
+    cg::Params given;
+    for (const QString& s : settings) {
+        const qsizetype eq = s.indexOf(u'=');
+        if (eq <= 0) {
+            *error = QStringLiteral("--set '%1' is not NAME=VALUE").arg(s);
+            return std::nullopt;
+        }
+        const QString name = s.left(eq).trimmed(), text = s.mid(eq + 1).trimmed();
+        const cg::ParamSpec* spec = program.param(name.toStdString());
+        if (!spec) {
+            *error = QStringLiteral("%1 has no parameter '%2' (parameters: %3)")
+                         .arg(lesson.id, name, paramNames(program).join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+        bool ok = false;
+        double v = text.toDouble(&ok); // C locale: a dot for decimals
+        if (spec->kind == cg::ParamKind::Choice) {
+            // A choice by its id ("hercules"); its index is accepted too.
+            const int i = program.choiceIndex(spec->name, text.toStdString());
+            if (i >= 0) v = i, ok = true;
+            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
+                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
+                             .arg(lesson.id, text, name, describeRange(*spec));
+                return std::nullopt;
+            }
+        }
+        if (!ok) {
+            *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
+                         .arg(lesson.id, text, name, describeRange(*spec));
+            return std::nullopt;
+        }
+        switch (program.check(spec->name, v)) {
+        case cg::ParamProblem::None: break;
+        case cg::ParamProblem::NotFinite:
+        case cg::ParamProblem::OutOfRange:
+        case cg::ParamProblem::NotAnInteger:
+        case cg::ParamProblem::Unknown:
+            *error = QStringLiteral("%1: %2 = %3 is out of range (accepted: %4)")
+                         .arg(lesson.id, name, text, describeRange(*spec));
+            return std::nullopt;
+        }
+        given[spec->name] = v;
+    }
+    const cg::Params all = program.withDefaults(given);
+    if (const auto o = program.breachedOrder(all)) {
+        *error = QStringLiteral("%1: %2 = %3 must be less than %4 = %5")
+                     .arg(lesson.id, QString::fromStdString(o->lower), formatNumber(all.at(o->lower)),
+                          QString::fromStdString(o->upper), formatNumber(all.at(o->upper)));
+        return std::nullopt;
+    }
+    return all;
+}
+
+int runMain(int argc, char** argv)
+{
+    QElapsedTimer clock;
+    clock.start();
+    const QString command = commandWord(argc, argv);
+    const bool info = hasFlag(argc, argv, {"-h", "--help", "-v", "--version"});
+    const bool windowed = command.isEmpty() && !info;
+
+    // The arguments are checked before Qt starts, so that a typo never needs a display.
+    QStringList arguments;
+    for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
+    Options o;
+    if (!o.parser.parse(arguments)) return fail(o.parser.errorText() + QStringLiteral(" (see cgstep --help)"));
+    if (o.parser.isSet(o.help)) {
+        printOut(usage());
+        return 0;
+    }
+    if (o.parser.isSet(o.version)) {
+        printOut(QStringLiteral("cgstep %1\n").arg(QStringLiteral(CGSTEP_VERSION)));
+        return 0;
+    }
+    if (!command.isEmpty() && !kCommands.contains(command))
+        return fail(QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
+    if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
+        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang)));
+
+    // Without a window Qt must not look for a display: set before the application object exists.
+    if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    if (windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && qEnvironmentVariableIsEmpty("DISPLAY") &&
+        qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"))
+        return fail(QStringLiteral("no display to open a window on (DISPLAY is not set); "
+                                   "to write the screenshots instead: cgstep export L01 --out DIR"));
+
+    previousHandler = qInstallMessageHandler(quietOffscreenNoise);
+    // Qt warns on every start without XDG_RUNTIME_DIR (CI, ssh, cron); give it the folder it
+    // would pick itself, so that stderr carries only what cgstep says.
+    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
+        const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/runtime-" + QByteArray::number(getuid());
+        if (QDir().mkpath(QString::fromLocal8Bit(dir)) &&
+            QFile::setPermissions(QString::fromLocal8Bit(dir), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
+            qputenv("XDG_RUNTIME_DIR", dir);
+    }
+
+    std::unique_ptr<QCoreApplication> app;
+    if (windowed || command == QLatin1String("export"))
+        app = std::make_unique<QApplication>(argc, argv);
+    else
+        app = std::make_unique<QCoreApplication>(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("cgstep"));
+    QCoreApplication::setOrganizationName(QStringLiteral("cgstep"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(CGSTEP_VERSION));
+
+    const QStringList args = o.parser.positionalArguments();
+    if (command == QLatin1String("lessons")) return runLessons(o);
+    if (command == QLatin1String("trace")) return runTrace(o, args);
+    if (command == QLatin1String("export")) return runExport(static_cast<QApplication&>(*app), o, args);
+    return runWindow(static_cast<QApplication&>(*app), o, clock);
+}
+
+} // namespace cgstep

@@ -1,0 +1,26 @@
+// The `cgstep` binary's entry: the window, or with a command word the same engine with no
+// window (lessons, trace, export). Bad input: one line on stderr naming it, exit code 2.
+#pragma once
+
+#include "core/program.hpp"
+
+#include <QString>
+#include <QStringList>
+
+#include <optional>
+
+namespace cgstep {
+
+int runMain(int argc, char** argv);
+
+class LessonCatalog;
+struct Lesson;
+
+// Parses "NAME=VALUE" settings against a lesson's parameters. Returns the parameters, or
+// nothing with *error set to one line naming the bad one and what is accepted.
+std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error);
+
+// The lesson with this id, or nothing with *error listing the ids there are.
+const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error);
+
+} // namespace cgstep

@@ -1,0 +1,332 @@
+#include "panels/matrix_panel.hpp"
+
+#include "session/lesson_text.hpp"
+#include "session/number_format.hpp"
+
+#include <QEvent>
+#include <QLabel>
+#include <QPainter>
+#include <QVBoxLayout>
+
+namespace cgstep {
+
+namespace {
+constexpr double kCellPadX = 9, kCellPadY = 3, kBracket = 7, kGap = 12, kIndent = 22;
+const QColor kCaption(0x55, 0x55, 0x55);
+const QColor kSymbol(0x1f, 0x4e, 0x79);
+} // namespace
+
+MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidget* parent)
+    : QWidget(parent), m_(m), caption_(caption)
+{
+    for (double v : m.values) numbers_ << formatNumber(v);
+    for (const auto& s : m.symbolic) symbols_ << QString::fromStdString(s);
+    setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Fixed);
+    setAvailableWidth(100000);
+}
+
+QStringList MatrixView::shownNumbers() const { return numbers_; }
+
+QFont MatrixView::numberFont() const
+{
+    QFont f(QStringLiteral("DejaVu Sans Mono"));
+    f.setStyleHint(QFont::Monospace);
+    f.setPointSizeF(font().pointSizeF());
+    return f;
+}
+
+QFont MatrixView::symbolFont() const
+{
+    QFont f = font();
+    f.setPointSizeF(font().pointSizeF() * 0.92); // symbolic entries run long: "L cos θ − M sin θ − L"
+    return f;
+}
+
+double MatrixView::captionHeight() const { return QFontMetricsF(font()).height() + 4; }
+
+MatrixView::Grid MatrixView::measure(const QStringList& cells, const QFont& f) const
+{
+    Grid g;
+    g.cells = cells;
+    const QFontMetricsF fm(f);
+    for (int c = 0; c < m_.cols; ++c) {
+        double w = 0;
+        for (int r = 0; r < m_.rows; ++r) w = std::max(w, fm.horizontalAdvance(cells.value(r * m_.cols + c)));
+        g.colWidths << w + 2 * kCellPadX;
+        g.width += w + 2 * kCellPadX;
+    }
+    g.width += 2 * kBracket;
+    g.height = m_.rows * (fm.height() + 2 * kCellPadY);
+    return g;
+}
+
+// "T1" or, for a product, "T = T1 · T2 · T3".
+static QString headText(const cg::MatrixRecord& m)
+{
+    QString left = QString::fromStdString(m.name);
+    if (m.isProduct()) {
+        QStringList f;
+        for (const auto& n : m.factors) f << QString::fromStdString(n);
+        left += QStringLiteral(" = ") + f.join(QStringLiteral(" \u00b7 "));
+    }
+    return left;
+}
+
+QFont MatrixView::headFont() const
+{
+    QFont bold = font();
+    bold.setBold(true);
+    return bold;
+}
+
+double MatrixView::leftWidth() const
+{
+    return QFontMetricsF(headFont()).horizontalAdvance(headText(m_) + QStringLiteral(" = "));
+}
+
+double MatrixView::wideWidth() const
+{
+    const Grid n = measure(numbers_, numberFont());
+    if (symbols_.isEmpty()) return leftWidth() + n.width;
+    return leftWidth() + measure(symbols_, symbolFont()).width + 3 * kGap + n.width;
+}
+
+double MatrixView::narrowWidth() const
+{
+    // Name on its own line; below it "= symbols" and "= numbers", indented by the "= ".
+    double w = measure(numbers_, numberFont()).width;
+    if (!symbols_.isEmpty()) w = std::max(w, measure(symbols_, symbolFont()).width);
+    return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_)));
+}
+
+int MatrixView::heightFor(bool wide) const
+{
+    const Grid n = measure(numbers_, numberFont());
+    const double s = symbols_.isEmpty() ? 0 : measure(symbols_, symbolFont()).height;
+    double h = captionHeight();
+    if (wide)
+        h += std::max(s, n.height);
+    else
+        h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height;
+    return static_cast<int>(std::ceil(h + 12));
+}
+
+void MatrixView::setAvailableWidth(int w)
+{
+    wide_ = wideWidth() + 8 <= w;
+    const int need = static_cast<int>(std::ceil(wide_ ? wideWidth() : narrowWidth())) + 8;
+    size_ = QSize(need, heightFor(wide_));
+    setMinimumSize(size_);
+    setMaximumHeight(size_.height());
+    updateGeometry();
+    update();
+}
+
+void MatrixView::drawGrid(QPainter& p, const Grid& g, QPointF tl, const QFont& f, bool numeric) const
+{
+    const QFontMetricsF fm(f);
+    const double rowH = fm.height() + 2 * kCellPadY;
+    // Brackets: a vertical stroke with a short serif at each end.
+    p.setPen(QPen(QColor(0x30, 0x30, 0x30), 1.4));
+    const double l = tl.x() + 1, r = tl.x() + g.width - 1, t = tl.y() + 1, b = tl.y() + g.height - 1;
+    p.drawLine(QPointF(l, t), QPointF(l, b));
+    p.drawLine(QPointF(l, t), QPointF(l + kBracket - 2, t));
+    p.drawLine(QPointF(l, b), QPointF(l + kBracket - 2, b));
+    p.drawLine(QPointF(r, t), QPointF(r, b));
+    p.drawLine(QPointF(r, t), QPointF(r - kBracket + 2, t));
+    p.drawLine(QPointF(r, b), QPointF(r - kBracket + 2, b));
+    p.setFont(f);
+    p.setPen(numeric ? QColor(0x10, 0x10, 0x10) : kSymbol);
+    for (int row = 0; row < m_.rows; ++row) {
+        double x = tl.x() + kBracket;
+        for (int c = 0; c < m_.cols; ++c) {
+            const QRectF cell(x + kCellPadX, tl.y() + row * rowH, g.colWidths[c] - 2 * kCellPadX, rowH);
+            // Numbers right-aligned so that their decimal places line up; symbols centred.
+            p.drawText(cell, (numeric ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter,
+                       g.cells.value(row * m_.cols + c));
+            x += g.colWidths[c];
+        }
+    }
+}
+
+void MatrixView::paintEvent(QPaintEvent*)
+{
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    QFont captionFont = font();
+    captionFont.setPointSizeF(font().pointSizeF() * 0.9);
+    p.setFont(captionFont);
+    p.setPen(kCaption);
+    p.drawText(QRectF(0, 0, width(), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter,
+               QFontMetricsF(captionFont).elidedText(caption_, Qt::ElideRight, width()));
+
+    const Grid n = measure(numbers_, numberFont());
+    const bool hasSym = !symbols_.isEmpty();
+    const Grid s = hasSym ? measure(symbols_, symbolFont()) : Grid{};
+    double y = captionHeight() + 4;
+    auto equals = [&](double x, double top, double h) {
+        p.setFont(headFont());
+        p.setPen(QColor(0x10, 0x10, 0x10));
+        p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("="));
+    };
+
+    if (wide_) {
+        const double rowsH = std::max(hasSym ? s.height : 0.0, n.height);
+        p.setFont(headFont());
+        p.setPen(QColor(0x10, 0x10, 0x10));
+        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_) + QStringLiteral(" ="));
+        double x = leftWidth();
+        if (hasSym) {
+            drawGrid(p, s, QPointF(x, y + (rowsH - s.height) / 2), symbolFont(), false);
+            x += s.width + kGap;
+            equals(x, y, rowsH);
+            x += 2 * kGap;
+        }
+        drawGrid(p, n, QPointF(x, y + (rowsH - n.height) / 2), numberFont(), true);
+        return;
+    }
+    const double headH = QFontMetricsF(headFont()).height();
+    p.setFont(headFont());
+    p.setPen(QColor(0x10, 0x10, 0x10));
+    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_));
+    y += headH + 4;
+    if (hasSym) {
+        equals(0, y, s.height);
+        drawGrid(p, s, QPointF(kIndent, y), symbolFont(), false);
+        y += s.height + kGap;
+    }
+    equals(0, y, n.height);
+    drawGrid(p, n, QPointF(kIndent, y), numberFont(), true);
+}
+
+// A points record as a table, one row per point, "—" for a point with no value; the columns
+// are named by the label NAME.columns ("Xe, Ye, Ze") or x, y, z.
+static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFor& label)
+{
+    const QString name = QString::fromStdString(t.name);
+    QStringList cols = label(name + QStringLiteral(".columns")).split(QStringLiteral(", "));
+    if (cols.size() != t.dim) cols = t.dim == 3 ? QStringList{"x", "y", "z"} : QStringList{"x", "y"};
+    QString html = QStringLiteral("<b>%1</b><table cellspacing='0' cellpadding='2'><tr><th align='right'>#</th>").arg(label(name).toHtmlEscaped());
+    for (const QString& c : cols) html += QStringLiteral("<th align='right'>&nbsp;&nbsp;%1</th>").arg(c.toHtmlEscaped());
+    html += QStringLiteral("</tr>");
+    for (std::size_t i = 0; i < t.points.size(); ++i) {
+        html += QStringLiteral("<tr><td align='right'>%1</td>").arg(i);
+        const auto& q = t.points[i];
+        const double v[3] = {q ? q->x : 0, q ? q->y : 0, q ? q->z : 0};
+        for (int k = 0; k < t.dim; ++k)
+            html += QStringLiteral("<td align='right'>&nbsp;&nbsp;%1</td>").arg(q ? formatNumber(v[k], 3) : QStringLiteral("\u2014"));
+        html += QStringLiteral("</tr>");
+    }
+    return html + QStringLiteral("</table>");
+}
+
+MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
+{
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(8, 8, 8, 8);
+    outer->setSpacing(10);
+    // Scalars are what the matrices are built from, so they come first; decisions conclude.
+    auto richLabel = [this] {
+        auto* l = new QLabel(this);
+        l->setWordWrap(true);
+        l->setTextFormat(Qt::RichText);
+        l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        return l;
+    };
+    scalars_ = richLabel();
+    outer->addWidget(scalars_);
+    matrices_ = new QVBoxLayout;
+    matrices_->setSpacing(14);
+    outer->addLayout(matrices_);
+    values_ = richLabel();
+    outer->addWidget(values_);
+    empty_ = new QLabel(this);
+    empty_->setWordWrap(true);
+    empty_->setStyleSheet(QStringLiteral("color: #777"));
+    outer->addWidget(empty_);
+    outer->addStretch(1);
+    retranslate();
+}
+
+void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
+{
+    while (QLayoutItem* item = matrices_->takeAt(0)) {
+        delete item->widget();
+        delete item;
+    }
+    QStringList scalars, lines;
+    int count = 0;
+    if (step) {
+        for (const cg::Record& r : step->records) {
+            if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
+                auto* view = new MatrixView(*m, label(QString::fromStdString(m->name)), this);
+                matrices_->addWidget(view);
+                ++count;
+            } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
+                const QString name = QString::fromStdString(s->name);
+                QString line = QStringLiteral("<b>%1</b>: %2 = <b>%3</b>")
+                                   .arg(label(name).toHtmlEscaped(),
+                                        QString::fromStdString(s->formula).toHtmlEscaped(), formatNumber(s->value));
+                scalars << line;
+            } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
+                QHash<QString, QString> inputs;
+                for (const auto& [k, v] : d->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
+                const QString test = QStringLiteral("test.") + QString::fromStdString(d->test);
+                const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
+                lines << QStringLiteral("%1 \u2192 <b>%2</b>")
+                             .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(), label(outcome).toHtmlEscaped());
+            } else if (const auto* t = std::get_if<cg::PointsRecord>(&r); t && t->table) {
+                lines << pointsTable(*t, label);
+            } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
+                const QString part = g->visible ? QStringLiteral("(%1, %2) \u2013 (%3, %4)")
+                                                      .arg(formatNumber(g->a.x), formatNumber(g->a.y),
+                                                           formatNumber(g->b.x), formatNumber(g->b.y))
+                                                : label(QStringLiteral("outcome.none"));
+                lines << QStringLiteral("%1: <b>%2</b>").arg(label(QString::fromStdString(g->name)).toHtmlEscaped(),
+                                                             part.toHtmlEscaped());
+            }
+        }
+    }
+    layOutMatrices();
+    scalars_->setText(scalars.join(QStringLiteral("<br/>")));
+    scalars_->setVisible(!scalars.isEmpty());
+    values_->setText(lines.join(QStringLiteral("<br/>")));
+    values_->setVisible(!lines.isEmpty());
+    hasContent_ = count > 0 || !lines.isEmpty() || !scalars.isEmpty();
+    empty_->setVisible(!hasContent_);
+}
+
+QList<MatrixView*> MatrixPanel::matrixViews() const { return findChildren<MatrixView*>(); }
+
+QString MatrixPanel::valuesText() const
+{
+    return scalars_->text() + QStringLiteral("<br/>") + values_->text();
+}
+
+void MatrixPanel::layOutMatrices()
+{
+    // The scroll area's viewport, not this panel: the panel grows when a matrix needs more room.
+    const QWidget* area = parentWidget() ? parentWidget() : this;
+    const int w = area->width() - layout()->contentsMargins().left() - layout()->contentsMargins().right();
+    for (MatrixView* v : matrixViews()) v->setAvailableWidth(w);
+}
+
+void MatrixPanel::resizeEvent(QResizeEvent* e)
+{
+    QWidget::resizeEvent(e);
+    layOutMatrices();
+}
+
+void MatrixPanel::changeEvent(QEvent* e)
+{
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void MatrixPanel::retranslate()
+{
+    empty_->setText(tr("This step has no matrix: it is about the drawing."));
+}
+
+} // namespace cgstep

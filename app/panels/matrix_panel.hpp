@@ -1,0 +1,83 @@
+// Every matrix of the step, painted as a matrix: its caption, its name, its symbolic form and
+// its numbers for the current parameters (a product names its factors); then the step's
+// scalars and decisions in words.
+#pragma once
+
+#include "core/record.hpp"
+
+#include <QWidget>
+
+#include <functional>
+
+class QLabel;
+class QVBoxLayout;
+
+namespace cgstep {
+
+// One matrix: "T1 = [symbols] = [numbers]", or stacked when the panel is narrow.
+class MatrixView : public QWidget {
+    Q_OBJECT
+public:
+    MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidget* parent = nullptr);
+
+    const cg::MatrixRecord& matrix() const { return m_; }
+    // The numbers as shown on screen, row by row (what a test compares with the engine's).
+    QStringList shownNumbers() const;
+
+    // Lays the matrix out for a panel `w` pixels wide: one row when it fits, else stacked.
+    void setAvailableWidth(int w);
+    QSize sizeHint() const override { return size_; }
+    QSize minimumSizeHint() const override { return size_; }
+
+protected:
+    void paintEvent(QPaintEvent*) override;
+
+private:
+    struct Grid {
+        QStringList cells;
+        QList<double> colWidths;
+        double width = 0, height = 0;
+    };
+    Grid measure(const QStringList& cells, const QFont& f) const;
+    void drawGrid(QPainter& p, const Grid& g, QPointF topLeft, const QFont& f, bool numeric) const;
+    double leftWidth() const;   // "T = T1 · T2 · T3 = " before the matrices, side by side
+    double wideWidth() const;   // all on one row
+    double narrowWidth() const; // name above, "= symbols" and "= numbers" below
+    int heightFor(bool wide) const;
+    QFont headFont() const;
+    QFont numberFont() const;
+    QFont symbolFont() const;
+    double captionHeight() const;
+
+    cg::MatrixRecord m_;
+    QString caption_;
+    QStringList numbers_, symbols_;
+    bool wide_ = true;
+    QSize size_;
+};
+
+class MatrixPanel : public QWidget {
+    Q_OBJECT
+public:
+    using LabelFor = std::function<QString(const QString& key)>;
+    explicit MatrixPanel(QWidget* parent = nullptr);
+
+    void setStep(const cg::Step* step, const LabelFor& label);
+    QList<MatrixView*> matrixViews() const;
+    QString valuesText() const; // the scalars and decisions as shown
+
+protected:
+    void changeEvent(QEvent*) override;
+    void resizeEvent(QResizeEvent*) override;
+
+private:
+    void retranslate();
+    void layOutMatrices();
+    QVBoxLayout* matrices_;
+    QLabel* scalars_;
+    QLabel* values_; // decisions
+    QLabel* empty_;
+    bool hasContent_ = false;
+};
+
+} // namespace cgstep

@@ -1,0 +1,156 @@
+#include "panels/param_panel.hpp"
+
+#include "session/language.hpp"
+#include "session/lesson_session.hpp"
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSlider>
+
+#include <cmath>
+
+namespace cgstep {
+
+ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent), session_(session)
+{
+    auto* outer = new QVBoxLayout(this);
+    outer->setContentsMargins(8, 4, 8, 8);
+    form_ = new QFormLayout;
+    form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    form_->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+    outer->addLayout(form_);
+    none_ = new QLabel(this);
+    none_->setWordWrap(true);
+    none_->setStyleSheet(QStringLiteral("color: #777"));
+    outer->addWidget(none_);
+    retranslate();
+}
+
+QString ParamPanel::labelFor(const QString& name) const
+{
+    const Lesson* l = session_->lesson();
+    if (!l) return name;
+    const QString key = QStringLiteral("param.") + name;
+    return l->hasLabel(QString(), key) ? l->label(QString(), key, Language::instance().current()) : name;
+}
+
+void ParamPanel::refresh()
+{
+    const Lesson* lesson = session_->lesson();
+    const cg::Step* step = session_->step();
+    QStringList names;
+    if (lesson && step) names = lesson->stepParams.value(QString::fromStdString(step->kind));
+    const QString lessonId = lesson ? lesson->id : QString();
+    if (names != shown_ || lessonId != shownLesson_) rebuild(names);
+    shownLesson_ = lessonId;
+    for (Row& r : rows_) {
+        const double v = session_->param(r.name);
+        if (r.combo) {
+            const QSignalBlocker b(r.combo);
+            r.combo->setCurrentIndex(static_cast<int>(v));
+            continue;
+        }
+        const QSignalBlocker b1(r.spin), b2(r.slider);
+        r.spin->setValue(v);
+        r.slider->setValue(static_cast<int>(std::lround(v / r.spec->step)));
+    }
+}
+
+void ParamPanel::rebuild(const QStringList& names)
+{
+    while (form_->rowCount() > 0) form_->removeRow(0);
+    rows_.clear();
+    shown_ = names;
+    const Lesson* lesson = session_->lesson();
+    for (const QString& name : names) {
+        const cg::ParamSpec* spec = lesson->program->param(name.toStdString());
+        auto* label = new QLabel(labelFor(name), this);
+        label->setWordWrap(true);
+        if (spec->kind == cg::ParamKind::Choice) {
+            auto* combo = new QComboBox(this);
+            combo->setObjectName(QStringLiteral("param_") + name);
+            for (std::size_t i = 0; i < spec->choices.size(); ++i) combo->addItem(choiceLabel(*spec, i));
+            form_->addRow(label, combo);
+            connect(combo, &QComboBox::currentIndexChanged, this, [this, name](int i) { session_->setParam(name, i); });
+            Row row{name, label};
+            row.combo = combo;
+            row.spec = spec;
+            rows_.append(row);
+            continue;
+        }
+        auto* slider = new QSlider(Qt::Horizontal, this);
+        slider->setRange(static_cast<int>(std::lround(spec->min / spec->step)),
+                         static_cast<int>(std::lround(spec->max / spec->step)));
+        slider->setMinimumWidth(110);
+        auto* spin = new QDoubleSpinBox(this);
+        spin->setRange(spec->min, spec->max);
+        spin->setSingleStep(spec->step);
+        spin->setDecimals(spec->kind == cg::ParamKind::Integer ? 0 : spec->step < 0.1 ? 2 : spec->step < 1 ? 1 : 0);
+        if (spec->kind == cg::ParamKind::Angle) spin->setSuffix(QStringLiteral("\u00b0"));
+        spin->setKeyboardTracking(false);
+        spin->setObjectName(QStringLiteral("param_") + name);
+        spin->setMinimumWidth(86);
+        auto* field = new QWidget(this);
+        auto* h = new QHBoxLayout(field);
+        h->setContentsMargins(0, 0, 0, 0);
+        h->addWidget(slider, 1);
+        h->addWidget(spin);
+        form_->addRow(label, field);
+        const double step = spec->step;
+        connect(slider, &QSlider::valueChanged, this, [this, name, step](int v) {
+            session_->setParam(name, std::round(v * step * 1e9) / 1e9); // 3 × 0.1 is 0.3, not 0.30000000000000004
+        });
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, name](double v) { session_->setParam(name, v); });
+        Row row{name, label};
+        row.slider = slider;
+        row.spin = spin;
+        row.spec = spec;
+        rows_.append(row);
+    }
+    none_->setVisible(names.isEmpty());
+}
+
+QString ParamPanel::choiceLabel(const cg::ParamSpec& spec, std::size_t i) const
+{
+    const QString id = QString::fromStdString(spec.choices[i]);
+    const Lesson* l = session_->lesson();
+    const QString key = QStringLiteral("choice.%1.%2").arg(QString::fromStdString(spec.name), id);
+    return l && l->hasLabel(QString(), key) ? l->label(QString(), key, Language::instance().current()) : id;
+}
+
+QComboBox* ParamPanel::comboBox(const QString& name) const
+{
+    for (const Row& r : rows_)
+        if (r.name == name) return r.combo;
+    return nullptr;
+}
+
+QDoubleSpinBox* ParamPanel::spinBox(const QString& name) const
+{
+    for (const Row& r : rows_)
+        if (r.name == name) return r.spin;
+    return nullptr;
+}
+
+void ParamPanel::changeEvent(QEvent* e)
+{
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(e);
+}
+
+void ParamPanel::retranslate()
+{
+    none_->setText(tr("Nothing to change on this step."));
+    for (Row& r : rows_) {
+        r.label->setText(labelFor(r.name));
+        if (r.combo)
+            for (int i = 0; i < r.combo->count(); ++i) r.combo->setItemText(i, choiceLabel(*r.spec, static_cast<std::size_t>(i)));
+    }
+}
+
+} // namespace cgstep

@@ -1,0 +1,54 @@
+// The controls for the parameters the current step uses: a slider and a spin box each, kept
+// in step with the session. Changing one reruns the lesson at once.
+#pragma once
+
+#include "core/program.hpp"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+class QSlider;
+
+namespace cgstep {
+
+class LessonSession;
+
+class ParamPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ParamPanel(LessonSession* session, QWidget* parent = nullptr);
+
+    // Rebuilds the rows when the step shows other parameters, else only refreshes values.
+    void refresh();
+    QDoubleSpinBox* spinBox(const QString& name) const;
+    QComboBox* comboBox(const QString& name) const;
+
+protected:
+    void changeEvent(QEvent*) override;
+
+private:
+    struct Row {
+        QString name;
+        QLabel* label;
+        QSlider* slider = nullptr;    // a number: slider and spin box
+        QDoubleSpinBox* spin = nullptr;
+        QComboBox* combo = nullptr;   // a choice
+        const cg::ParamSpec* spec = nullptr;
+    };
+    void rebuild(const QStringList& names);
+    void retranslate();
+    QString labelFor(const QString& name) const;
+    QString choiceLabel(const cg::ParamSpec& spec, std::size_t i) const;
+
+    LessonSession* session_;
+    QFormLayout* form_;
+    QLabel* none_;
+    QList<Row> rows_;
+    QStringList shown_;
+    QString shownLesson_;
+};
+
+} // namespace cgstep

@@ -1,0 +1,262 @@
+#include "session/lesson_catalog.hpp"
+
+#include "session/language.hpp"
+#include "session/json_locate.hpp"
+#include "session/loader_text.hpp"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <algorithm>
+
+namespace cgstep {
+
+namespace {
+
+
+class LessonReader {
+public:
+    LessonReader(const QString& folder, QList<LessonProblem>& problems)
+        : folder_(folder), problems_(problems) {}
+
+    bool read(Lesson& lesson)
+    {
+        lesson.folder = folder_;
+        const int before = problems_.size();
+        readJson(lesson);
+        if (lesson.program)
+            for (const QString& lang : Language::codes()) readText(lesson, lang);
+        if (lesson.program) checkParity(lesson);
+        return problems_.size() == before;
+    }
+
+private:
+    QString path(const QString& name) const { return QDir(folder_).filePath(name); }
+
+    void problem(const QString& file, int line, const QString& message)
+    {
+        problems_.append({path(file), line, message});
+    }
+
+    bool readFile(const QString& name, QByteArray& out)
+    {
+        QFile f(path(name));
+        if (!f.open(QIODevice::ReadOnly)) {
+            problem(name, 0, LoaderText::tr("cannot be read: %1").arg(f.errorString()));
+            return false;
+        }
+        out = f.readAll();
+        return true;
+    }
+
+    void readJson(Lesson& lesson)
+    {
+        const QString file = QStringLiteral("lesson.json");
+        if (!readFile(file, json_)) return;
+        QJsonParseError err;
+        const QJsonDocument doc = QJsonDocument::fromJson(json_, &err);
+        if (err.error != QJsonParseError::NoError) {
+            problem(file, lineAtOffset(json_, err.offset), LoaderText::tr("JSON syntax: %1").arg(err.errorString()));
+            return;
+        }
+        if (!doc.isObject()) {
+            problem(file, 1, LoaderText::tr("must hold one JSON object"));
+            return;
+        }
+        const QJsonObject root = doc.object();
+        lesson.id = root.value(QLatin1String("id")).toString();
+        if (lesson.id.isEmpty()) {
+            problem(file, jsonLine(json_, {QStringLiteral("id")}), LoaderText::tr("field \"id\": a lesson id such as \"L01\" is needed"));
+            return;
+        }
+        lesson.program = cg::findLessonProgram(lesson.id.toStdString());
+        if (!lesson.program) {
+            QStringList known;
+            for (auto* p : cg::lessonPrograms()) known << QString::fromUtf8(p->id().data(), p->id().size());
+            problem(file, jsonLine(json_, {QStringLiteral("id")}),
+                    LoaderText::tr("field \"id\": the engine has no lesson \"%1\" (it has: %2)").arg(lesson.id, known.join(QLatin1String(", "))));
+            return;
+        }
+        lesson.thesis = root.value(QLatin1String("thesis")).toString();
+        readSteps(lesson, root.value(QLatin1String("steps")));
+        readLabels(lesson, root.value(QLatin1String("labels")));
+    }
+
+    void readSteps(Lesson& lesson, const QJsonValue& v)
+    {
+        const QString file = QStringLiteral("lesson.json");
+        if (!v.isObject()) {
+            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("steps")}), LoaderText::tr("field \"steps\" must be an object of step kinds"));
+            return;
+        }
+        const auto kinds = lesson.program->stepKinds();
+        const QJsonObject steps = v.toObject();
+        for (auto it = steps.begin(); it != steps.end(); ++it) {
+            const QString kind = it.key();
+            const int line = jsonLine(json_, {QStringLiteral("steps"), kind});
+            if (std::find(kinds.begin(), kinds.end(), kind.toStdString()) == kinds.end()) {
+                problem(file, line, LoaderText::tr("steps: \"%1\" is not a step of %2").arg(kind, lesson.id));
+                continue;
+            }
+            const QJsonValue params = it.value().toObject().value(QLatin1String("params"));
+            if (!params.isArray() && !params.isUndefined()) {
+                problem(file, line, LoaderText::tr("steps.%1.params must be a list of parameter names").arg(kind));
+                continue;
+            }
+            QStringList names;
+            const QJsonArray list = params.toArray();
+            for (int i = 0; i < list.size(); ++i) {
+                const QString name = list[i].toString();
+                if (!lesson.program->param(name.toStdString())) {
+                    problem(file, jsonLine(json_, {QStringLiteral("steps"), kind, QStringLiteral("params"), i}), LoaderText::tr("steps.%1.params: %2 has no parameter \"%3\"").arg(kind, lesson.id, name));
+                    continue;
+                }
+                names << name;
+            }
+            lesson.stepParams.insert(kind, names);
+        }
+    }
+
+    void readLabels(Lesson& lesson, const QJsonValue& v)
+    {
+        const QString file = QStringLiteral("lesson.json");
+        if (!v.isObject()) {
+            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("labels")}), LoaderText::tr("field \"labels\" must be an object"));
+            return;
+        }
+        const QJsonObject labels = v.toObject();
+        for (auto it = labels.begin(); it != labels.end(); ++it) {
+            const QJsonObject words = it.value().toObject();
+            for (const QString& lang : Language::codes()) {
+                const QString w = words.value(lang).toString();
+                if (w.isEmpty())
+                    problem(file, jsonLine(json_, {QStringLiteral("labels"), it.key()}),
+                            LoaderText::tr("labels.%1: no \"%2\" text (every label needs every language)").arg(it.key(), lang));
+                else
+                    lesson.labels[it.key()].insert(lang, w);
+            }
+        }
+    }
+
+    void readText(Lesson& lesson, const QString& lang)
+    {
+        const QString file = lang + QStringLiteral(".md");
+        QByteArray raw;
+        if (!readFile(file, raw)) return;
+        const ParsedText parsed = parseLessonMarkdown(QString::fromUtf8(raw));
+        for (const auto& [line, message] : parsed.problems) problem(file, line, message);
+        lesson.titles.insert(lang, parsed.title);
+        const auto kinds = lesson.program->stepKinds();
+        auto& texts = lesson.steps[lang];
+        for (const auto& [kind, text] : parsed.sections) {
+            if (std::find(kinds.begin(), kinds.end(), kind.toStdString()) == kinds.end()) {
+                problem(file, text.line, LoaderText::tr("{#%1} is not a step of %2").arg(kind, lesson.id));
+            } else if (texts.contains(kind)) {
+                problem(file, text.line, LoaderText::tr("{#%1} appears twice (first at line %2)").arg(kind).arg(texts.value(kind).line));
+            } else if (text.body.isEmpty()) {
+                problem(file, text.line, LoaderText::tr("{#%1} has a heading but no text").arg(kind));
+            } else {
+                texts.insert(kind, text);
+            }
+        }
+    }
+
+    // Every step kind needs text in every language; a kind written in one only is named with
+    // the place where the other language has it.
+    void checkParity(const Lesson& lesson)
+    {
+        for (const std::string& k : lesson.program->stepKinds()) {
+            const QString kind = QString::fromStdString(k);
+            for (const QString& lang : Language::codes()) {
+                if (lesson.steps.value(lang).contains(kind)) continue;
+                QString where;
+                for (const QString& other : Language::codes())
+                    if (other != lang && lesson.steps.value(other).contains(kind))
+                        where = LoaderText::tr(" (%1.md has it at line %2)").arg(other).arg(lesson.steps.value(other).value(kind).line);
+                const QString file = lang + QStringLiteral(".md");
+                if (!QFile::exists(path(file))) continue; // already reported as unreadable
+                problem(file, 0, LoaderText::tr("no text for step {#%1}%2").arg(kind, where));
+            }
+        }
+    }
+
+    QString folder_;
+    QList<LessonProblem>& problems_;
+    QByteArray json_;
+};
+
+} // namespace
+
+StepText Lesson::stepText(const QString& kind, const QString& lang) const
+{
+    return steps.value(lang).value(kind);
+}
+
+QString Lesson::label(const QString& kind, const QString& name, const QString& lang) const
+{
+    auto scoped = labels.constFind(kind + u'/' + name);
+    if (scoped != labels.constEnd()) return scoped->value(lang, name);
+    auto plain = labels.constFind(name);
+    if (plain != labels.constEnd()) return plain->value(lang, name);
+    return name;
+}
+
+bool Lesson::hasLabel(const QString& kind, const QString& name) const
+{
+    return labels.contains(kind + u'/' + name) || labels.contains(name);
+}
+
+QString LessonProblem::text() const
+{
+    return line > 0 ? QStringLiteral("%1:%2: %3").arg(file).arg(line).arg(message)
+                    : QStringLiteral("%1: %2").arg(file, message);
+}
+
+const Lesson* LessonCatalog::find(const QString& id) const
+{
+    for (const Lesson& l : lessons)
+        if (l.id.compare(id, Qt::CaseInsensitive) == 0) return &l;
+    return nullptr;
+}
+
+QStringList LessonCatalog::ids() const
+{
+    QStringList out;
+    for (const Lesson& l : lessons) out << l.id;
+    return out;
+}
+
+LessonCatalog loadLessonCatalog(const QString& root)
+{
+    LessonCatalog catalog;
+    QDir dir(root);
+    if (!dir.exists()) {
+        catalog.problems.append({root, 0, LoaderText::tr("no such folder")});
+        return catalog;
+    }
+    const QStringList folders = dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
+    for (const QString& name : folders) {
+        const QString folder = dir.filePath(name);
+        if (!QFile::exists(QDir(folder).filePath(QStringLiteral("lesson.json")))) continue;
+        Lesson lesson;
+        LessonReader reader(folder, catalog.problems);
+        if (!reader.read(lesson)) continue;
+        if (catalog.find(lesson.id)) {
+            catalog.problems.append({QDir(folder).filePath(QStringLiteral("lesson.json")), 0,
+                                     LoaderText::tr("lesson %1 is already loaded from another folder").arg(lesson.id)});
+            continue;
+        }
+        catalog.lessons.push_back(std::move(lesson));
+    }
+    std::sort(catalog.lessons.begin(), catalog.lessons.end(),
+              [](const Lesson& a, const Lesson& b) { return a.id < b.id; });
+    if (catalog.lessons.empty() && catalog.problems.isEmpty())
+        catalog.problems.append({root, 0, LoaderText::tr("holds no lesson folder (a folder with a lesson.json)")});
+    return catalog;
+}
+
+} // namespace cgstep

@@ -1,0 +1,52 @@
+// The lessons found under a folder (the built-in :/lessons, or --lessons DIR): each one's
+// engine program, its words in every language and the parameters each step shows. A broken
+// lesson is left out with problems that name file and line; the others still load.
+#pragma once
+
+#include "session/lesson_text.hpp"
+#include "core/program.hpp"
+
+#include <QHash>
+#include <QList>
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace cgstep {
+
+struct Lesson {
+    QString id;
+    QString folder; // where it was read from, for messages
+    const cg::LessonProgram* program = nullptr;
+    QString thesis; // the thesis sections it covers
+    QHash<QString, QString> titles;                      // language → lesson title
+    QHash<QString, QHash<QString, StepText>> steps;      // language → kind → text
+    QHash<QString, QStringList> stepParams;              // kind → parameters shown
+    QHash<QString, QHash<QString, QString>> labels;      // key → language → words
+
+    QString title(const QString& lang) const { return titles.value(lang, id); }
+    StepText stepText(const QString& kind, const QString& lang) const;
+    // The words for a record's name on a step of `kind`: KIND/NAME, then NAME, then the name itself.
+    QString label(const QString& kind, const QString& name, const QString& lang) const;
+    bool hasLabel(const QString& kind, const QString& name) const;
+};
+
+struct LessonProblem {
+    QString file;
+    int line = 0;
+    QString message;
+    QString text() const; // "file:line: message"
+};
+
+struct LessonCatalog {
+    std::vector<Lesson> lessons; // in lesson-id order
+    QList<LessonProblem> problems;
+    const Lesson* find(const QString& id) const;
+    QStringList ids() const;
+};
+
+// Reads every folder of `root` that holds a lesson.json.
+LessonCatalog loadLessonCatalog(const QString& root = QStringLiteral(":/lessons"));
+
+} // namespace cgstep

@@ -1,0 +1,475 @@
+#include "window/main_window.hpp"
+
+#include "views/chart_view.hpp"
+#include "window/export.hpp"
+#include "session/language.hpp"
+#include "session/lesson_session.hpp"
+#include "panels/matrix_panel.hpp"
+#include "panels/param_panel.hpp"
+#include "views/plane_view.hpp"
+#include "session/scene_file.hpp"
+#include "views/space_view.hpp"
+#include "panels/step_bar.hpp"
+#include "panels/text_panel.hpp"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QFile>
+#include <QFileDialog>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+namespace cgstep {
+
+MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidget* parent)
+    : QMainWindow(parent), catalog_(catalog), settings_(settings), session_(new LessonSession(this))
+{
+    buildLayout();
+    buildMenus();
+    connect(session_, &LessonSession::lessonChanged, this, &MainWindow::onLessonChanged);
+    connect(session_, &LessonSession::stepsChanged, this, &MainWindow::onStepsChanged);
+    connect(session_, &LessonSession::stepChanged, this, &MainWindow::onStepChanged);
+    connect(&Language::instance(), &Language::changed, this, &MainWindow::onLanguageChanged);
+    connect(plane_, &PlaneView::firstFramePainted, this, &MainWindow::firstFramePainted);
+    fillLessonList();
+    retranslate();
+
+    if (settings_) {
+        restoreGeometry(settings_->value(QStringLiteral("window/geometry")).toByteArray());
+        columns_->restoreState(settings_->value(QStringLiteral("window/columns")).toByteArray());
+    }
+    if (!settings_ || settings_->value(QStringLiteral("window/geometry")).isNull()) resize(1440, 900);
+
+    // The last lesson and step, or the first lesson. Both are read before opening, which saves.
+    const QString last = settings_ ? settings_->value(QStringLiteral("lesson")).toString() : QString();
+    const QString lastStep = settings_ ? settings_->value(QStringLiteral("step")).toString() : QString();
+    if (!openLesson(last) && !catalog_->lessons.empty()) openLesson(catalog_->lessons.front().id);
+    if (const int i = session_->indexOfStep(lastStep); i >= 0 && session_->lesson() && session_->lesson()->id == last)
+        session_->setStepIndex(i);
+}
+
+namespace {
+// A vertical layout with no margins or gaps: panels sit edge to edge.
+QVBoxLayout* column(QWidget* w)
+{
+    auto* v = new QVBoxLayout(w);
+    v->setContentsMargins(0, 0, 0, 0);
+    v->setSpacing(0);
+    return v;
+}
+} // namespace
+
+QLabel* MainWindow::heading(QWidget* parent)
+{
+    auto* l = new QLabel(parent);
+    QFont f = l->font();
+    f.setBold(true);
+    l->setFont(f);
+    l->setContentsMargins(8, 6, 8, 2);
+    l->setStyleSheet(QStringLiteral("color: #444"));
+    return l;
+}
+
+void MainWindow::buildLayout()
+{
+    // Left: lessons over the lesson text. Centre: the canvas. Right: matrices over parameters.
+    auto* left = new QSplitter(Qt::Vertical);
+    auto* lessonsBox = new QWidget;
+    auto* lv = column(lessonsBox);
+    lessonsHeading_ = heading(lessonsBox);
+    lv->addWidget(lessonsHeading_);
+    lessonList_ = new QListWidget;
+    lessonList_->setFocusPolicy(Qt::NoFocus);
+    lessonList_->setFrameShape(QFrame::NoFrame);
+    lessonList_->setWordWrap(true);
+    lv->addWidget(lessonList_);
+    left->addWidget(lessonsBox);
+    text_ = new TextPanel;
+    text_->setFocusPolicy(Qt::NoFocus);
+    left->addWidget(text_);
+    left->setStretchFactor(0, 1);
+    left->setStretchFactor(1, 4);
+    left->setSizes({150, 650});
+
+    auto* centre = new QWidget;
+    auto* cv = column(centre);
+    problems_ = new QLabel;
+    problems_->setWordWrap(true);
+    problems_->setTextFormat(Qt::PlainText);
+    problems_->setStyleSheet(QStringLiteral("background: #fff4d6; color: #5a4000; padding: 6px; border-bottom: 1px solid #e0c870"));
+    problems_->hide();
+    cv->addWidget(problems_);
+    views_ = new QSplitter(Qt::Horizontal);
+    space_ = new SpaceView;
+    plane_ = new PlaneView;
+    chart_ = new ChartView;
+    views_->addWidget(space_);
+    views_->addWidget(plane_);
+    views_->addWidget(chart_);
+    views_->setChildrenCollapsible(false);
+    space_->hide();
+    chart_->hide();
+    cv->addWidget(views_, 1);
+
+    // The parameters take the room their rows need; the matrices take the rest.
+    auto* right = new QWidget;
+    auto* rv = column(right);
+    matricesHeading_ = heading(right);
+    rv->addWidget(matricesHeading_);
+    auto* scroll = new QScrollArea;
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    matrices_ = new MatrixPanel;
+    scroll->setWidget(matrices_);
+    rv->addWidget(scroll, 1);
+    auto* rule = new QFrame;
+    rule->setFrameShape(QFrame::HLine);
+    rule->setStyleSheet(QStringLiteral("color: #d8d8d8"));
+    rv->addWidget(rule);
+    paramsHeading_ = heading(right);
+    rv->addWidget(paramsHeading_);
+    params_ = new ParamPanel(session_);
+    rv->addWidget(params_, 0);
+
+    columns_ = new QSplitter(Qt::Horizontal);
+    columns_->addWidget(left);
+    columns_->addWidget(centre);
+    columns_->addWidget(right);
+    columns_->setStretchFactor(0, 0);
+    columns_->setStretchFactor(1, 1);
+    columns_->setStretchFactor(2, 0);
+    columns_->setSizes({310, 670, 460});
+    columns_->setChildrenCollapsible(false);
+
+    auto* body = new QWidget;
+    auto* bv = column(body);
+    bv->addWidget(columns_, 1);
+    auto* line = new QFrame;
+    line->setFrameShape(QFrame::HLine);
+    line->setStyleSheet(QStringLiteral("color: #ccc"));
+    bv->addWidget(line);
+    stepBar_ = new StepBar;
+    bv->addWidget(stepBar_);
+    setCentralWidget(body);
+
+    connect(stepBar_, &StepBar::stepRequested, this, &MainWindow::goToStep);
+    connect(plane_, &PlaneView::handleDragged, this, [this](const QString& id, QPointF at) {
+        session_->moveHandle(id, {at.x(), at.y()});
+    });
+    connect(plane_, &PlaneView::rectangleDragged, this, [this](QRectF r) {
+        session_->rubberBand({r.left(), r.top(), r.right(), r.bottom()});
+    });
+    connect(lessonList_, &QListWidget::currentRowChanged, this, [this](int row) {
+        if (row >= 0 && row < static_cast<int>(catalog_->lessons.size()))
+            openLesson(catalog_->lessons[static_cast<std::size_t>(row)].id);
+    });
+}
+
+void MainWindow::buildMenus()
+{
+    auto action = [this](QMenu* menu, QList<QKeySequence> keys, auto slot) {
+        auto* a = new QAction(this);
+        a->setShortcuts(keys);
+        a->setShortcutContext(Qt::WindowShortcut);
+        connect(a, &QAction::triggered, this, slot);
+        menu->addAction(a);
+        addAction(a); // shortcuts work with the menu bar hidden (full screen)
+        return a;
+    };
+    fileMenu_ = menuBar()->addMenu(QString());
+    openSceneAction_ = action(fileMenu_, {QKeySequence::Open}, [this] { openScene(); });
+    saveSceneAction_ = action(fileMenu_, {QKeySequence::Save}, [this] { saveScene(); });
+    resetSceneAction_ = action(fileMenu_, {}, [this] {
+        if (session_->lesson()) session_->setScene(session_->lesson()->program->defaultScene());
+    });
+    fileMenu_->addSeparator();
+    exportAction_ = action(fileMenu_, {QKeySequence(Qt::CTRL | Qt::Key_E)}, [this] { exportCurrentLesson(); });
+    fileMenu_->addSeparator();
+    quitAction_ = action(fileMenu_, {QKeySequence::Quit}, [this] { close(); });
+
+    viewMenu_ = menuBar()->addMenu(QString());
+    fitAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::Key_0)}, [this] { plane_->fit(); });
+    zoomInAction_ = action(viewMenu_, {QKeySequence::ZoomIn, QKeySequence(Qt::CTRL | Qt::Key_Equal)},
+                           [this] { plane_->zoomBy(1.25); });
+    zoomOutAction_ = action(viewMenu_, {QKeySequence::ZoomOut}, [this] { plane_->zoomBy(0.8); });
+    viewMenu_->addSeparator();
+    largerTextAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Plus),
+                                           QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Equal)},
+                               [this] { changeTextSize(+1); });
+    smallerTextAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Minus),
+                                            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Underscore)},
+                                [this] { changeTextSize(-1); });
+    fullScreenAction_ = action(viewMenu_, {QKeySequence(Qt::Key_F11)}, [this] {
+        if (isFullScreen()) showNormal(); else showFullScreen();
+    });
+
+    stepMenu_ = menuBar()->addMenu(QString());
+    firstAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Home)}, [this] { goToStep(0); });
+    previousAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Left), QKeySequence(Qt::Key_PageUp)},
+                             [this] { goToStep(session_->stepIndex() - 1); });
+    nextAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_PageDown),
+                                     QKeySequence(Qt::Key_Space)},
+                         [this] { goToStep(session_->stepIndex() + 1); });
+    lastAction_ = action(stepMenu_, {QKeySequence(Qt::Key_End)}, [this] { goToStep(session_->stepCount() - 1); });
+
+    languageMenu_ = menuBar()->addMenu(QString());
+    languageGroup_ = new QActionGroup(this);
+    for (const QString& code : Language::codes()) {
+        auto* a = new QAction(Language::nativeName(code), this);
+        a->setCheckable(true);
+        a->setData(code);
+        a->setChecked(code == Language::instance().current());
+        languageGroup_->addAction(a);
+        languageMenu_->addAction(a);
+        connect(a, &QAction::triggered, this, [code] { Language::instance().set(code); });
+    }
+    languageMenu_->addSeparator();
+    switchLanguageAction_ = action(languageMenu_, {QKeySequence(Qt::CTRL | Qt::Key_L)},
+                                   [] { Language::instance().set(Language::instance().next()); });
+
+    helpMenu_ = menuBar()->addMenu(QString());
+    aboutAction_ = action(helpMenu_, {}, [this] {
+        QMessageBox box(this);
+        box.setWindowTitle(tr("About cgstep"));
+        box.setTextFormat(Qt::RichText);
+        box.setText(tr("<h3>cgstep %1</h3><p>The computer-graphics pipeline, step by step: how a point "
+                       "becomes a pixel.</p><p>Built on the 1988 thesis <i>คอมพิวเตอร์กราฟิก (Computer "
+                       "Graphics)</i> by Thanawin Thanyanurak and Winij Panamaeta, advised by Dr. Boonwat "
+                       "Attachoo, King Mongkut's Institute of Technology Ladkrabang. The thesis is cited "
+                       "by section and figure; the lesson text is written anew.</p>")
+                        .arg(QCoreApplication::applicationVersion()));
+        box.addButton(tr("Close"), QMessageBox::AcceptRole);
+        box.exec();
+    });
+}
+
+void MainWindow::retranslate()
+{
+    fileMenu_->setTitle(tr("&File"));
+    openSceneAction_->setText(tr("&Open scene…"));
+    saveSceneAction_->setText(tr("&Save scene…"));
+    resetSceneAction_->setText(tr("&Reset scene"));
+    exportAction_->setText(tr("&Export lesson screenshots…"));
+    quitAction_->setText(tr("&Quit"));
+    viewMenu_->setTitle(tr("&View"));
+    fitAction_->setText(tr("&Fit drawing"));
+    zoomInAction_->setText(tr("Zoom &in"));
+    zoomOutAction_->setText(tr("Zoom &out"));
+    largerTextAction_->setText(tr("&Larger text"));
+    smallerTextAction_->setText(tr("&Smaller text"));
+    fullScreenAction_->setText(tr("F&ull screen"));
+    stepMenu_->setTitle(tr("&Step"));
+    firstAction_->setText(tr("&First step"));
+    previousAction_->setText(tr("&Previous step"));
+    nextAction_->setText(tr("&Next step"));
+    lastAction_->setText(tr("&Last step"));
+    languageMenu_->setTitle(tr("&Language"));
+    //: Menu item that toggles between Thai and English (Ctrl+L).
+    switchLanguageAction_->setText(tr("&Switch language"));
+    helpMenu_->setTitle(tr("&Help"));
+    aboutAction_->setText(tr("&About cgstep"));
+    lessonsHeading_->setText(tr("Lessons"));
+    matricesHeading_->setText(tr("Matrices and values"));
+    paramsHeading_->setText(tr("Parameters"));
+    if (!problemList_.isEmpty()) showProblems(problemList_);
+    const Lesson* l = session_->lesson();
+    //: Window title: the lesson id and its title.
+    setWindowTitle(l ? tr("cgstep — %1 · %2").arg(l->id, l->title(Language::instance().current()))
+                     : QStringLiteral("cgstep"));
+}
+
+void MainWindow::fillLessonList()
+{
+    const QSignalBlocker block(lessonList_);
+    const int row = lessonList_->currentRow();
+    lessonList_->clear();
+    const QString lang = Language::instance().current();
+    for (const Lesson& l : catalog_->lessons) lessonList_->addItem(l.id + QStringLiteral(" · ") + l.title(lang));
+    lessonList_->setCurrentRow(row);
+}
+
+bool MainWindow::openLesson(const QString& id)
+{
+    const Lesson* l = id.isEmpty() ? nullptr : catalog_->find(id);
+    if (!l) return false;
+    session_->setLesson(l);
+    return true;
+}
+
+void MainWindow::onLessonChanged()
+{
+    const Lesson* l = session_->lesson();
+    for (std::size_t i = 0; i < catalog_->lessons.size(); ++i)
+        if (&catalog_->lessons[i] == l) {
+            const QSignalBlocker block(lessonList_);
+            lessonList_->setCurrentRow(static_cast<int>(i));
+        }
+    plane_->fit();
+    space_->resetCamera();
+    // The world view takes the larger share beside the screen view.
+    const int w = std::max(views_->width(), 600);
+    views_->setSizes({w * 3 / 5, w * 2 / 5, w});
+    const bool scene = l && l->program->takesScene();
+    for (QAction* a : {openSceneAction_, saveSceneAction_, resetSceneAction_}) a->setEnabled(scene);
+    retranslate();
+}
+
+void MainWindow::onStepsChanged()
+{
+    plane_->setLessonSteps(session_->steps());
+    space_->setLessonSteps(session_->steps());
+    chart_->setLessonSteps(session_->steps());
+}
+
+void MainWindow::onStepChanged()
+{
+    const int i = session_->stepIndex();
+    auto label = [this](const QString& name) { return session_->label(name); };
+    // A 3D step shows the world beside the screen; a chart step, the chart alone.
+    const std::string view = session_->step() ? session_->step()->options.view : std::string();
+    space_->setVisible(view == "space");
+    plane_->setVisible(view != "chart");
+    chart_->setVisible(view == "chart");
+    if (view == "space") space_->setStep(session_->step(), label);
+    if (view == "chart") chart_->setStep(session_->step(), label);
+    plane_->setStep(session_->step(), label);
+    plane_->setHandles(session_->handles());
+    matrices_->setStep(session_->step(), label);
+    text_->setStepText(session_->stepTitle(i), session_->stepBody(i));
+    params_->refresh();
+    stepBar_->setPosition(i, session_->stepCount(), session_->stepTitle(i));
+    remember();
+}
+
+void MainWindow::onLanguageChanged()
+{
+    for (QAction* a : languageGroup_->actions()) a->setChecked(a->data().toString() == Language::instance().current());
+    fillLessonList();
+    onStepChanged();
+    if (settings_) settings_->setValue(QStringLiteral("language"), Language::instance().current());
+}
+
+void MainWindow::goToStep(int index) { session_->setStepIndex(index); }
+
+void MainWindow::remember()
+{
+    if (!settings_ || !session_->lesson() || !session_->step()) return;
+    settings_->setValue(QStringLiteral("lesson"), session_->lesson()->id);
+    settings_->setValue(QStringLiteral("step"), QString::fromStdString(session_->step()->id));
+}
+
+void MainWindow::showProblems(const QList<LessonProblem>& problems)
+{
+    problemList_ = problems;
+    if (problems.isEmpty()) {
+        problems_->hide();
+        return;
+    }
+    QStringList lines;
+    for (const LessonProblem& p : problems) lines << p.text();
+    problems_->setText(tr("Problems in the lesson files (%1); the lessons concerned are left out:").arg(problems.size()) +
+                       u'\n' + lines.join(u'\n'));
+    problems_->show();
+}
+
+QImage MainWindow::grabImage(qreal scale) const
+{
+    if (chart_->isVisible()) chart_->prepareGrab(scale);
+    QImage img((QSizeF(size()) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
+    img.setDevicePixelRatio(scale);
+    img.fill(palette().window().color());
+    const_cast<MainWindow*>(this)->render(&img);
+    return img;
+}
+
+void MainWindow::exportCurrentLesson()
+{
+    const Lesson* l = session_->lesson();
+    if (!l) return;
+    const QString dir = QFileDialog::getExistingDirectory(this, tr("Export the screenshots of %1 to").arg(l->id));
+    if (dir.isEmpty()) return;
+    ExportOptions opt;
+    opt.lang = Language::instance().current();
+    opt.outDir = dir;
+    opt.size = size();
+    QString error;
+    const QStringList files = exportLessonSteps(*this, *l, opt, &error);
+    inform(error.isEmpty() ? QMessageBox::Information : QMessageBox::Warning, tr("Export"),
+           error.isEmpty() ? tr("Screenshots written: %1, in %2.").arg(files.size()).arg(QDir::toNativeSeparators(dir))
+                           : error);
+}
+
+void MainWindow::openScene()
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open a scene for %1").arg(l->id), QString(),
+                                                      tr("Scenes (*.json);;All files (*)"));
+    if (path.isEmpty()) return;
+    if (const QString error = loadScene(path); !error.isEmpty())
+        inform(QMessageBox::Warning, tr("Open scene"), tr("The scene was not opened:\n%1").arg(error));
+}
+
+QString MainWindow::loadScene(const QString& path)
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return tr("This lesson takes no scene.");
+    QString error;
+    // A refused file changes nothing: the scene on screen stays as it was.
+    if (const auto scene = readSceneFile(path, l->program->defaultScene(), &error)) session_->setScene(*scene);
+    return error;
+}
+
+void MainWindow::saveScene()
+{
+    const Lesson* l = session_->lesson();
+    if (!l || !l->program->takesScene()) return;
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save the scene of %1").arg(l->id), QString(),
+                                                      tr("Scenes (*.json)"));
+    if (path.isEmpty()) return;
+    QFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(sceneToJson(session_->scene())) < 0)
+        inform(QMessageBox::Warning, tr("Save scene"), tr("The scene was not saved: %1").arg(f.errorString()));
+}
+
+void MainWindow::inform(QMessageBox::Icon icon, const QString& title, const QString& text)
+{
+    // Qt has no Thai catalogue for its own buttons, so the box gets a button of ours.
+    QMessageBox box(icon, title, text, QMessageBox::NoButton, this);
+    box.addButton(tr("OK"), QMessageBox::AcceptRole);
+    box.exec();
+}
+
+void MainWindow::changeTextSize(int delta)
+{
+    QFont f = font();
+    f.setPointSizeF(std::clamp(f.pointSizeF() + delta, 7.0, 28.0));
+    setFont(f);
+}
+
+void MainWindow::changeEvent(QEvent* e)
+{
+    if (e->type() == QEvent::LanguageChange) retranslate();
+    QMainWindow::changeEvent(e);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+    if (settings_) {
+        settings_->setValue(QStringLiteral("window/geometry"), saveGeometry());
+        settings_->setValue(QStringLiteral("window/columns"), columns_->saveState());
+    }
+    QMainWindow::closeEvent(e);
+}
+
+} // namespace cgstep

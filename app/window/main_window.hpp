@@ -1,0 +1,105 @@
+// The main window: the lesson list, the lesson text, the canvas, the matrices, the
+// parameters and the step bar, with menus and the keys a presentation clicker sends.
+#pragma once
+
+#include "session/lesson_catalog.hpp"
+
+#include <QMainWindow>
+#include <QMessageBox>
+
+class QActionGroup;
+class QLabel;
+class QListWidget;
+class QSettings;
+class QSplitter;
+
+namespace cgstep {
+
+class ChartView;
+class LessonSession;
+class MatrixPanel;
+class ParamPanel;
+class PlaneView;
+class SpaceView;
+class StepBar;
+class TextPanel;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    // settings may be null: nothing is then read or remembered (exports, tests).
+    MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidget* parent = nullptr);
+
+    bool openLesson(const QString& id);
+    // Reads a scene file into the current lesson; the message when it was refused (and nothing changed).
+    QString loadScene(const QString& path);
+    // Shows the problems found in the lesson files above the canvas, until dismissed.
+    void showProblems(const QList<LessonProblem>& problems);
+    // The whole window drawn into an image at `scale` device pixels per pixel.
+    QImage grabImage(qreal scale = 1) const;
+
+    LessonSession* session() const { return session_; }
+    PlaneView* planeView() const { return plane_; }
+    SpaceView* spaceView() const { return space_; }
+    ChartView* chartView() const { return chart_; }
+    MatrixPanel* matrixPanel() const { return matrices_; }
+    TextPanel* textPanel() const { return text_; }
+    ParamPanel* paramPanel() const { return params_; }
+    StepBar* stepBar() const { return stepBar_; }
+    QListWidget* lessonList() const { return lessonList_; }
+
+signals:
+    void firstFramePainted();
+
+protected:
+    void changeEvent(QEvent*) override;
+    void closeEvent(QCloseEvent*) override;
+
+private:
+    void buildMenus();
+    void buildLayout();
+    void retranslate();
+    void fillLessonList();
+    void onLessonChanged();
+    void onStepsChanged();
+    void onStepChanged();
+    void onLanguageChanged();
+    void goToStep(int index);
+    void exportCurrentLesson();
+    void openScene();
+    void saveScene();
+    void inform(QMessageBox::Icon icon, const QString& title, const QString& text);
+    void changeTextSize(int delta);
+    void remember();
+    QLabel* heading(QWidget* parent);
+
+    const LessonCatalog* catalog_;
+    QSettings* settings_;
+    LessonSession* session_;
+
+    QListWidget* lessonList_ = nullptr;
+    TextPanel* text_ = nullptr;
+    PlaneView* plane_ = nullptr;
+    SpaceView* space_ = nullptr;
+    ChartView* chart_ = nullptr;
+    QSplitter* views_ = nullptr; // the world view, the plane (or screen) and the chart, as a step needs
+    MatrixPanel* matrices_ = nullptr;
+    ParamPanel* params_ = nullptr;
+    StepBar* stepBar_ = nullptr;
+    QLabel* problems_ = nullptr;
+    QLabel *lessonsHeading_ = nullptr, *matricesHeading_ = nullptr, *paramsHeading_ = nullptr;
+    QSplitter* columns_ = nullptr;
+
+    QMenu *fileMenu_ = nullptr, *viewMenu_ = nullptr, *stepMenu_ = nullptr, *languageMenu_ = nullptr,
+          *helpMenu_ = nullptr;
+    QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
+    QAction *exportAction_ = nullptr, *quitAction_ = nullptr;
+    QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr,
+            *largerTextAction_ = nullptr, *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
+    QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
+    QAction *switchLanguageAction_ = nullptr, *aboutAction_ = nullptr;
+    QActionGroup* languageGroup_ = nullptr;
+    QList<LessonProblem> problemList_;
+};
+
+} // namespace cgstep

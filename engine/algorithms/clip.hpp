@@ -1,0 +1,41 @@
+// Window clipping by outcodes (§2.1.4.1, figs 2.5, 2.6): the four truth functions T, B, R, L
+// of each endpoint, the OR test (wholly inside), the AND test (wholly outside), and, when
+// neither decides, Cohen–Sutherland's intersections with one window edge at a time.
+#pragma once
+
+#include "core/geometry.hpp"
+#include "core/record.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace cg {
+
+// The outcode's four bits, read in the thesis's order T B R L as a binary number.
+enum OutcodeBit : std::uint8_t { kTop = 8, kBottom = 4, kRight = 2, kLeft = 1 };
+
+// Points on the window's edge count as inside: each test is strict.
+std::uint8_t outcode(Vec2 p, const Rect& window);
+// "1001" for T and L.
+std::string outcodeBits(std::uint8_t code);
+
+// The window, the four lines through its edges that cut the plane into nine regions (fig 2.5),
+// and each region's code.
+void recordWindowRegions(Recorder& rec, const Rect& window);
+
+// What the outcode tests say before any intersection: line 1, lines 2–3, lines 4–6 of fig 2.6.
+enum class OutcodeVerdict { Inside, Outside, Partial };
+
+struct ClipResult {
+    OutcodeVerdict verdict = OutcodeVerdict::Inside;
+    bool visible = false;
+    Vec2 a, b;          // the visible part, endpoints in the segment's own order
+    int intersections = 0;
+};
+
+// Clips p1–p2 to `window` (xmin < xmax, ymin < ymax). With a recorder, each decision is a
+// step: ids "seg{n}.outcodes", "seg{n}.or", "seg{n}.and", "seg{n}.clip{k}", "seg{n}.result",
+// n = segment + 1, and the outcode and clipped records of the trace.
+ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& window, Recorder* rec = nullptr, int segment = 0);
+
+} // namespace cg

@@ -1,0 +1,44 @@
+#include "core/record.hpp"
+
+namespace cg {
+
+void Recorder::beginStep(std::string id, std::string kind,
+                         std::vector<std::pair<std::string, std::string>> vars)
+{
+    if (kind.empty()) kind = id;
+    steps_.push_back(Step{std::move(id), std::move(kind), std::move(vars), {}, defaults_});
+}
+
+void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
+                      int group)
+{
+    PointsRecord r{std::move(name), 2, {}, shape, emphasis, group};
+    r.points.reserve(pts.size());
+    for (Vec2 p : pts) r.points.emplace_back(Vec3{p.x, p.y, 0});
+    add(std::move(r));
+}
+
+void Recorder::scalar(std::string name, double value, std::string formula)
+{
+    add(ScalarRecord{std::move(name), value, std::move(formula)});
+}
+
+void Recorder::decision(std::string test, Inputs inputs, std::string outcome)
+{
+    add(DecisionRecord{std::move(test), std::move(inputs), std::move(outcome)});
+}
+
+StepOptions& Recorder::options()
+{
+    if (steps_.empty()) beginStep("main");
+    return steps_.back().options;
+}
+
+void Recorder::add(Record r)
+{
+    // A record outside any step belongs to an unnamed first step rather than being lost.
+    if (steps_.empty()) beginStep("main");
+    steps_.back().records.push_back(std::move(r));
+}
+
+} // namespace cg

@@ -1,0 +1,145 @@
+// What an algorithm reports while it runs: its matrices, points, scalars and decisions,
+// grouped into the steps a student walks through. Names, tests and outcomes are stable ids;
+// the app turns them into words from the lesson files.
+#pragma once
+
+#include "core/matrix.hpp"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace cg {
+
+// A matrix with its name, its numbers and its symbolic form. A product names its factors.
+struct MatrixRecord {
+    std::string name;
+    int rows = 0, cols = 0;
+    std::vector<double> values;   // row by row
+    std::vector<std::string> symbolic; // row by row; empty when there is no closed form
+    std::vector<std::string> factors;  // for a product: the names multiplied, in order
+    bool isProduct() const { return !factors.empty(); }
+    double at(int r, int c) const { return values[static_cast<std::size_t>(r * cols + c)]; }
+};
+
+// How a set of points is meant to be seen.
+enum class Shape {
+    Polygon,   // closed outline, first vertex marked
+    Polygons,  // several closed outlines of `group` vertices each
+    Polyline,  // open path
+    Markers,   // separate points, labelled with their coordinates or with `texts`
+    Arrows,    // pairs of points: from, to
+    Segments,  // pairs of points: separate lines
+    Labels,    // `texts` written at the points
+};
+
+// What role a drawing plays on its step, from background to the point of the step.
+enum class Emphasis {
+    Reference,    // what the step starts from
+    Intermediate, // a stage on the way
+    Result,       // what the step produces
+    Highlight,    // the one thing to look at (a fixed point, a crossing)
+};
+
+// 2D or 3D points; a point with no value (nullopt) keeps its place in the list.
+struct PointsRecord {
+    std::string name;
+    int dim = 2;
+    std::vector<std::optional<Vec3>> points;
+    Shape shape = Shape::Polygon;
+    Emphasis emphasis = Emphasis::Result;
+    int group = 0; // vertices per outline for Shape::Polygons
+    std::vector<std::string> texts = {}; // one per point, for Markers and Labels
+    bool table = false; // also listed as a table of coordinates beside the matrices
+};
+
+// One named number with the formula it came from ("α = atan(μ / (1 − μ))").
+struct ScalarRecord {
+    std::string name;
+    double value = 0;
+    std::string formula;
+};
+
+using Value = std::variant<double, std::int64_t, bool, std::string>;
+using Inputs = std::vector<std::pair<std::string, Value>>;
+
+// A test applied to inputs, and what it concluded.
+struct DecisionRecord {
+    std::string test;
+    Inputs inputs;
+    std::string outcome;
+};
+
+// A segment with the part of it that is visible (none when it is rejected).
+struct SegmentRecord {
+    std::string name;
+    Inputs inputs;
+    bool visible = false;
+    Vec2 a, b; // the visible part, when visible
+};
+
+using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord, SegmentRecord>;
+
+// How the canvas shows a step and what the user may do on it.
+struct StepOptions {
+    std::string view;         // "" the plane; "space" the 3D world beside the screen; "chart"
+    std::string frame;        // steps of one frame share the canvas's fit region (world, device, …)
+    std::string xAxis, yAxis; // a chart's axis titles, as label ids
+    std::string fitRecord;    // when set, the plane fits this record (the screen's edge), not all
+    bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
+    bool dragHandles = false; // the scene's points can be dragged
+    bool rubberBand = false;  // a rectangle dragged on the canvas is handed to the program
+};
+
+// One step of a walk-through: `kind` selects the lesson text, `id` is unique in the run and
+// `vars` fill the text's {placeholders} (a segment number, an edge name).
+struct Step {
+    std::string id;
+    std::string kind;
+    std::vector<std::pair<std::string, std::string>> vars;
+    std::vector<Record> records;
+    StepOptions options;
+};
+
+// Collects what an algorithm reports. Algorithms take a `Recorder*` that may be null: with no
+// recorder they do no reporting work at all, so the stepped walk and the benchmark are the same code.
+class Recorder {
+public:
+    // Starts a new step; later records belong to it. kind defaults to id.
+    void beginStep(std::string id, std::string kind = {},
+                   std::vector<std::pair<std::string, std::string>> vars = {});
+
+    template <int N>
+    void matrix(std::string name, const Mat<N>& m, Symbolic symbolic = {})
+    {
+        add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), {}});
+    }
+    // A product of named factors, with its closed form where the lesson gives one.
+    template <int N>
+    void product(std::string name, const Mat<N>& m, std::vector<std::string> factors, Symbolic symbolic = {})
+    {
+        add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
+    }
+    void points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
+                int group = 0);
+    void points(PointsRecord rec) { add(std::move(rec)); }
+    void scalar(std::string name, double value, std::string formula = {});
+    void decision(std::string test, Inputs inputs, std::string outcome);
+    void segment(SegmentRecord rec) { add(std::move(rec)); }
+    // The options of the step begun last, and those every later step starts with.
+    StepOptions& options();
+    void setStepDefaults(StepOptions o) { defaults_ = o; }
+
+    const std::vector<Step>& steps() const { return steps_; }
+    std::vector<Step> takeSteps() { return std::move(steps_); }
+
+private:
+    void add(Record r);
+    std::vector<Step> steps_;
+    StepOptions defaults_;
+};
+
+} // namespace cg

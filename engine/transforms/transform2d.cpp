@@ -1,0 +1,61 @@
+#include "transforms/transform2d.hpp"
+
+#include "core/angles.hpp"
+
+namespace cg {
+
+namespace {
+const std::string minus = "\u2212"; // the printed minus sign, not a hyphen
+}
+
+Mat2 scale2(double A, double D) { return Mat2{{A, 0, 0, D}}; }
+Mat2 reflectAboutYAxis2() { return Mat2{{-1, 0, 0, 1}}; }
+Mat2 reflectAboutXAxis2() { return Mat2{{1, 0, 0, -1}}; }
+
+Mat2 rotate2(double thetaDeg)
+{
+    const double c = cosDeg(thetaDeg), s = sinDeg(thetaDeg);
+    return Mat2{{c, s, -s, c}};
+}
+
+Mat3 translate(double L, double M) { return Mat3{{1, 0, 0, 0, 1, 0, L, M, 1}}; }
+Mat3 scale(double A, double D) { return Mat3{{A, 0, 0, 0, D, 0, 0, 0, 1}}; }
+
+Mat3 rotate(double thetaDeg)
+{
+    const double c = cosDeg(thetaDeg), s = sinDeg(thetaDeg);
+    return Mat3{{c, s, 0, -s, c, 0, 0, 0, 1}};
+}
+
+std::string negated(const std::string& symbol)
+{
+    if (symbol.rfind(minus, 0) == 0) return symbol.substr(minus.size());
+    if (symbol == "0") return symbol;
+    return minus + symbol;
+}
+
+Symbolic scale2Symbolic(const std::string& A, const std::string& D) { return {A, "0", "0", D}; }
+Symbolic reflectAboutYAxis2Symbolic() { return {minus + "1", "0", "0", "1"}; }
+Symbolic reflectAboutXAxis2Symbolic() { return {"1", "0", "0", minus + "1"}; }
+
+Symbolic rotate2Symbolic(const std::string& t)
+{
+    return {"cos " + t, "sin " + t, minus + "sin " + t, "cos " + t};
+}
+
+Symbolic translateSymbolic(const std::string& L, const std::string& M)
+{
+    return {"1", "0", "0", "0", "1", "0", L, M, "1"};
+}
+
+Symbolic scaleSymbolic(const std::string& A, const std::string& D)
+{
+    return {A, "0", "0", "0", D, "0", "0", "0", "1"};
+}
+
+Symbolic rotateSymbolic(const std::string& t)
+{
+    return {"cos " + t, "sin " + t, "0", minus + "sin " + t, "cos " + t, "0", "0", "0", "1"};
+}
+
+} // namespace cg

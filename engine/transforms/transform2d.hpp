@@ -1,0 +1,34 @@
+// The 2D transforms of §2.1.1–2.1.3: the 2×2 forms, their 3×3 homogeneous forms, and their
+// symbolic forms as the thesis prints them. Angles are in degrees, counter-clockwise.
+#pragma once
+
+#include "core/matrix.hpp"
+
+#include <string>
+
+namespace cg {
+
+// §2.1.1: (x, y) · M with a 2×2 M.
+Mat2 scale2(double A, double D);     // (Ax, Dy)
+Mat2 reflectAboutYAxis2();           // (−x, y)
+Mat2 reflectAboutXAxis2();           // (x, −y)
+Mat2 rotate2(double thetaDeg);       // (x cosθ − y sinθ, x sinθ + y cosθ)
+
+// §2.1.2: (x, y, 1) · M with a 3×3 M.
+Mat3 translate(double L, double M);  // (x + L, y + M)
+Mat3 scale(double A, double D);
+Mat3 rotate(double thetaDeg);
+
+// Symbolic forms; the arguments are the symbols to print ("L", "−L", "sx").
+Symbolic scale2Symbolic(const std::string& A, const std::string& D);
+Symbolic reflectAboutYAxis2Symbolic();
+Symbolic reflectAboutXAxis2Symbolic();
+Symbolic rotate2Symbolic(const std::string& theta);
+Symbolic translateSymbolic(const std::string& L, const std::string& M);
+Symbolic scaleSymbolic(const std::string& A, const std::string& D);
+Symbolic rotateSymbolic(const std::string& theta);
+
+// "L" → "−L", "−L" → "L": the printed negation of a symbol.
+std::string negated(const std::string& symbol);
+
+} // namespace cg

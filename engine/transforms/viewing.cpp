@@ -1,0 +1,86 @@
+#include "transforms/viewing.hpp"
+
+#include "core/angles.hpp"
+#include "transforms/transform3d.hpp"
+
+namespace cg {
+
+namespace {
+const std::string kMinus = "\u2212";
+}
+
+ViewingTransform eyeFromWorld(double theta, double phi, double D)
+{
+    const double st = sinDeg(theta), ct = cosDeg(theta), sp = sinDeg(phi), cp = cosDeg(phi);
+    ViewingTransform v;
+    v.T1 = translate3(-D * sp * ct, -D * sp * st, -D * cp);
+    v.T2 = Mat4{{st, ct, 0, 0, -ct, st, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
+    v.T3 = Mat4{{1, 0, 0, 0, 0, -cp, -sp, 0, 0, sp, -cp, 0, 0, 0, 0, 1}};
+    v.T4 = scale3(-1, 1, 1);
+    v.T = v.T1 * v.T2 * v.T3 * v.T4;
+    return v;
+}
+
+Symbolic viewT1Symbolic()
+{
+    return translate3Symbolic(kMinus + "D sin\u03c6 cos\u03b8", kMinus + "D sin\u03c6 sin\u03b8", kMinus + "D cos\u03c6");
+}
+
+Symbolic viewT2Symbolic()
+{
+    return {"sin\u03b8", "cos\u03b8", "0", "0", kMinus + "cos\u03b8", "sin\u03b8", "0", "0",
+            "0", "0", "1", "0", "0", "0", "0", "1"};
+}
+
+Symbolic viewT3Symbolic()
+{
+    return {"1", "0", "0", "0", "0", kMinus + "cos\u03c6", kMinus + "sin\u03c6", "0",
+            "0", "sin\u03c6", kMinus + "cos\u03c6", "0", "0", "0", "0", "1"};
+}
+
+Symbolic viewT4Symbolic() { return scale3Symbolic(kMinus + "1", "1", "1"); }
+
+Symbolic viewTSymbolic()
+{
+    return {kMinus + "sin\u03b8", kMinus + "cos\u03b8 cos\u03c6", kMinus + "cos\u03b8 sin\u03c6", "0",
+            "cos\u03b8", kMinus + "sin\u03b8 cos\u03c6", kMinus + "sin\u03b8 sin\u03c6", "0",
+            "0", "sin\u03c6", kMinus + "cos\u03c6", "0",
+            "0", "0", "D", "1"};
+}
+
+EyeFrame eyeFrame(const ViewingTransform& v, double theta, double phi, double D)
+{
+    // T's 3×3 part R has orthonormal columns: the world direction of eye axis k is column k.
+    const Mat4& T = v.T;
+    EyeFrame f;
+    f.at = {D * sinDeg(phi) * cosDeg(theta), D * sinDeg(phi) * sinDeg(theta), D * cosDeg(phi)};
+    f.xAxis = {T(0, 0), T(1, 0), T(2, 0)};
+    f.yAxis = {T(0, 1), T(1, 1), T(2, 1)};
+    f.zAxis = {T(0, 2), T(1, 2), T(2, 2)};
+    return f;
+}
+
+std::optional<Vec2> project(Vec3 e, double d)
+{
+    if (!(e.z > 0)) return std::nullopt;
+    return Vec2{d * e.x / e.z, d * e.y / e.z};
+}
+
+std::optional<std::pair<Vec3, Vec3>> clipNear(Vec3 a, Vec3 b, double near)
+{
+    const bool ina = a.z >= near, inb = b.z >= near;
+    if (ina && inb) return std::pair{a, b};
+    if (!ina && !inb) return std::nullopt;
+    // The point where the segment crosses Ze = near; the divisor is not zero, the ends differ.
+    const double t = (near - a.z) / (b.z - a.z);
+    const Vec3 c{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), near};
+    return ina ? std::pair{a, c} : std::pair{c, b};
+}
+
+double normalisedDepth(double Ze, double K1, double K2)
+{
+    const double alpha = K2 / (K2 - K1), beta = K1 * K2 / (K2 - K1);
+    return alpha - beta / Ze;
+}
+
+} // namespace cg
