@@ -14,6 +14,7 @@ add_library(cgstep_engine STATIC
   transforms/transform3d.cpp
   transforms/viewing.cpp
   transforms/viewport.cpp
+  models/picture.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp

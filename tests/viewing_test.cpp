@@ -136,15 +136,23 @@ TEST(Depth, ZeroAtK1OneAtK2AndIncreasing)
     std::uniform_real_distribution<double> k(0.01, 50), u(0, 1);
     for (int i = 0; i < 500; ++i) {
         const double K1 = k(rng), K2 = K1 + k(rng);
-        EXPECT_NEAR(normalisedDepth(K1, K1, K2), 0, 1e-12);
-        EXPECT_NEAR(normalisedDepth(K2, K1, K2), 1, 1e-12);
+        const DepthMap m{K1, K2};
+        EXPECT_NEAR(m.normalised(K1), 0, 1e-12);
+        EXPECT_NEAR(m.normalised(K2), 1, 1e-12);
         const double a = K1 + (K2 - K1) * u(rng), b = K1 + (K2 - K1) * u(rng);
-        if (a < b) EXPECT_LT(normalisedDepth(a, K1, K2), normalisedDepth(b, K1, K2));
+        if (a < b) EXPECT_LT(m.normalised(a), m.normalised(b));
         // The other form of the same formula: K2 (Ze − K1) / ((K2 − K1) Ze).
-        EXPECT_NEAR(normalisedDepth(a, K1, K2), K2 * (a - K1) / ((K2 - K1) * a), 1e-12);
+        EXPECT_NEAR(m.normalised(a), K2 * (a - K1) / ((K2 - K1) * a), 1e-12);
+        // And the way back.
+        EXPECT_NEAR(m.depthAt(m.normalised(a)), a, 1e-9 * a);
     }
     // K1 = 1, K2 = 10: Z′ = ½ at 2·K1·K2/(K1 + K2) = 20/11.
-    EXPECT_NEAR(normalisedDepth(20.0 / 11, 1, 10), 0.5, 1e-15);
+    const DepthMap m{1, 10};
+    EXPECT_NEAR(m.normalised(20.0 / 11), 0.5, 1e-15);
+    // 16 levels, α = β = 10/9: the first covers Ze(1/16) − K1, Ze(1/16) = (10/9)/(10/9 − 1/16) = 160/151.
+    EXPECT_NEAR(m.levelSpan(0, 16), 160.0 / 151 - 1, 1e-12);
+    // The last level: from Ze(15/16) = (10/9) / (10/9 − 15/16) = 160/25 = 6.4 to 10.
+    EXPECT_NEAR(m.levelSpan(15, 16), 10 - 6.4, 1e-12);
 }
 
 } // namespace cg

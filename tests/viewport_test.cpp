@@ -10,7 +10,7 @@ namespace cg {
 TEST(Viewport, DefaultMappingByHand)
 {
     // Window [0, 0]–[10, 8] to viewport [40, 40]–[600, 440]: S1 = 560/10 = 56, S2 = 400/8 = 50.
-    const auto m = windowToViewport({0, 0, 10, 8}, {40, 40, 600, 440});
+    const auto m = viewportFromWindow({0, 0, 10, 8}, {40, 40, 600, 440});
     ASSERT_TRUE(m);
     EXPECT_DOUBLE_EQ(m->S1, 56);
     EXPECT_DOUBLE_EQ(m->S2, 50);
@@ -23,7 +23,7 @@ TEST(Viewport, DefaultMappingByHand)
 TEST(Viewport, WindowNotAtTheOrigin)
 {
     // [−5, 2]–[5, 6] to [0, 0]–[100, 200]: S1 = 10, S2 = 50; bottom row (0 + 50, 0 − 100).
-    const auto m = windowToViewport({-5, 2, 5, 6}, {0, 0, 100, 200});
+    const auto m = viewportFromWindow({-5, 2, 5, 6}, {0, 0, 100, 200});
     ASSERT_TRUE(m);
     EXPECT_EQ(m->Tw, (Mat3{{1, 0, 0, 0, 1, 0, 5, -2, 1}}));
     EXPECT_EQ(m->S, (Mat3{{10, 0, 0, 0, 50, 0, 0, 0, 1}}));
@@ -40,7 +40,7 @@ TEST(Viewport, CornersGoToCorners)
     for (int i = 0; i < 300; ++i) {
         const double wx = u(rng), wy = u(rng), vx = u(rng), vy = u(rng);
         const Rect w{wx, wy, wx + size(rng), wy + size(rng)}, v{vx, vy, vx + size(rng), vy + size(rng)};
-        const auto m = windowToViewport(w, v);
+        const auto m = viewportFromWindow(w, v);
         ASSERT_TRUE(m);
         const Vec2 lo = apply(Vec2{w.xmin, w.ymin}, m->W), hi = apply(Vec2{w.xmax, w.ymax}, m->W);
         EXPECT_NEAR(lo.x, v.xmin, 1e-9);
@@ -52,8 +52,8 @@ TEST(Viewport, CornersGoToCorners)
 
 TEST(Viewport, WindowWithoutExtentIsRefused)
 {
-    EXPECT_FALSE(windowToViewport({3, 0, 3, 8}, {0, 0, 100, 100}));
-    EXPECT_FALSE(windowToViewport({0, 5, 10, 2}, {0, 0, 100, 100}));
+    EXPECT_FALSE(viewportFromWindow({3, 0, 3, 8}, {0, 0, 100, 100}));
+    EXPECT_FALSE(viewportFromWindow({0, 5, 10, 2}, {0, 0, 100, 100}));
 }
 
 TEST(Viewport, FlipAndOriginByHand)

@@ -71,19 +71,18 @@ bool LessonSession::rubberBand(const cg::Rect& r)
 }
 
 // Reruns and stays on the same step by id; when the run no longer has it (a segment now needs
-// one intersection fewer), on the last step of the same group ("seg4.clip2" → "seg4.result"
-// or the last "seg4." step there is).
+// one intersection fewer), on the last step of the same group ("seg4.clip2" → "seg4.result").
 void LessonSession::rerunKeepingStep()
 {
     const QString current = step() ? QString::fromStdString(step()->id) : QString();
+    const std::string group = step() ? step()->group : std::string();
     const int before = index_;
     rerun();
     if (const int i = indexOfStep(current); i >= 0) {
         index_ = i;
-    } else if (const qsizetype dot = current.indexOf(u'.'); dot > 0) {
-        const QString group = current.left(dot + 1);
+    } else if (!group.empty()) {
         for (int i = 0; i < stepCount(); ++i)
-            if (QString::fromStdString(steps_[static_cast<std::size_t>(i)].id).startsWith(group)) index_ = i;
+            if (steps_[static_cast<std::size_t>(i)].group == group) index_ = i;
     } else {
         index_ = std::clamp(before, 0, std::max(0, stepCount() - 1));
     }

@@ -336,12 +336,12 @@ void MainWindow::onStepChanged()
     const int i = session_->stepIndex();
     auto label = [this](const QString& name) { return session_->label(name); };
     // A 3D step shows the world beside the screen; a chart step, the chart alone.
-    const std::string view = session_->step() ? session_->step()->options.view : std::string();
-    space_->setVisible(view == "space");
-    plane_->setVisible(view != "chart");
-    chart_->setVisible(view == "chart");
-    if (view == "space") space_->setStep(session_->step(), label);
-    if (view == "chart") chart_->setStep(session_->step(), label);
+    const cg::ViewKind view = session_->step() ? session_->step()->options.view : cg::ViewKind::Plane;
+    space_->setVisible(view == cg::ViewKind::Space);
+    plane_->setVisible(view != cg::ViewKind::Chart);
+    chart_->setVisible(view == cg::ViewKind::Chart);
+    if (view == cg::ViewKind::Space) space_->setStep(session_->step(), label);
+    if (view == cg::ViewKind::Chart) chart_->setStep(session_->step(), label);
     plane_->setStep(session_->step(), label);
     plane_->setHandles(session_->handles());
     matrices_->setStep(session_->step(), label);

@@ -1,4 +1,5 @@
 #include "algorithms/clip.hpp"
+
 #include "core/text.hpp"
 
 #include <algorithm>
@@ -47,7 +48,6 @@ void recordWindowRegions(Recorder& rec, const Rect& w)
 }
 
 namespace {
-
 
 // The drawings every step of a segment shares: the window, its nine regions, the segment.
 void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2)
@@ -125,6 +125,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
 
     // The region of each endpoint, its four bits in the order T B R L.
     if (rec) {
+        rec->beginGroup(id);
         rec->beginStep(id + ".outcodes", "clip_outcodes", {{"segment", segNo}});
         drawScene(*rec, w, p1, p2);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
@@ -181,7 +182,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             const std::string k = std::to_string(r.intersections);
             rec->beginStep(id + ".clip" + k, "clip_edge",
                            {{"segment", segNo}, {"edge", edge}, {"endpoint", first ? "1" : "2"}, {"k", k}});
-                drawScene(*rec, w, given1, given2);
+            drawScene(*rec, w, given1, given2);
             const std::array<Vec2, 2> kept = {p1, p2};
             rec->points("kept", kept, Shape::Polyline, Emphasis::Intermediate);
             endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "\u2032");
@@ -214,8 +215,19 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             rec->points("discarded", all, Shape::Polyline, Emphasis::Highlight);
         }
         rec->segment(SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(segment)}}, r.visible, r.a, r.b});
+        rec->endGroup();
     }
     return r;
+}
+
+std::vector<Vec2> clipSegments(const std::vector<Vec2>& pairs, const Rect& window)
+{
+    std::vector<Vec2> kept;
+    for (std::size_t i = 0; i + 1 < pairs.size(); i += 2) {
+        const ClipResult c = clipSegment(pairs[i], pairs[i + 1], window);
+        if (c.visible) kept.insert(kept.end(), {c.a, c.b});
+    }
+    return kept;
 }
 
 } // namespace cg

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace cg {
 
@@ -37,5 +38,8 @@ struct ClipResult {
 // step: ids "seg{n}.outcodes", "seg{n}.or", "seg{n}.and", "seg{n}.clip{k}", "seg{n}.result",
 // n = segment + 1, and the outcode and clipped records of the trace.
 ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& window, Recorder* rec = nullptr, int segment = 0);
+
+// Every segment of `pairs` (from, to, from, to, …) clipped silently; the visible parts, as pairs.
+std::vector<Vec2> clipSegments(const std::vector<Vec2>& pairs, const Rect& window);
 
 } // namespace cg

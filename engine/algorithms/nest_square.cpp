@@ -38,6 +38,13 @@ Symbolic nestMatrixSymbolic()
             "cx \u2212 s(cx cos \u03b1 \u2212 cy sin \u03b1)", "cy \u2212 s(cx sin \u03b1 + cy cos \u03b1)", "1"};
 }
 
+std::vector<Vec2> pointsAlongEdges(const Square& sq, double mu)
+{
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < sq.size(); ++i) out.push_back(lerp(sq[i], sq[(i + 1) % sq.size()], mu));
+    return out;
+}
+
 std::vector<Square> nestSquares(const Square& first, const Mat3& N, int count)
 {
     std::vector<Square> out;

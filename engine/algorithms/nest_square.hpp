@@ -20,6 +20,9 @@ Mat3 nestMatrix(Vec2 centre, double mu, Recorder* rec = nullptr);
 // N's closed form: s·rotate(α) in the top left, c − s·(c rotated by α) in the bottom row.
 Symbolic nestMatrixSymbolic();
 
+// The points a fraction μ along each edge of `sq`: the next square's corners.
+std::vector<Vec2> pointsAlongEdges(const Square& sq, double mu);
+
 // The first square and `count` successors, each the previous one times N.
 std::vector<Square> nestSquares(const Square& first, const Mat3& N, int count);
 

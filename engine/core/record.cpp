@@ -5,13 +5,15 @@ namespace cg {
 void Recorder::beginStep(std::string id, std::string kind,
                          std::vector<std::pair<std::string, std::string>> vars)
 {
+    if (!tracing_) return;
     if (kind.empty()) kind = id;
-    steps_.push_back(Step{std::move(id), std::move(kind), std::move(vars), {}, defaults_});
+    steps_.push_back(Step{std::move(id), std::move(kind), group_, std::move(vars), {}, defaults_});
 }
 
 void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
                       int group)
 {
+    if (!tracing_) return;
     PointsRecord r{std::move(name), 2, {}, shape, emphasis, group};
     r.points.reserve(pts.size());
     for (Vec2 p : pts) r.points.emplace_back(Vec3{p.x, p.y, 0});
@@ -30,12 +32,14 @@ void Recorder::decision(std::string test, Inputs inputs, std::string outcome)
 
 StepOptions& Recorder::options()
 {
+    if (!tracing_) return scratch_;
     if (steps_.empty()) beginStep("main");
     return steps_.back().options;
 }
 
 void Recorder::add(Record r)
 {
+    if (!tracing_) return;
     // A record outside any step belongs to an unnamed first step rather than being lost.
     if (steps_.empty()) beginStep("main");
     steps_.back().records.push_back(std::move(r));

@@ -83,9 +83,16 @@ struct SegmentRecord {
 
 using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord, SegmentRecord>;
 
+// Which views a step is drawn in.
+enum class ViewKind {
+    Plane,  // the 2D canvas
+    Space,  // the 3D world view beside the screen view (the canvas, in screen units)
+    Chart,  // a chart of curves
+};
+
 // How the canvas shows a step and what the user may do on it.
 struct StepOptions {
-    std::string view;         // "" the plane; "space" the 3D world beside the screen; "chart"
+    ViewKind view = ViewKind::Plane;
     std::string frame;        // steps of one frame share the canvas's fit region (world, device, …)
     std::string xAxis, yAxis; // a chart's axis titles, as label ids
     std::string fitRecord;    // when set, the plane fits this record (the screen's edge), not all
@@ -95,22 +102,49 @@ struct StepOptions {
 };
 
 // One step of a walk-through: `kind` selects the lesson text, `id` is unique in the run and
-// `vars` fill the text's {placeholders} (a segment number, an edge name).
+// `vars` fill the text's {placeholders} (a segment number, an edge name). Steps of one `group`
+// belong together (the steps of one segment): after a rerun that drops a step, the walk stays
+// in its group.
 struct Step {
     std::string id;
     std::string kind;
+    std::string group;
     std::vector<std::pair<std::string, std::string>> vars;
     std::vector<Record> records;
     StepOptions options;
 };
 
+// A lesson's answer: the numbers its run arrives at (a composite matrix, the clipped
+// segments), kept by a silent run too, so that a test can check both runs agree.
+struct Answer {
+    std::string name; // the record that shows it in a traced run
+    std::vector<double> values;
+    friend bool operator==(const Answer&, const Answer&) = default;
+};
+
 // Collects what an algorithm reports. Algorithms take a `Recorder*` that may be null: with no
-// recorder they do no reporting work at all, so the stepped walk and the benchmark are the same code.
+// recorder they do no reporting work at all, so the stepped walk and the benchmark are the same
+// code. A lesson program always gets a Recorder; a silent one keeps only the answers and hands
+// its algorithms null (tracer()).
 class Recorder {
 public:
+    Recorder() = default;
+    static Recorder silent()
+    {
+        Recorder r;
+        r.tracing_ = false;
+        return r;
+    }
+    bool tracing() const { return tracing_; }
+    // What to hand an algorithm: this recorder, or null in a silent run.
+    Recorder* tracer() { return tracing_ ? this : nullptr; }
+
     // Starts a new step; later records belong to it. kind defaults to id.
     void beginStep(std::string id, std::string kind = {},
                    std::vector<std::pair<std::string, std::string>> vars = {});
+    // Steps begun until endGroup belong to `group`.
+    void beginGroup(std::string group) { group_ = std::move(group); }
+    void endGroup() { group_.clear(); }
 
     template <int N>
     void matrix(std::string name, const Mat<N>& m, Symbolic symbolic = {})
@@ -129,17 +163,29 @@ public:
     void scalar(std::string name, double value, std::string formula = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
     void segment(SegmentRecord rec) { add(std::move(rec)); }
+    // Kept by traced and silent runs alike.
+    void answer(std::string name, std::vector<double> values) { answers_.push_back({std::move(name), std::move(values)}); }
+    template <int N>
+    void answer(std::string name, const Mat<N>& m)
+    {
+        answer(std::move(name), std::vector<double>(m.m.begin(), m.m.end()));
+    }
     // The options of the step begun last, and those every later step starts with.
     StepOptions& options();
     void setStepDefaults(StepOptions o) { defaults_ = o; }
 
     const std::vector<Step>& steps() const { return steps_; }
     std::vector<Step> takeSteps() { return std::move(steps_); }
+    const std::vector<Answer>& answers() const { return answers_; }
 
 private:
     void add(Record r);
     std::vector<Step> steps_;
+    std::vector<Answer> answers_;
     StepOptions defaults_;
+    std::string group_;
+    bool tracing_ = true;
+    StepOptions scratch_; // options() of a silent run
 };
 
 } // namespace cg

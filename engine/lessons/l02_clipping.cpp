@@ -31,6 +31,62 @@ ClipScene figure26()
     return s;
 }
 
+// What the overview steps draw: every segment's ends, and its number at its middle.
+struct Drawing {
+    std::vector<Vec2> ends;
+    PointsRecord numbers{"numbers", 2, {}, Shape::Labels, Emphasis::Result};
+};
+
+Drawing drawing(const ClipScene& sc)
+{
+    Drawing d;
+    for (std::size_t i = 0; i < sc.segments.size(); ++i) {
+        const auto& g = sc.segments[i];
+        d.ends.insert(d.ends.end(), {g.a, g.b});
+        const Vec2 m = lerp(g.a, g.b, 0.5);
+        d.numbers.points.emplace_back(Vec3{m.x, m.y, 0});
+        d.numbers.texts.push_back(std::to_string(i + 1));
+    }
+    return d;
+}
+
+void windowStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
+{
+    rec.beginStep("window");
+    rec.points("window", corners(sc.window), Shape::Polygon, Emphasis::Reference);
+    rec.points("segments", d.ends, Shape::Segments, Emphasis::Result);
+    rec.points(d.numbers);
+}
+
+// Fig 2.5: the window's edges, extended, cut the plane into nine regions with their codes.
+void regionsStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
+{
+    rec.beginStep("regions");
+    rec.points("segments", d.ends, Shape::Segments, Emphasis::Intermediate);
+    if (rec.tracing()) recordWindowRegions(rec, sc.window);
+}
+
+// Each segment through the outcode tests and its cuts (the steps are clipSegment's own).
+std::vector<Vec2> segmentSteps(Recorder& rec, const ClipScene& sc)
+{
+    std::vector<Vec2> visible;
+    for (std::size_t i = 0; i < sc.segments.size(); ++i) {
+        const ClipResult r = clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
+        rec.answer("clipped", {r.visible ? 1.0 : 0.0, r.a.x, r.a.y, r.b.x, r.b.y});
+        if (r.visible) visible.insert(visible.end(), {r.a, r.b});
+    }
+    return visible;
+}
+
+void summaryStep(Recorder& rec, const ClipScene& sc, const Drawing& d, const std::vector<Vec2>& visible)
+{
+    rec.beginStep("summary");
+    rec.points("window", corners(sc.window), Shape::Polygon, Emphasis::Reference);
+    rec.points("segments", d.ends, Shape::Segments, Emphasis::Reference);
+    rec.points("visible_parts", visible, Shape::Segments, Emphasis::Result);
+    rec.points(d.numbers);
+}
+
 class ClippingLesson final : public LessonProgram {
 public:
     std::string_view id() const override { return "L02"; }
@@ -50,48 +106,17 @@ public:
 
     void run(const Params&, const Scene& scene, Recorder& rec) const override
     {
-        const auto* s = std::get_if<ClipScene>(&scene);
+        const auto* given = std::get_if<ClipScene>(&scene);
         const ClipScene fallback = figure26();
-        const ClipScene& sc = s ? *s : fallback;
+        const ClipScene& sc = given ? *given : fallback;
         StepOptions editable;
         editable.dragHandles = true;
         rec.setStepDefaults(editable);
-        const auto win = corners(sc.window);
-
-        std::vector<Vec2> ends, mids;
-        PointsRecord numbers{"numbers", 2, {}, Shape::Labels, Emphasis::Result};
-        for (std::size_t i = 0; i < sc.segments.size(); ++i) {
-            const auto& g = sc.segments[i];
-            ends.push_back(g.a);
-            ends.push_back(g.b);
-            const Vec2 m = lerp(g.a, g.b, 0.5);
-            numbers.points.emplace_back(Vec3{m.x, m.y, 0});
-            numbers.texts.push_back(std::to_string(i + 1));
-        }
-
-        rec.beginStep("window");
-        rec.points("window", win, Shape::Polygon, Emphasis::Reference);
-        rec.points("segments", ends, Shape::Segments, Emphasis::Result);
-        rec.points(numbers);
-
-        rec.beginStep("regions");
-        rec.points("segments", ends, Shape::Segments, Emphasis::Intermediate);
-        recordWindowRegions(rec, sc.window);
-
-        std::vector<Vec2> visible;
-        for (std::size_t i = 0; i < sc.segments.size(); ++i) {
-            const ClipResult r = clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, &rec, static_cast<int>(i));
-            if (r.visible) {
-                visible.push_back(r.a);
-                visible.push_back(r.b);
-            }
-        }
-
-        rec.beginStep("summary");
-        rec.points("window", win, Shape::Polygon, Emphasis::Reference);
-        rec.points("segments", ends, Shape::Segments, Emphasis::Reference);
-        rec.points("visible_parts", visible, Shape::Segments, Emphasis::Result);
-        rec.points(numbers);
+        const Drawing d = drawing(sc);
+        windowStep(rec, sc, d);
+        regionsStep(rec, sc, d);
+        const std::vector<Vec2> visible = segmentSteps(rec, sc);
+        summaryStep(rec, sc, d, visible);
     }
 
     std::vector<Handle> handles(const Scene& scene, const Step* step) const override

@@ -2,16 +2,16 @@
 // distortion when S1 ≠ S2, the y flip and the origin at (L, M), the Screen Coordinate Factor
 // of non-square dots, and zooming by shrinking the window.
 #include "lessons/lessons.hpp"
-#include "core/text.hpp"
 
-#include "core/angles.hpp"
 #include "algorithms/clip.hpp"
+#include "core/text.hpp"
+#include "models/picture.hpp"
 #include "transforms/transform2d.hpp"
 #include "transforms/viewport.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 namespace cg {
@@ -20,44 +20,202 @@ namespace {
 
 const std::string kMinus = "\u2212";
 
-// The picture in world units: a house with its door on the left and chimney on the right, and
-// a round sun, so that a stretched mapping shows at once. As edges, ready for clipping.
-std::vector<Vec2> picture()
+// What every step of a run shares: the window, the viewport and the picture.
+struct Run {
+    Recorder& rec;
+    const Params& p;
+    Rect window, viewport;
+    const std::vector<Vec2>& pic = housePicture();
+    std::span<const Vec2> picture() const { return pic; }
+};
+
+// On a zoom step the window is the zoom window, Xzmin…Yzmax.
+void scalars(Recorder& rec, const ViewportFromWindow& m, bool zoom = false)
 {
-    std::vector<Vec2> e;
-    auto polygon = [&e](std::initializer_list<Vec2> pts) {
-        const std::vector<Vec2> v(pts);
-        for (std::size_t i = 0; i < v.size(); ++i) {
-            e.push_back(v[i]);
-            e.push_back(v[(i + 1) % v.size()]);
-        }
-    };
-    polygon({{1, 1}, {6, 1}, {6, 4}, {1, 4}});           // walls
-    polygon({{0.5, 4}, {3.5, 6.5}, {6.5, 4}});           // roof
-    polygon({{1.8, 1}, {3, 1}, {3, 3}, {1.8, 3}});       // door
-    polygon({{4, 2}, {5.2, 2}, {5.2, 3.2}, {4, 3.2}});   // window of the house
-    polygon({{5, 5.6}, {5.6, 5.6}, {5.6, 6.6}, {5, 6.6}}); // chimney (through the roof line)
-    const int n = 36;
-    for (int i = 0; i < n; ++i) {                        // the sun, radius 1 about (8.2, 6.4)
-        const double a = 2 * pi * i / n, b = 2 * pi * (i + 1) / n;
-        e.push_back({8.2 + std::cos(a), 6.4 + std::sin(a)});
-        e.push_back({8.2 + std::cos(b), 6.4 + std::sin(b)});
-    }
-    return e;
+    const std::string w = zoom ? "z" : "w";
+    rec.scalar("S1", m.S1, "S1 = (Xvmax \u2212 Xvmin) / (X" + w + "max \u2212 X" + w + "min)");
+    rec.scalar("S2", m.S2, "S2 = (Yvmax \u2212 Yvmin) / (Y" + w + "max \u2212 Y" + w + "min)");
 }
 
-// A circle of `r` dots about the screen's centre, drawn in physical units (dots × dot size),
-// with x multiplied by `factor`: 1 draws what the program thinks is a circle, SCF a circle.
-std::vector<Vec2> circleOnScreen(const Display& d, double factor, Vec2 offset, double unit)
+void chain(Recorder& rec, const ViewportFromWindow& m, bool zoom = false)
 {
-    const double dotW = unit * d.width / d.dotsAcross, dotH = unit * d.height / d.dotsDown;
-    const double r = 0.32 * d.dotsDown, cx = d.dotsAcross / 2.0, cy = d.dotsDown / 2.0;
-    std::vector<Vec2> pts;
-    for (int i = 0; i < 72; ++i) {
-        const double a = 2 * pi * i / 72;
-        pts.push_back({offset.x + (cx + factor * r * std::cos(a)) * dotW, offset.y + (cy + r * std::sin(a)) * dotH});
+    const std::string x = zoom ? "Xzmin" : "Xwmin", y = zoom ? "Yzmin" : "Ywmin";
+    rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + x, kMinus + y));
+    rec.matrix("S", m.S, scaleSymbolic("S1", "S2"));
+    rec.matrix("Tv", m.Tv, translateSymbolic("Xvmin", "Yvmin"));
+    rec.product("W", m.W, {"Tw", "S", "Tv"},
+                {"S1", "0", "0", "0", "S2", "0", "Xvmin \u2212 S1\u00b7" + x, "Yvmin \u2212 S2\u00b7" + y, "1"});
+}
+
+bool undistorted(const ViewportFromWindow& m)
+{
+    return std::abs(m.S1 - m.S2) <= 1e-12 * std::max(std::abs(m.S1), std::abs(m.S2));
+}
+
+void pictureStep(Run& r)
+{
+    r.rec.beginStep("picture");
+    r.rec.options().frame = "world";
+    r.rec.options().rubberBand = true;
+    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Result);
+    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+}
+
+// A window or viewport with no width or height: S1 or S2 is 0 or a division by 0.
+void degenerateStep(Run& r)
+{
+    r.rec.beginStep("degenerate");
+    r.rec.options().frame = "world";
+    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+    r.rec.decision("window_extent",
+                   {{"width", r.window.width()}, {"height", r.window.height()},
+                    {"viewport_width", r.viewport.width()}, {"viewport_height", r.viewport.height()}},
+                   "degenerate");
+}
+
+// §2.1.4.2, one matrix at a time: window corner to the origin, scale, viewport corner.
+void toOriginStep(Run& r, const ViewportFromWindow& m)
+{
+    r.rec.beginStep("to_origin");
+    r.rec.options().frame = "world";
+    r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
+    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Reference);
+    r.rec.points("moved", applyAll(r.picture(), m.Tw), Shape::Segments, Emphasis::Result);
+    r.rec.points("window_moved", applyAll(std::span<const Vec2>(corners(r.window)), m.Tw), Shape::Polygon, Emphasis::Highlight);
+}
+
+void scaleStep(Run& r, const ViewportFromWindow& m)
+{
+    const Mat3 TwS = m.Tw * m.S;
+    r.rec.beginStep("scale");
+    r.rec.options().frame = "device";
+    scalars(r.rec, m);
+    r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
+    r.rec.matrix("S", m.S, scaleSymbolic("S1", "S2"));
+    r.rec.points("scaled", applyAll(r.picture(), TwS), Shape::Segments, Emphasis::Result);
+    r.rec.points("window_scaled", applyAll(std::span<const Vec2>(corners(r.window)), TwS), Shape::Polygon, Emphasis::Highlight);
+}
+
+void toViewportStep(Run& r, const ViewportFromWindow& m)
+{
+    r.rec.beginStep("to_viewport");
+    r.rec.options().frame = "device";
+    scalars(r.rec, m);
+    chain(r.rec, m);
+    r.rec.answer("W", m.W);
+    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Emphasis::Result);
+    r.rec.decision("aspect", {{"S1", m.S1}, {"S2", m.S2}}, undistorted(m) ? "undistorted" : "distorted");
+}
+
+// The same picture with one scale for both axes, s = min(S1, S2), centred, beside it.
+void distortionStep(Run& r, const ViewportFromWindow& m)
+{
+    const Rect& v = r.viewport;
+    const double gap = 0.08 * v.width();
+    const Rect beside{v.xmax + gap, v.ymin, v.xmax + gap + v.width(), v.ymax};
+    const Mat3 Wu = uniformViewportFromWindow(r.window, beside);
+    r.rec.beginStep("distortion");
+    r.rec.options().frame = "device";
+    scalars(r.rec, m);
+    r.rec.scalar("s", std::min(m.S1, m.S2), "s = min(S1, S2)");
+    r.rec.product("W", m.W, {"Tw", "S", "Tv"});
+    r.rec.product("Wu", Wu, {"Tw", "Su", "Tvu"});
+    r.rec.points("viewport", corners(v), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Emphasis::Result);
+    r.rec.points("viewport_beside", corners(beside), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("mapped_uniform", applyAll(r.picture(), Wu), Shape::Segments, Emphasis::Result);
+    r.rec.decision("aspect", {{"S1", m.S1}, {"S2", m.S2}}, undistorted(m) ? "undistorted" : "distorted");
+}
+
+// §2.1.4.3: the IBM PC counts y downwards from the top left: flip, then move the origin.
+void flipStep(Run& r, const ViewportFromWindow& m)
+{
+    const double L = r.p.at("L"), M = r.p.at("M");
+    const Mat3 F = flipY(), O = translate(L, M), WFO = m.W * F * O;
+    r.rec.beginStep("flip");
+    r.rec.options().frame = "screen";
+    r.rec.options().yDown = true;
+    r.rec.matrix("F", F, scaleSymbolic("1", kMinus + "1"));
+    r.rec.matrix("O", O, translateSymbolic("L", "M"));
+    r.rec.product("Ws", WFO, {"W", "F", "O"});
+    r.rec.answer("Ws", WFO);
+    r.rec.points("screen", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("viewport_on_screen", applyAll(std::span<const Vec2>(corners(r.viewport)), F * O), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("on_screen", applyAll(r.picture(), WFO), Shape::Segments, Emphasis::Result);
+    const std::array<Vec2, 1> origin = {{{L, M}}};
+    r.rec.points("viewport_origin", origin, Shape::Markers, Emphasis::Highlight);
+}
+
+// Dots that are not square: the factor SCF on x makes a circle come out round.
+void aspectStep(Run& r)
+{
+    const Display& d = displays().at(static_cast<std::size_t>(r.p.at("display")));
+    const double unit = 1000.0 / d.height, scf = screenCoordinateFactor(d);
+    r.rec.beginStep("aspect");
+    r.rec.options().frame = "physical";
+    r.rec.scalar("dot_width", d.width / d.dotsAcross, "H / Nh");
+    r.rec.scalar("dot_height", d.height / d.dotsDown, "V / Nv");
+    r.rec.scalar("SCF", scf, "SCF = (V / Nv) / (H / Nh)");
+    r.rec.points("screen", corners({0, 0, d.width * unit, d.height * unit}), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("circle_plain", circleOnDisplay(d, 1, {0, 0}, unit), Shape::Polygon, Emphasis::Intermediate);
+    r.rec.points("circle_scf", circleOnDisplay(d, scf, {0, 0}, unit), Shape::Polygon, Emphasis::Result);
+    r.rec.decision("square_dots", {{"display", d.id}, {"SCF", scf}},
+                   std::abs(scf - 1) < 1e-12 ? "square" : scf > 1 ? "tall" : "wide");
+}
+
+// The four displays side by side, each 1000 units tall, with both circles.
+void aspectAllStep(Run& r)
+{
+    r.rec.beginStep("aspect_all");
+    r.rec.options().frame = "physical_all";
+    std::vector<Vec2> plain, fixed, screens;
+    PointsRecord names{"display_names", 2, {}, Shape::Labels, Emphasis::Reference};
+    for (std::size_t i = 0; i < displays().size(); ++i) {
+        const Display& e = displays()[i];
+        const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1150.0 : 0.0};
+        const double unit = 1000.0 / e.height;
+        for (Vec2 c : corners({at.x, at.y, at.x + e.width * unit, at.y + e.height * unit})) screens.push_back(c);
+        const auto p = loopEdges(circleOnDisplay(e, 1, at, unit)), f = loopEdges(circleOnDisplay(e, screenCoordinateFactor(e), at, unit));
+        plain.insert(plain.end(), p.begin(), p.end());
+        fixed.insert(fixed.end(), f.begin(), f.end());
+        names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
+        names.texts.push_back(e.id + "  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
+                              "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
     }
-    return pts;
+    r.rec.points("screens", screens, Shape::Polygons, Emphasis::Reference, 4);
+    r.rec.points("circle_plain", plain, Shape::Segments, Emphasis::Intermediate);
+    r.rec.points("circle_scf", fixed, Shape::Segments, Emphasis::Result);
+    r.rec.points(std::move(names));
+}
+
+// §2.1.4.4, fig 2.7: zoom by shrinking the window and mapping it to the whole viewport.
+void zoomSelectStep(Run& r, const std::vector<Rect>& zooms)
+{
+    r.rec.beginStep("zoom_select");
+    r.rec.options().frame = "world";
+    r.rec.options().rubberBand = true;
+    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Result);
+    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+    std::vector<Vec2> zoomCorners;
+    for (const Rect& z : zooms)
+        for (Vec2 c : corners(z)) zoomCorners.push_back(c);
+    r.rec.points("zoom_windows", zoomCorners, Shape::Polygons, Emphasis::Intermediate, 4);
+}
+
+// Zoom k: the zoom window to the viewport, and what falls outside clipped away (L02's code).
+void zoomStep(Run& r, std::size_t k, const Rect& zoom)
+{
+    const auto z = viewportFromWindow(zoom, r.viewport);
+    if (!z) return;
+    r.rec.beginStep("zoom" + std::to_string(k + 1), "zoom", {{"level", std::to_string(k + 1)}});
+    r.rec.options().frame = "device";
+    r.rec.options().rubberBand = true;
+    scalars(r.rec, *z, true);
+    chain(r.rec, *z, true);
+    r.rec.answer("W", z->W);
+    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("zoomed", clipSegments(applyAll(r.picture(), z->W), r.viewport), Shape::Segments, Emphasis::Result);
 }
 
 class ScreenLesson final : public LessonProgram {
@@ -97,149 +255,25 @@ public:
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {
-        const Rect window{p.at("xwmin"), p.at("ywmin"), p.at("xwmax"), p.at("ywmax")};
-        const Rect viewport{p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")};
-        const auto pic = picture();
-        const auto* zs = std::get_if<ZoomScene>(&scene);
-
-        rec.beginStep("picture");
-        rec.options().frame = "world";
-        rec.options().rubberBand = true;
-        rec.points("picture", pic, Shape::Segments, Emphasis::Result);
-        rec.points("window", corners(window), Shape::Polygon, Emphasis::Highlight);
-
-        const auto m = windowToViewport(window, viewport);
-        if (!m || !(viewport.width() > 0) || !(viewport.height() > 0)) {
-            // A window or viewport with no width or height: S1 or S2 is 0 or a division by 0.
-            rec.beginStep("degenerate");
-            rec.options().frame = "world";
-            rec.points("window", corners(window), Shape::Polygon, Emphasis::Highlight);
-            rec.decision("window_extent",
-                         {{"width", window.width()}, {"height", window.height()},
-                          {"viewport_width", viewport.width()}, {"viewport_height", viewport.height()}},
-                         "degenerate");
+        Run r{rec, p, {p.at("xwmin"), p.at("ywmin"), p.at("xwmax"), p.at("ywmax")},
+              {p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")}};
+        pictureStep(r);
+        const auto m = viewportFromWindow(r.window, r.viewport);
+        if (!m || !(r.viewport.width() > 0) || !(r.viewport.height() > 0)) {
+            degenerateStep(r);
             return;
         }
-
-        // §2.1.4.2, one matrix at a time: window corner to the origin, scale, viewport corner.
-        rec.beginStep("to_origin");
-        rec.options().frame = "world";
-        rec.matrix("Tw", m->Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
-        rec.points("picture", pic, Shape::Segments, Emphasis::Reference);
-        rec.points("moved", applyAll(std::span<const Vec2>(pic), m->Tw), Shape::Segments, Emphasis::Result);
-        rec.points("window_moved", applyAll(std::span<const Vec2>(corners(window)), m->Tw), Shape::Polygon, Emphasis::Highlight);
-
-        const Mat3 TwS = m->Tw * m->S;
-        rec.beginStep("scale");
-        rec.options().frame = "device";
-        scalars(rec, *m);
-        rec.matrix("Tw", m->Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
-        rec.matrix("S", m->S, scaleSymbolic("S1", "S2"));
-        rec.points("scaled", applyAll(std::span<const Vec2>(pic), TwS), Shape::Segments, Emphasis::Result);
-        rec.points("window_scaled", applyAll(std::span<const Vec2>(corners(window)), TwS), Shape::Polygon, Emphasis::Highlight);
-
-        rec.beginStep("to_viewport");
-        rec.options().frame = "device";
-        scalars(rec, *m);
-        chain(rec, *m);
-        rec.points("viewport", corners(viewport), Shape::Polygon, Emphasis::Highlight);
-        rec.points("mapped", applyAll(std::span<const Vec2>(pic), m->W), Shape::Segments, Emphasis::Result);
-        const bool same = std::abs(m->S1 - m->S2) <= 1e-12 * std::max(std::abs(m->S1), std::abs(m->S2));
-        rec.decision("aspect", {{"S1", m->S1}, {"S2", m->S2}}, same ? "undistorted" : "distorted");
-
-        // The same picture with one scale for both axes, s = min(S1, S2), centred, beside it.
-        const double s = std::min(m->S1, m->S2);
-        const double gap = 0.08 * viewport.width();
-        const Rect beside{viewport.xmax + gap, viewport.ymin, viewport.xmax + gap + viewport.width(), viewport.ymax};
-        const double padX = (beside.width() - s * window.width()) / 2, padY = (beside.height() - s * window.height()) / 2;
-        const Mat3 Wu = translate(-window.xmin, -window.ymin) * scale(s, s) * translate(beside.xmin + padX, beside.ymin + padY);
-        rec.beginStep("distortion");
-        rec.options().frame = "device";
-        scalars(rec, *m);
-        rec.scalar("s", s, "s = min(S1, S2)");
-        rec.product("W", m->W, {"Tw", "S", "Tv"});
-        rec.product("Wu", Wu, {"Tw", "Su", "Tvu"});
-        rec.points("viewport", corners(viewport), Shape::Polygon, Emphasis::Reference);
-        rec.points("mapped", applyAll(std::span<const Vec2>(pic), m->W), Shape::Segments, Emphasis::Result);
-        rec.points("viewport_beside", corners(beside), Shape::Polygon, Emphasis::Reference);
-        rec.points("mapped_uniform", applyAll(std::span<const Vec2>(pic), Wu), Shape::Segments, Emphasis::Result);
-        rec.decision("aspect", {{"S1", m->S1}, {"S2", m->S2}}, same ? "undistorted" : "distorted");
-
-        // §2.1.4.3: the IBM PC counts y downwards from the top left: flip, then move the origin.
-        const double L = p.at("L"), M = p.at("M");
-        const Mat3 F = flipY(), O = translate(L, M), WFO = m->W * F * O;
-        rec.beginStep("flip");
-        rec.options().frame = "screen";
-        rec.options().yDown = true;
-        rec.matrix("F", F, scaleSymbolic("1", kMinus + "1"));
-        rec.matrix("O", O, translateSymbolic("L", "M"));
-        rec.product("Ws", WFO, {"W", "F", "O"});
-        rec.points("screen", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
-        rec.points("viewport_on_screen", applyAll(std::span<const Vec2>(corners(viewport)), F * O), Shape::Polygon, Emphasis::Highlight);
-        rec.points("on_screen", applyAll(std::span<const Vec2>(pic), WFO), Shape::Segments, Emphasis::Result);
-        const std::array<Vec2, 1> origin = {{{L, M}}};
-        rec.points("viewport_origin", origin, Shape::Markers, Emphasis::Highlight);
-
-        // Dots that are not square: the factor SCF on x makes a circle come out round.
-        const int di = static_cast<int>(p.at("display"));
-        const Display& d = displays().at(static_cast<std::size_t>(di));
-        rec.beginStep("aspect");
-        rec.options().frame = "physical";
-        aspect(rec, d, {0, 0});
-
-        rec.beginStep("aspect_all");
-        rec.options().frame = "physical_all";
-        std::vector<Vec2> plain, fixed, screens;
-        PointsRecord names{"display_names", 2, {}, Shape::Labels, Emphasis::Reference};
-        for (std::size_t i = 0; i < displays().size(); ++i) {
-            const Display& e = displays()[i];
-            const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1150.0 : 0.0};
-            const double unit = 1000.0 / e.height; // every screen 1000 units tall
-            for (Vec2 c : corners({at.x, at.y, at.x + e.width * unit, at.y + e.height * unit})) screens.push_back(c);
-            appendClosed(plain, circleOnScreen(e, 1, at, unit));
-            appendClosed(fixed, circleOnScreen(e, screenCoordinateFactor(e), at, unit));
-            names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
-            names.texts.push_back(e.id + "  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
-                                  "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
-        }
-        rec.points("screens", screens, Shape::Polygons, Emphasis::Reference, 4);
-        rec.points("circle_plain", plain, Shape::Segments, Emphasis::Intermediate);
-        rec.points("circle_scf", fixed, Shape::Segments, Emphasis::Result);
-        rec.points(std::move(names));
-
-        // §2.1.4.4, fig 2.7: zoom by shrinking the window and mapping it to the whole viewport.
+        toOriginStep(r, *m);
+        scaleStep(r, *m);
+        toViewportStep(r, *m);
+        distortionStep(r, *m);
+        flipStep(r, *m);
+        aspectStep(r);
+        aspectAllStep(r);
+        const auto* zs = std::get_if<ZoomScene>(&scene);
         const std::vector<Rect> zooms = zs ? zs->zooms : std::vector<Rect>{};
-        rec.beginStep("zoom_select");
-        rec.options().frame = "world";
-        rec.options().rubberBand = true;
-        rec.points("picture", pic, Shape::Segments, Emphasis::Result);
-        rec.points("window", corners(window), Shape::Polygon, Emphasis::Highlight);
-        std::vector<Vec2> zoomCorners;
-        for (const Rect& z : zooms)
-            for (Vec2 c : corners(z)) zoomCorners.push_back(c);
-        rec.points("zoom_windows", zoomCorners, Shape::Polygons, Emphasis::Intermediate, 4);
-
-        for (std::size_t k = 0; k < zooms.size(); ++k) {
-            const auto z = windowToViewport(zooms[k], viewport);
-            if (!z) continue;
-            rec.beginStep("zoom" + std::to_string(k + 1), "zoom", {{"level", std::to_string(k + 1)}});
-            rec.options().frame = "device";
-            rec.options().rubberBand = true;
-            scalars(rec, *z, true);
-            chain(rec, *z, zooms[k]);
-            rec.points("viewport", corners(viewport), Shape::Polygon, Emphasis::Highlight);
-            // What falls outside the viewport is clipped away, segment by segment (L02).
-            const auto mapped = applyAll(std::span<const Vec2>(pic), z->W);
-            std::vector<Vec2> kept;
-            for (std::size_t i = 0; i + 1 < mapped.size(); i += 2) {
-                const ClipResult c = clipSegment(mapped[i], mapped[i + 1], viewport);
-                if (c.visible) {
-                    kept.push_back(c.a);
-                    kept.push_back(c.b);
-                }
-            }
-            rec.points("zoomed", kept, Shape::Segments, Emphasis::Result);
-        }
+        zoomSelectStep(r, zooms);
+        for (std::size_t k = 0; k < zooms.size(); ++k) zoomStep(r, k, zooms[k]);
     }
 
     std::optional<std::string> rubberBand(Scene& scene, const Params& p, const Step& step, const Rect& r) const override
@@ -254,57 +288,13 @@ public:
         // A rectangle on zoom k is in viewport units: back to world units through zoom k's mapping.
         const std::size_t k = static_cast<std::size_t>(std::atoi(step.id.c_str() + 4));
         if (k < 1 || k > zs->zooms.size()) return std::nullopt;
-        const Rect& w = zs->zooms[k - 1];
         const Rect v{p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")};
-        const double S1 = v.width() / w.width(), S2 = v.height() / w.height();
-        const Rect inWorld{w.xmin + (r.xmin - v.xmin) / S1, w.ymin + (r.ymin - v.ymin) / S2,
-                           w.xmin + (r.xmax - v.xmin) / S1, w.ymin + (r.ymax - v.ymin) / S2};
+        const Rect inWorld = windowFromViewportRect(zs->zooms[k - 1], v, r);
         zs->zooms.resize(k);
         zs->zooms.push_back(inWorld);
         return "zoom" + std::to_string(k + 1);
     }
 
-private:
-
-    static void appendClosed(std::vector<Vec2>& out, const std::vector<Vec2>& loop)
-    {
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-            out.push_back(loop[i]);
-            out.push_back(loop[(i + 1) % loop.size()]);
-        }
-    }
-
-    // On a zoom step the window is the zoom window, Xzmin…Yzmax.
-    static void scalars(Recorder& rec, const WindowToViewport& m, bool zoom = false)
-    {
-        const std::string w = zoom ? "z" : "w";
-        rec.scalar("S1", m.S1, "S1 = (Xvmax \u2212 Xvmin) / (X" + w + "max \u2212 X" + w + "min)");
-        rec.scalar("S2", m.S2, "S2 = (Yvmax \u2212 Yvmin) / (Y" + w + "max \u2212 Y" + w + "min)");
-    }
-
-    static void chain(Recorder& rec, const WindowToViewport& m, std::optional<Rect> zoom = std::nullopt)
-    {
-        const std::string x = zoom ? "Xzmin" : "Xwmin", y = zoom ? "Yzmin" : "Ywmin";
-        rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + x, kMinus + y));
-        rec.matrix("S", m.S, scaleSymbolic("S1", "S2"));
-        rec.matrix("Tv", m.Tv, translateSymbolic("Xvmin", "Yvmin"));
-        rec.product("W", m.W, {"Tw", "S", "Tv"},
-                    {"S1", "0", "0", "0", "S2", "0", "Xvmin \u2212 S1\u00b7" + x, "Yvmin \u2212 S2\u00b7" + y, "1"});
-    }
-
-    static void aspect(Recorder& rec, const Display& d, Vec2 at)
-    {
-        const double unit = 1000.0 / d.height;
-        const double scf = screenCoordinateFactor(d);
-        rec.scalar("dot_width", d.width / d.dotsAcross, "H / Nh");
-        rec.scalar("dot_height", d.height / d.dotsDown, "V / Nv");
-        rec.scalar("SCF", scf, "SCF = (V / Nv) / (H / Nh)");
-        rec.points("screen", corners({at.x, at.y, at.x + d.width * unit, at.y + d.height * unit}), Shape::Polygon, Emphasis::Reference);
-        rec.points("circle_plain", circleOnScreen(d, 1, at, unit), Shape::Polygon, Emphasis::Intermediate);
-        rec.points("circle_scf", circleOnScreen(d, scf, at, unit), Shape::Polygon, Emphasis::Result);
-        rec.decision("square_dots", {{"display", d.id}, {"SCF", scf}},
-                     std::abs(scf - 1) < 1e-12 ? "square" : scf > 1 ? "tall" : "wide");
-    }
 };
 
 } // namespace

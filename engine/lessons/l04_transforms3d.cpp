@@ -2,21 +2,104 @@
 // coordinates both ways; the 4×4 matrix in its three parts; translation, scaling, the three
 // reflections, the three rotations and a sequence of them, each applied to the house.
 #include "lessons/lessons.hpp"
-#include "core/text.hpp"
 
+#include "core/text.hpp"
+#include "lessons/space_records.hpp"
 #include "transforms/spherical.hpp"
 #include "transforms/transform3d.hpp"
-#include "lessons/space_records.hpp"
-
-#include <cmath>
-#include <cstdio>
 
 namespace cg {
 
 namespace {
 
-const std::string kMinus = "\u2212";
+// What every step of a run shares: the house, the viewer of the screen view, the basic turns.
+struct Run {
+    Recorder& rec;
+    const Params& p;
+    const Viewer viewer{};
+    const Wireframe& h = cg::house();
+    Mat4 Rz, Rx, Tt;
 
+    Run(Recorder& r, const Params& params)
+        : rec(r), p(params), Rz(rotateZ(params.at("angle"))), Rx(rotateX(params.at("angle"))),
+          Tt(translate3(params.at("L"), params.at("M"), params.at("N")))
+    {
+    }
+    // The world's axes and the screen's edge: on every step.
+    void frame() const
+    {
+        recordWorldAxes(rec, 5);
+        recordScreenEdge(rec, viewer.S);
+    }
+    void drawHouse(const char* name, const Mat4& m, Emphasis e) const
+    {
+        recordWireframe(rec, name, h, applyAll(h.vertices, m), e, &viewer);
+    }
+};
+
+// §2.2, fig 2.8: one point in both systems, and the way back.
+void coordsStep(Run& r)
+{
+    const Spherical sph{r.p.at("D"), r.p.at("theta"), r.p.at("phi")};
+    const Vec3 P = toRectangular(sph);
+    const std::string D = formulaNumber(sph.D), phi = formulaNumber(sph.phiDeg) + "\u00b0",
+                      theta = formulaNumber(sph.thetaDeg) + "\u00b0";
+    r.rec.beginStep("coords");
+    r.frame();
+    r.rec.scalar("x", P.x, "x = D sin\u03c6 cos\u03b8 = " + D + " sin " + phi + " cos " + theta);
+    r.rec.scalar("y", P.y, "y = D sin\u03c6 sin\u03b8 = " + D + " sin " + phi + " sin " + theta);
+    r.rec.scalar("z", P.z, "z = D cos\u03c6 = " + D + " cos " + phi);
+    const SphericalResult back = toSpherical(P);
+    r.rec.scalar("D_back", back.s.D, "D = \u221a(x\u00b2 + y\u00b2 + z\u00b2)");
+    r.rec.scalar("phi_back", back.s.phiDeg, "\u03c6 = atan2(\u221a(x\u00b2 + y\u00b2), z)");
+    r.rec.scalar("theta_back", back.s.thetaDeg, "\u03b8 = atan2(y, x)");
+    r.rec.decision("angles_back", {{"x", P.x}, {"y", P.y}, {"z", P.z}},
+                   !back.phiDefined ? "origin" : !back.thetaDefined ? "pole" : "defined");
+    record3(r.rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
+    r.rec.answer("P", {P.x, P.y, P.z});
+    const Vec3 foot{P.x, P.y, 0};
+    record3(r.rec, "radius", {{0, 0, 0}, P}, Shape::Segments, Emphasis::Result);
+    record3(r.rec, "construction", {{0, 0, 0}, foot, foot, P}, Shape::Segments, Emphasis::Intermediate);
+}
+
+// §2.2.1: the three parts of a 4×4 matrix, shown on the sequence's composite.
+void matrixPartsStep(Run& r)
+{
+    const Mat4 seq = r.Rz * r.Rx * r.Tt;
+    r.rec.beginStep("matrix_parts");
+    r.rec.product("M", seq, {"Rz", "Rx", "Tt"},
+                  {"A", "B", "C", "0", "D", "E", "F", "0", "G", "H", "I", "0", "L", "M", "N", "1"});
+    r.frame();
+    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
+    r.drawHouse("transformed", seq, Emphasis::Result);
+}
+
+// One basic transform on its own, applied to every vertex of the house.
+void singleStep(Run& r, const char* step, const char* name, const Mat4& m, Symbolic sym)
+{
+    r.rec.beginStep(step);
+    r.rec.matrix(name, m, std::move(sym));
+    r.frame();
+    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
+    r.drawHouse("transformed", m, Emphasis::Result);
+}
+
+// A sequence, left factor first: turn about Z, then about X, then move.
+void sequenceStep(Run& r)
+{
+    const Mat4 seq = r.Rz * r.Rx * r.Tt;
+    r.rec.beginStep("sequence");
+    r.rec.matrix("Rz", r.Rz, rotateZSymbolic("\u03b1"));
+    r.rec.matrix("Rx", r.Rx, rotateXSymbolic("\u03b1"));
+    r.rec.matrix("Tt", r.Tt, translate3Symbolic("L", "M", "N"));
+    r.rec.product("M", seq, {"Rz", "Rx", "Tt"});
+    r.rec.answer("M", seq);
+    r.frame();
+    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
+    r.drawHouse("after_rz", r.Rz, Emphasis::Intermediate);
+    r.drawHouse("after_rzrx", r.Rz * r.Rx, Emphasis::Intermediate);
+    r.drawHouse("transformed", seq, Emphasis::Result);
+}
 
 class Transforms3dLesson final : public LessonProgram {
 public:
@@ -48,72 +131,18 @@ public:
     void run(const Params& p, const Scene&, Recorder& rec) const override
     {
         rec.setStepDefaults(spaceStep());
-        const Viewer viewer;
-        const Wireframe& h = house();
-        const std::vector<Vec3>& V = h.vertices;
-
-        // §2.2, fig 2.8: one point in both systems, and the way back.
-        const Spherical sph{p.at("D"), p.at("theta"), p.at("phi")};
-        const Vec3 P = toRectangular(sph);
-        rec.beginStep("coords");
-        recordWorldAxes(rec, 5);
-        recordScreenEdge(rec, viewer.S);
-        rec.scalar("x", P.x, "x = D sin\u03c6 cos\u03b8 = " + formulaNumber(sph.D) + " sin " + formulaNumber(sph.phiDeg) + "\u00b0 cos " + formulaNumber(sph.thetaDeg) + "\u00b0");
-        rec.scalar("y", P.y, "y = D sin\u03c6 sin\u03b8 = " + formulaNumber(sph.D) + " sin " + formulaNumber(sph.phiDeg) + "\u00b0 sin " + formulaNumber(sph.thetaDeg) + "\u00b0");
-        rec.scalar("z", P.z, "z = D cos\u03c6 = " + formulaNumber(sph.D) + " cos " + formulaNumber(sph.phiDeg) + "\u00b0");
-        const SphericalResult back = toSpherical(P);
-        rec.scalar("D_back", back.s.D, "D = \u221a(x\u00b2 + y\u00b2 + z\u00b2)");
-        rec.scalar("phi_back", back.s.phiDeg, "\u03c6 = atan2(\u221a(x\u00b2 + y\u00b2), z)");
-        rec.scalar("theta_back", back.s.thetaDeg, "\u03b8 = atan2(y, x)");
-        rec.decision("angles_back", {{"x", P.x}, {"y", P.y}, {"z", P.z}},
-                     !back.phiDefined ? "origin" : !back.thetaDefined ? "pole" : "defined");
-        record3(rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
-        const Vec3 foot{P.x, P.y, 0};
-        record3(rec, "radius", {{0, 0, 0}, P}, Shape::Segments, Emphasis::Result);
-        record3(rec, "construction", {{0, 0, 0}, foot, foot, P}, Shape::Segments, Emphasis::Intermediate);
-
-        // §2.2.1: the three parts of a 4×4 matrix, shown on the sequence's composite.
-        const double a = p.at("angle");
-        const Mat4 Rz = rotateZ(a), Rx = rotateX(a), Tt = translate3(p.at("L"), p.at("M"), p.at("N"));
-        const Mat4 seq = Rz * Rx * Tt;
-        rec.beginStep("matrix_parts");
-        rec.product("M", seq, {"Rz", "Rx", "Tt"},
-                    {"A", "B", "C", "0", "D", "E", "F", "0", "G", "H", "I", "0", "L", "M", "N", "1"});
-        recordWorldAxes(rec, 5);
-        recordScreenEdge(rec, viewer.S);
-        recordWireframe(rec, "house", h, V, Emphasis::Reference, &viewer);
-        recordWireframe(rec, "transformed", h, applyAll(V, seq), Emphasis::Result, &viewer);
-
-        // Each basic transform on its own, applied to every vertex of the house.
-        auto single = [&](const char* step, const char* name, const Mat4& m, Symbolic sym) {
-            rec.beginStep(step);
-            rec.matrix(name, m, std::move(sym));
-            recordWorldAxes(rec, 5);
-        recordScreenEdge(rec, viewer.S);
-            recordWireframe(rec, "house", h, V, Emphasis::Reference, &viewer);
-            recordWireframe(rec, "transformed", h, applyAll(V, m), Emphasis::Result, &viewer);
-        };
-        single("translate3", "Tt", Tt, translate3Symbolic("L", "M", "N"));
-        single("scale3", "Ts", scale3(p.at("A"), p.at("E"), p.at("I")), scale3Symbolic("A", "E", "I"));
-        single("reflect_xy", "Rxy", reflectXY(), reflectXYSymbolic());
-        single("reflect_yz", "Ryz", reflectYZ(), reflectYZSymbolic());
-        single("reflect_xz", "Rxz", reflectXZ(), reflectXZSymbolic());
-        single("rotate_z", "Rz", Rz, rotateZSymbolic("\u03b1"));
-        single("rotate_x", "Rx", Rx, rotateXSymbolic("\u03b1"));
-        single("rotate_y", "Ry", rotateY(a), rotateYSymbolic("\u03b1"));
-
-        // A sequence, left factor first: turn about Z, then about X, then move.
-        rec.beginStep("sequence");
-        rec.matrix("Rz", Rz, rotateZSymbolic("\u03b1"));
-        rec.matrix("Rx", Rx, rotateXSymbolic("\u03b1"));
-        rec.matrix("Tt", Tt, translate3Symbolic("L", "M", "N"));
-        rec.product("M", seq, {"Rz", "Rx", "Tt"});
-        recordWorldAxes(rec, 5);
-        recordScreenEdge(rec, viewer.S);
-        recordWireframe(rec, "house", h, V, Emphasis::Reference, &viewer);
-        recordWireframe(rec, "after_rz", h, applyAll(V, Rz), Emphasis::Intermediate, &viewer);
-        recordWireframe(rec, "after_rzrx", h, applyAll(V, Rz * Rx), Emphasis::Intermediate, &viewer);
-        recordWireframe(rec, "transformed", h, applyAll(V, seq), Emphasis::Result, &viewer);
+        Run r(rec, p);
+        coordsStep(r);
+        matrixPartsStep(r);
+        singleStep(r, "translate3", "Tt", r.Tt, translate3Symbolic("L", "M", "N"));
+        singleStep(r, "scale3", "Ts", scale3(p.at("A"), p.at("E"), p.at("I")), scale3Symbolic("A", "E", "I"));
+        singleStep(r, "reflect_xy", "Rxy", reflectXY(), reflectXYSymbolic());
+        singleStep(r, "reflect_yz", "Ryz", reflectYZ(), reflectYZSymbolic());
+        singleStep(r, "reflect_xz", "Rxz", reflectXZ(), reflectXZSymbolic());
+        singleStep(r, "rotate_z", "Rz", r.Rz, rotateZSymbolic("\u03b1"));
+        singleStep(r, "rotate_x", "Rx", r.Rx, rotateXSymbolic("\u03b1"));
+        singleStep(r, "rotate_y", "Ry", rotateY(p.at("angle")), rotateYSymbolic("\u03b1"));
+        sequenceStep(r);
     }
 };
 

@@ -11,21 +11,83 @@ namespace cg {
 
 namespace {
 
-// Three axes from `o` along the columns of a turn, `length` long, for the world view.
-void recordAxes(Recorder& rec, const std::string& name, Vec3 o, const Mat4& turn, double length, Emphasis e)
-{
-    std::vector<Vec3> pts;
-    for (int k = 0; k < 3; ++k) {
-        // The world direction of the moved axis k: row k of the turn applied to points.
-        const Vec3 dir{turn(k, 0), turn(k, 1), turn(k, 2)};
-        pts.push_back(o);
-        pts.push_back({o.x + length * dir.x, o.y + length * dir.y, o.z + length * dir.z});
+// What every step of a run shares: the point P, the move (L, M, N), the angle α.
+struct Run {
+    Recorder& rec;
+    const Viewer viewer{};
+    Vec3 P, origin;
+    double a;
+    void frame() const
+    {
+        recordWorldAxes(rec, 4);
+        recordScreenEdge(rec, viewer.S);
     }
-    record3(rec, name, pts, Shape::Arrows, e);
-    std::vector<Vec3> tips;
-    for (std::size_t i = 1; i < pts.size(); i += 2)
-        tips.push_back({o.x + 1.1 * (pts[i].x - o.x), o.y + 1.1 * (pts[i].y - o.y), o.z + 1.1 * (pts[i].z - o.z)});
-    record3(rec, name + "_names", tips, Shape::Labels, e, {"X\u2032", "Y\u2032", "Z\u2032"});
+    void movedAxes(Vec3 at, const Mat4& turn, double length) const
+    {
+        recordAxes(rec, "new_axes", at, turnedAxes(turn), length, 1.1 * length, Emphasis::Result,
+                   {"X\u2032", "Y\u2032", "Z\u2032"});
+    }
+};
+
+// Fig 2.9: the origin moves to (L, M, N); P stays; its new coordinates are P − (L, M, N).
+void moveAxesStep(Run& r)
+{
+    const Mat4 Ta = translate3(-r.origin.x, -r.origin.y, -r.origin.z);
+    const Vec3 Pa = apply(r.P, Ta);
+    r.rec.beginStep("move_axes");
+    r.rec.matrix("Ta", Ta, translate3Symbolic("\u2212L", "\u2212M", "\u2212N"));
+    r.rec.answer("Ta", Ta);
+    // What the thesis printed: a first row of zeros, which loses x altogether.
+    Mat4 printed = Ta;
+    printed(0, 0) = 0;
+    r.rec.matrix("Ta_printed", printed,
+                 {"0", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "\u2212L", "\u2212M", "\u2212N", "1"});
+    const Vec3 Pp = apply(r.P, printed);
+    r.rec.decision("new_coordinates",
+                   {{"x", r.P.x}, {"y", r.P.y}, {"z", r.P.z}, {"x_new", Pa.x}, {"y_new", Pa.y}, {"z_new", Pa.z}},
+                   "by_inverse");
+    r.rec.decision("printed_matrix", {{"x_new", Pp.x}, {"y_new", Pp.y}, {"z_new", Pp.z}, {"x_right", Pa.x}},
+                   Pp.x == Pa.x ? "agrees" : "loses_x");
+    r.frame();
+    r.movedAxes(r.origin, Mat4::identity(), 3);
+    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Highlight, {"P"});
+    record3(r.rec, "to_new_origin", {r.origin, r.P}, Shape::Segments, Emphasis::Intermediate);
+}
+
+// Fig 2.10: axes turned by −α about Z; P, held still, is then at P · Rz(+α).
+void turnAxesStep(Run& r)
+{
+    const Mat4 Rp = rotateZ(r.a);
+    const Vec3 Pt = apply(r.P, Rp);
+    r.rec.beginStep("turn_axes");
+    r.rec.matrix("Rz", Rp, rotateZSymbolic("\u03b1"));
+    r.rec.decision("new_coordinates",
+                   {{"x", r.P.x}, {"y", r.P.y}, {"z", r.P.z}, {"x_new", Pt.x}, {"y_new", Pt.y}, {"z_new", Pt.z}},
+                   "by_inverse");
+    r.frame();
+    r.movedAxes({0, 0, 0}, rotateZ(-r.a), 5);
+    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Highlight, {"P"});
+    recordWireframe(r.rec, "house", house(), house().vertices, Emphasis::Reference, &r.viewer);
+}
+
+// The same numbers the other way: axes still, P turned by +α. P's coordinates along the
+// turned axes, read off as dot products with them, agree with P · Rz(+α).
+void turnPointsStep(Run& r)
+{
+    const Mat4 Rp = rotateZ(r.a);
+    const Vec3 Pt = apply(r.P, Rp);
+    const Vec3 read = coordinatesAlong(r.P, turnedAxes(rotateZ(-r.a)));
+    const bool same = manhattan(read, Pt) <= 1e-9 * (1 + std::abs(r.P.x) + std::abs(r.P.y) + std::abs(r.P.z));
+    r.rec.beginStep("turn_points");
+    r.rec.matrix("Rz", Rp, rotateZSymbolic("\u03b1"));
+    r.rec.decision("same_numbers", {{"x_axes", read.x}, {"y_axes", read.y}, {"x_new", Pt.x}, {"y_new", Pt.y}},
+                   same ? "equal" : "differ");
+    r.frame();
+    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Reference, {"P"});
+    record3(r.rec, "P_turned", {Pt}, Shape::Markers, Emphasis::Highlight, {"P\u2032"});
+    r.rec.answer("P_turned", {Pt.x, Pt.y, Pt.z});
+    recordWireframe(r.rec, "house", house(), house().vertices, Emphasis::Reference, &r.viewer);
+    recordWireframe(r.rec, "house_turned", house(), applyAll(house().vertices, Rp), Emphasis::Result, &r.viewer);
 }
 
 class AxesLesson final : public LessonProgram {
@@ -51,58 +113,10 @@ public:
     void run(const Params& p, const Scene&, Recorder& rec) const override
     {
         rec.setStepDefaults(spaceStep());
-        const Viewer viewer;
-        const Vec3 P{p.at("px"), p.at("py"), p.at("pz")};
-        const double L = p.at("L"), M = p.at("M"), N = p.at("N"), a = p.at("angle");
-
-        // Fig 2.9: the origin moves to (L, M, N); P stays; its new coordinates are P − (L, M, N).
-        const Mat4 Ta = translate3(-L, -M, -N);
-        const Vec3 Pa = apply(P, Ta);
-        rec.beginStep("move_axes");
-        rec.matrix("Ta", Ta, translate3Symbolic("\u2212L", "\u2212M", "\u2212N"));
-        // What the thesis printed: a first row of zeros, which loses x altogether.
-        Mat4 printed = Ta;
-        printed(0, 0) = 0;
-        rec.matrix("Ta_printed", printed, {"0", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0", "\u2212L", "\u2212M", "\u2212N", "1"});
-        const Vec3 Pp = apply(P, printed);
-        rec.decision("new_coordinates", {{"x", P.x}, {"y", P.y}, {"z", P.z}, {"x_new", Pa.x}, {"y_new", Pa.y}, {"z_new", Pa.z}},
-                     "by_inverse");
-        rec.decision("printed_matrix", {{"x_new", Pp.x}, {"y_new", Pp.y}, {"z_new", Pp.z}, {"x_right", Pa.x}},
-                     Pp.x == Pa.x ? "agrees" : "loses_x");
-        recordWorldAxes(rec, 4);
-        recordScreenEdge(rec, viewer.S);
-        recordAxes(rec, "new_axes", {L, M, N}, Mat4::identity(), 3, Emphasis::Result);
-        record3(rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
-        record3(rec, "to_new_origin", {{L, M, N}, P}, Shape::Segments, Emphasis::Intermediate);
-
-        // Fig 2.10: axes turned by −α about Z; P, held still, is then at P · Rz(+α).
-        const Mat4 Rp = rotateZ(a), Rm = rotateZ(-a);
-        const Vec3 Pt = apply(P, Rp);
-        rec.beginStep("turn_axes");
-        rec.matrix("Rz", Rp, rotateZSymbolic("\u03b1"));
-        rec.decision("new_coordinates", {{"x", P.x}, {"y", P.y}, {"z", P.z}, {"x_new", Pt.x}, {"y_new", Pt.y}, {"z_new", Pt.z}},
-                     "by_inverse");
-        recordWorldAxes(rec, 4);
-        recordScreenEdge(rec, viewer.S);
-        recordAxes(rec, "new_axes", {0, 0, 0}, Rm, 5, Emphasis::Result);
-        record3(rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
-        recordWireframe(rec, "house", house(), house().vertices, Emphasis::Reference, &viewer);
-
-        // The same numbers the other way: axes still, P turned by +α. P's coordinates along the
-        // turned axes, read off as dot products with them, agree with P · Rz(+α).
-        rec.beginStep("turn_points");
-        rec.matrix("Rz", Rp, rotateZSymbolic("\u03b1"));
-        auto along = [&](int k) { return P.x * Rm(k, 0) + P.y * Rm(k, 1) + P.z * Rm(k, 2); };
-        const Vec3 read{along(0), along(1), along(2)};
-        const bool same = std::abs(read.x - Pt.x) + std::abs(read.y - Pt.y) + std::abs(read.z - Pt.z) <= 1e-9 * (1 + std::abs(P.x) + std::abs(P.y) + std::abs(P.z));
-        rec.decision("same_numbers", {{"x_axes", read.x}, {"y_axes", read.y}, {"x_new", Pt.x}, {"y_new", Pt.y}},
-                     same ? "equal" : "differ");
-        recordWorldAxes(rec, 4);
-        recordScreenEdge(rec, viewer.S);
-        record3(rec, "P", {P}, Shape::Markers, Emphasis::Reference, {"P"});
-        record3(rec, "P_turned", {Pt}, Shape::Markers, Emphasis::Highlight, {"P\u2032"});
-        recordWireframe(rec, "house", house(), house().vertices, Emphasis::Reference, &viewer);
-        recordWireframe(rec, "house_turned", house(), applyAll(house().vertices, Rp), Emphasis::Result, &viewer);
+        Run r{rec, {}, {p.at("px"), p.at("py"), p.at("pz")}, {p.at("L"), p.at("M"), p.at("N")}, p.at("angle")};
+        moveAxesStep(r);
+        turnAxesStep(r);
+        turnPointsStep(r);
     }
 };
 

@@ -2,17 +2,107 @@
 // 0 and K2 to 1. It is a function of 1/Ze, linear across the screen, and it crowds its
 // precision near K1.
 #include "lessons/lessons.hpp"
-#include "core/text.hpp"
 
+#include "core/text.hpp"
 #include "transforms/viewing.hpp"
 
+#include <array>
 #include <cmath>
-#include <cstdio>
 
 namespace cg {
 
 namespace {
 
+void chartStep(Recorder& rec, const char* id, const char* x, const char* y)
+{
+    rec.beginStep(id);
+    rec.options().view = ViewKind::Chart;
+    rec.options().xAxis = x;
+    rec.options().yAxis = y;
+}
+
+void constants(Recorder& rec, const DepthMap& m)
+{
+    rec.scalar("alpha", m.alpha(), "\u03b1 = K2 / (K2 \u2212 K1) = " + formulaNumber(m.K2) + " / " + formulaNumber(m.K2 - m.K1));
+    rec.scalar("beta", m.beta(), "\u03b2 = K1\u00b7K2 / (K2 \u2212 K1) = " + formulaNumber(m.K1 * m.K2) + " / " + formulaNumber(m.K2 - m.K1));
+}
+
+// Z' at 201 depths from K1 to K2.
+std::vector<Vec2> zPrimeCurve(const DepthMap& m)
+{
+    std::vector<Vec2> curve;
+    for (int i = 0; i <= 200; ++i) {
+        const double ze = m.K1 + (m.K2 - m.K1) * i / 200.0;
+        curve.push_back({ze, m.normalised(ze)});
+    }
+    return curve;
+}
+
+// Depth changes a picture's size in perspective, not in parallel projection.
+void sizeWithDepthStep(Recorder& rec)
+{
+    chartStep(rec, "size_with_depth", "axis.ze", "axis.size");
+    std::vector<Vec2> persp, par;
+    for (int i = 0; i <= 100; ++i) {
+        const double ze = 1 + 19.0 * i / 100;
+        persp.push_back({ze, 1 / ze});
+        par.push_back({ze, 1.0 / 10});
+    }
+    rec.points("perspective_size", persp, Shape::Polyline, Emphasis::Result);
+    rec.points("parallel_size", par, Shape::Polyline, Emphasis::Intermediate);
+}
+
+void degenerateStep(Recorder& rec, const DepthMap& m)
+{
+    rec.beginStep("degenerate");
+    rec.options().view = ViewKind::Chart;
+    rec.decision("depth_range", {{"K1", m.K1}, {"K2", m.K2}}, "degenerate");
+}
+
+void normaliseStep(Recorder& rec, const DepthMap& m)
+{
+    chartStep(rec, "normalise", "axis.ze", "axis.zprime");
+    constants(rec, m);
+    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Emphasis::Result);
+    const std::array<Vec2, 2> ends = {{{m.K1, m.normalised(m.K1)}, {m.K2, m.normalised(m.K2)}}};
+    rec.points("ends", ends, Shape::Markers, Emphasis::Highlight);
+    rec.decision("ends", {{"at_K1", ends[0].y}, {"at_K2", ends[1].y}},
+                 std::abs(ends[0].y) < 1e-12 && std::abs(ends[1].y - 1) < 1e-12 ? "zero_and_one" : "off");
+}
+
+// Where the precision goes: equal steps of Z', mapped back to Ze = β / (α − Z').
+void precisionStep(Recorder& rec, const DepthMap& m, int levels)
+{
+    chartStep(rec, "precision", "axis.ze", "axis.zprime");
+    constants(rec, m);
+    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Emphasis::Reference);
+    std::vector<Vec2> steps, ticks;
+    for (int k = 0; k <= levels; ++k) {
+        const double zp = double(k) / levels, ze = m.depthAt(zp);
+        steps.push_back({ze, zp});
+        ticks.push_back({ze, 0});
+    }
+    rec.points("levels", steps, Shape::Markers, Emphasis::Highlight);
+    rec.points("level_depths", ticks, Shape::Markers, Emphasis::Result);
+    const double half = m.depthAt(0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
+    rec.scalar("ze_half", half, "Ze at Z\u2032 = \u00bd: 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
+    rec.scalar("share_half", (half - m.K1) / (m.K2 - m.K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
+    const double first = m.levelSpan(0, levels), last = m.levelSpan(levels - 1, levels);
+    rec.scalar("first_step", first, "depth covered by the first level");
+    rec.scalar("last_step", last, "depth covered by the last level");
+    rec.answer("level_spans", {first, last});
+    rec.decision("crowding", {{"first_step", first}, {"last_step", last}}, first < last ? "near_K1" : "even");
+}
+
+// Z' against 1/Ze is a straight line: it can be interpolated linearly across the screen.
+void reciprocalStep(Recorder& rec, const DepthMap& m)
+{
+    chartStep(rec, "reciprocal", "axis.inverse_ze", "axis.zprime");
+    constants(rec, m);
+    std::vector<Vec2> line;
+    for (const Vec2& q : zPrimeCurve(m)) line.push_back({1 / q.x, q.y});
+    rec.points("zprime_of_inverse", line, Shape::Polyline, Emphasis::Result);
+}
 
 class DepthLesson final : public LessonProgram {
 public:
@@ -37,80 +127,15 @@ public:
 
     void run(const Params& p, const Scene&, Recorder& rec) const override
     {
-        const double K1 = p.at("K1"), K2 = p.at("K2");
-        const int levels = static_cast<int>(p.at("levels"));
-        auto chart = [&rec](const char* id, const char* x, const char* y) {
-            rec.beginStep(id);
-            rec.options().view = "chart";
-            rec.options().xAxis = x;
-            rec.options().yAxis = y;
-        };
-
-        // Depth changes a picture's size in perspective, not in parallel projection.
-        chart("size_with_depth", "axis.ze", "axis.size");
-        std::vector<Vec2> persp, par;
-        for (int i = 0; i <= 100; ++i) {
-            const double ze = 1 + 19.0 * i / 100;
-            persp.push_back({ze, 1 / ze});
-            par.push_back({ze, 1.0 / 10});
-        }
-        rec.points("perspective_size", persp, Shape::Polyline, Emphasis::Result);
-        rec.points("parallel_size", par, Shape::Polyline, Emphasis::Intermediate);
-
-        if (!(K1 > 0) || !(K1 < K2)) {
-            rec.beginStep("degenerate");
-            rec.options().view = "chart";
-            rec.decision("depth_range", {{"K1", K1}, {"K2", K2}}, "degenerate");
+        const DepthMap m{p.at("K1"), p.at("K2")};
+        sizeWithDepthStep(rec);
+        if (!m.valid()) {
+            degenerateStep(rec, m);
             return;
         }
-        const double alpha = K2 / (K2 - K1), beta = K1 * K2 / (K2 - K1);
-
-        chart("normalise", "axis.ze", "axis.zprime");
-        scalars(rec, K1, K2, alpha, beta);
-        std::vector<Vec2> curve;
-        for (int i = 0; i <= 200; ++i) {
-            const double ze = K1 + (K2 - K1) * i / 200.0;
-            curve.push_back({ze, normalisedDepth(ze, K1, K2)});
-        }
-        rec.points("zprime", curve, Shape::Polyline, Emphasis::Result);
-        const std::array<Vec2, 2> ends = {{{K1, normalisedDepth(K1, K1, K2)}, {K2, normalisedDepth(K2, K1, K2)}}};
-        rec.points("ends", ends, Shape::Markers, Emphasis::Highlight);
-        rec.decision("ends", {{"at_K1", ends[0].y}, {"at_K2", ends[1].y}},
-                     std::abs(ends[0].y) < 1e-12 && std::abs(ends[1].y - 1) < 1e-12 ? "zero_and_one" : "off");
-
-        // Where the precision goes: equal steps of Z', mapped back to Ze = β / (α − Z').
-        chart("precision", "axis.ze", "axis.zprime");
-        scalars(rec, K1, K2, alpha, beta);
-        rec.points("zprime", curve, Shape::Polyline, Emphasis::Reference);
-        std::vector<Vec2> steps, ticks;
-        for (int k = 0; k <= levels; ++k) {
-            const double zp = double(k) / levels, ze = beta / (alpha - zp);
-            steps.push_back({ze, zp});
-            ticks.push_back({ze, 0});
-        }
-        rec.points("levels", steps, Shape::Markers, Emphasis::Highlight);
-        rec.points("level_depths", ticks, Shape::Markers, Emphasis::Result);
-        const double half = beta / (alpha - 0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
-        rec.scalar("ze_half", half, "Ze at Z\u2032 = \u00bd: 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
-        rec.scalar("share_half", (half - K1) / (K2 - K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
-        const double first = beta / (alpha - 1.0 / levels) - K1, last = K2 - beta / (alpha - double(levels - 1) / levels);
-        rec.scalar("first_step", first, "depth covered by the first level");
-        rec.scalar("last_step", last, "depth covered by the last level");
-        rec.decision("crowding", {{"first_step", first}, {"last_step", last}}, first < last ? "near_K1" : "even");
-
-        // Z' against 1/Ze is a straight line: it can be interpolated linearly across the screen.
-        chart("reciprocal", "axis.inverse_ze", "axis.zprime");
-        scalars(rec, K1, K2, alpha, beta);
-        std::vector<Vec2> line;
-        for (const Vec2& q : curve) line.push_back({1 / q.x, q.y});
-        rec.points("zprime_of_inverse", line, Shape::Polyline, Emphasis::Result);
-    }
-
-private:
-    static void scalars(Recorder& rec, double K1, double K2, double alpha, double beta)
-    {
-        rec.scalar("alpha", alpha, "\u03b1 = K2 / (K2 \u2212 K1) = " + formulaNumber(K2) + " / " + formulaNumber(K2 - K1));
-        rec.scalar("beta", beta, "\u03b2 = K1\u00b7K2 / (K2 \u2212 K1) = " + formulaNumber(K1 * K2) + " / " + formulaNumber(K2 - K1));
+        normaliseStep(rec, m);
+        precisionStep(rec, m, static_cast<int>(p.at("levels")));
+        reciprocalStep(rec, m);
     }
 };
 

@@ -2,13 +2,12 @@
 
 #include "transforms/transform3d.hpp"
 
-#include <array>
-
 namespace cg {
 
 void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Emphasis emphasis,
              std::vector<std::string> texts)
 {
+    if (!rec.tracing()) return;
     PointsRecord r{name, 3, {}, shape, emphasis};
     r.points.reserve(pts.size());
     for (const Vec3& p : pts) r.points.emplace_back(p);
@@ -19,7 +18,7 @@ void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pt
 StepOptions spaceStep()
 {
     StepOptions o;
-    o.view = "space";
+    o.view = ViewKind::Space;
     o.frame = "screen";
     o.fitRecord = "screen_edge";
     return o;
@@ -42,17 +41,24 @@ void recordWorldAxes(Recorder& rec, double length)
 void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Emphasis emphasis,
                  const Viewer* viewer)
 {
+    if (!rec.tracing()) return;
     record3(rec, name, edgePoints, Shape::Segments, emphasis);
     if (!viewer) return;
-    const ViewingTransform v = viewer->v();
-    std::vector<Vec2> screen;
-    for (std::size_t i = 0; i + 1 < edgePoints.size(); i += 2) {
-        const auto cut = clipNear(apply(edgePoints[i], v.T), apply(edgePoints[i + 1], v.T), viewer->near);
-        if (!cut) continue;
-        screen.push_back(*project(cut->first, viewer->d));
-        screen.push_back(*project(cut->second, viewer->d));
+    rec.points(name, projectSegments(applyAll(edgePoints, viewer->v().T), viewer->d, viewer->near), Shape::Segments,
+               emphasis);
+}
+
+void recordAxes(Recorder& rec, const std::string& name, Vec3 at, const std::array<Vec3, 3>& axes, double length,
+                double tip, Emphasis e, std::vector<std::string> names)
+{
+    std::vector<Vec3> pts, tips;
+    for (const Vec3& dir : axes) {
+        pts.push_back(at);
+        pts.push_back(at + length * dir);
+        tips.push_back(at + tip * dir);
     }
-    rec.points(name, screen, Shape::Segments, emphasis);
+    record3(rec, name, pts, Shape::Arrows, e);
+    record3(rec, name + "_names", tips, Shape::Labels, e, std::move(names));
 }
 
 void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w, const std::vector<Vec3>& at,

@@ -1,11 +1,13 @@
-// What the 3D lessons draw on every step: the world's axes, a wireframe in world space (for
-// the world view) and as the eye sees it on the screen (for the screen view).
+// What the 3D lessons (L04–L06) draw on every step: the world's axes, a wireframe in world
+// space (for the world view) and as the eye sees it on the screen (for the screen view), moved
+// axes with their names.
 #pragma once
 
 #include "core/record.hpp"
 #include "transforms/viewing.hpp"
 #include "models/wireframe.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -35,6 +37,11 @@ void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w,
 
 // The screen's edge, ±S about the centre in screen units: what the screen view fits.
 void recordScreenEdge(Recorder& rec, double S);
+
+// Three arrows from `at` along `axes`, `length` long, named at their tips by `names`
+// (`tip` lengths out): the moved axes of L05, the eye's axes of L06.
+void recordAxes(Recorder& rec, const std::string& name, Vec3 at, const std::array<Vec3, 3>& axes, double length,
+                double tip, Emphasis e, std::vector<std::string> names);
 
 // A 3D point record (markers, arrows, a polygon) with `texts` when given.
 void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Emphasis emphasis,

@@ -27,6 +27,46 @@ Mat3 rotate(double thetaDeg)
     return Mat3{{c, s, 0, -s, c, 0, 0, 0, 1}};
 }
 
+std::vector<Vec2> translateByAddition(std::span<const Vec2> pts, Vec2 by)
+{
+    std::vector<Vec2> out;
+    out.reserve(pts.size());
+    for (Vec2 v : pts) out.push_back(v + by);
+    return out;
+}
+
+FixedPoint checkFixedPoint(Vec2 p, const Mat3& M)
+{
+    const Vec2 q = apply(p, M);
+    // Relative to the point's size: a point far out moves by rounding alone.
+    return {q, length(q - p) <= 1e-9 * (1 + length(p))};
+}
+
+Symbolic rotateAfterTranslateSymbolic(const std::string& L, const std::string& M, const std::string& t)
+{
+    const std::string c = "cos " + t, s = "sin " + t;
+    return {c, s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c, "1"};
+}
+
+Symbolic rotateAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& t)
+{
+    const std::string c = "cos " + t, s = "sin " + t;
+    return {c, s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L,
+            L + " " + s + " + " + M + " " + c + " \u2212 " + M, "1"};
+}
+
+Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const std::string& t)
+{
+    const std::string c = "cos " + t, s = "sin " + t;
+    return {c, s, "0", minus + s, c, "0", L + " \u2212 " + L + " " + c + " + " + M + " " + s,
+            M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c, "1"};
+}
+
+Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx, const std::string& sy)
+{
+    return {sx, "0", "0", "0", sy, "0", L + " " + sx + " \u2212 " + L, M + " " + sy + " \u2212 " + M, "1"};
+}
+
 std::string negated(const std::string& symbol)
 {
     if (symbol.rfind(minus, 0) == 0) return symbol.substr(minus.size());

@@ -4,7 +4,9 @@
 
 #include "core/matrix.hpp"
 
+#include <span>
 #include <string>
+#include <vector>
 
 namespace cg {
 
@@ -19,6 +21,16 @@ Mat3 translate(double L, double M);  // (x + L, y + M)
 Mat3 scale(double A, double D);
 Mat3 rotate(double thetaDeg);
 
+// §2.1.1.4: (x + L, y + M) for every point, as an addition (no matrix can do it in 2×2).
+std::vector<Vec2> translateByAddition(std::span<const Vec2> pts, Vec2 by);
+
+// Does M leave p where it is (to within rounding)? And where does it take it.
+struct FixedPoint {
+    Vec2 image;
+    bool fixed = false;
+};
+FixedPoint checkFixedPoint(Vec2 p, const Mat3& M);
+
 // Symbolic forms; the arguments are the symbols to print ("L", "−L", "sx").
 Symbolic scale2Symbolic(const std::string& A, const std::string& D);
 Symbolic reflectAboutYAxis2Symbolic();
@@ -27,6 +39,15 @@ Symbolic rotate2Symbolic(const std::string& theta);
 Symbolic translateSymbolic(const std::string& L, const std::string& M);
 Symbolic scaleSymbolic(const std::string& A, const std::string& D);
 Symbolic rotateSymbolic(const std::string& theta);
+
+// Closed forms of §2.1.3's products under row vectors, for the symbols L, M and θ (or sx, sy):
+// translate(L, M)·rotate(θ); translate(L, M)·rotate(θ)·translate(−L, −M), which fixes (−L, −M);
+// translate(−L, −M)·rotate(θ)·translate(L, M), which fixes (L, M); and the same scaling pattern.
+Symbolic rotateAfterTranslateSymbolic(const std::string& L, const std::string& M, const std::string& theta);
+Symbolic rotateAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& theta);
+Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const std::string& theta);
+Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx,
+                                 const std::string& sy);
 
 // "L" → "−L", "−L" → "L": the printed negation of a symbol.
 std::string negated(const std::string& symbol);

@@ -5,6 +5,7 @@
 
 #include "core/matrix.hpp"
 
+#include <array>
 #include <string>
 
 namespace cg {
@@ -40,5 +41,10 @@ Symbolic rotateXSymbolic(const std::string& t);
 Symbolic rotateYSymbolic(const std::string& t);
 
 double determinant(const Mat4& m);
+
+// Where the axes go under a turn applied to points: axis k becomes row k of the turn's 3×3 part.
+std::array<Vec3, 3> turnedAxes(const Mat4& turn);
+// The coordinates of p along three axes from the origin: its dot product with each.
+Vec3 coordinatesAlong(Vec3 p, const std::array<Vec3, 3>& axes);
 
 } // namespace cg

@@ -60,6 +60,38 @@ EyeFrame eyeFrame(const ViewingTransform& v, double theta, double phi, double D)
     return f;
 }
 
+std::array<Vec3, 3> frameAxes(const Mat4& C)
+{
+    return {{{C(0, 0), C(1, 0), C(2, 0)}, {C(0, 1), C(1, 1), C(2, 1)}, {C(0, 2), C(1, 2), C(2, 2)}}};
+}
+
+Vec3 worldOfScreenPoint(const EyeFrame& f, double d, Vec2 s)
+{
+    return f.at + d * f.zAxis + s.x * f.xAxis + s.y * f.yAxis;
+}
+
+std::vector<Vec3> screenCorners(const EyeFrame& f, double d, double S)
+{
+    return {worldOfScreenPoint(f, d, {-S, -S}), worldOfScreenPoint(f, d, {S, -S}), worldOfScreenPoint(f, d, {S, S}),
+            worldOfScreenPoint(f, d, {-S, S})};
+}
+
+std::vector<Vec2> projectSegments(const std::vector<Vec3>& e, double d, double near)
+{
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i + 1 < e.size(); i += 2) {
+        const auto cut = clipNear(e[i], e[i + 1], near);
+        if (!cut) continue;
+        out.push_back(*project(cut->first, d));
+        out.push_back(*project(cut->second, d));
+    }
+    return out;
+}
+
+Vec2 parallelProject(Vec3 e, double k) { return {k * e.x, k * e.y}; }
+
+Vec2 pixelFromUnitScreen(Vec2 q, double L, double M) { return {L + L * q.x, M - L * q.y}; }
+
 std::optional<Vec2> project(Vec3 e, double d)
 {
     if (!(e.z > 0)) return std::nullopt;
@@ -77,10 +109,12 @@ std::optional<std::pair<Vec3, Vec3>> clipNear(Vec3 a, Vec3 b, double near)
     return ina ? std::pair{a, c} : std::pair{c, b};
 }
 
-double normalisedDepth(double Ze, double K1, double K2)
+double DepthMap::levelSpan(int k, int levels) const
 {
-    const double alpha = K2 / (K2 - K1), beta = K1 * K2 / (K2 - K1);
-    return alpha - beta / Ze;
+    // The ends are K1 and K2 themselves rather than β/(α − 0) and β/(α − 1), which round.
+    const double from = k == 0 ? K1 : depthAt(double(k) / levels);
+    const double to = k + 1 == levels ? K2 : depthAt(double(k + 1) / levels);
+    return to - from;
 }
 
 } // namespace cg

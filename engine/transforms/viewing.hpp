@@ -5,15 +5,17 @@
 
 #include "core/matrix.hpp"
 
+#include <array>
 #include <optional>
 #include <utility>
+#include <vector>
 
 namespace cg {
 
 struct ViewingTransform {
     Mat4 T1; // origin to the eye: translate(−D sinφ cosθ, −D sinφ sinθ, −D cosφ)
-    Mat4 T2; // Rz(90° − θ)
-    Mat4 T3; // Rx'(180° − φ)
+    Mat4 T2; // L04's Rz(90° − θ): turns points by 90° − θ, so the axes by θ − 90°
+    Mat4 T3; // L04's Rx(φ − 180°): turns points by φ − 180°, so the axes by 180° − φ
     Mat4 T4; // x to the viewer's right: diag(−1, 1, 1, 1)
     Mat4 T;  // eyeFromWorld = T1·T2·T3·T4, bottom row (0, 0, D, 1)
 };
@@ -32,13 +34,42 @@ struct EyeFrame {
 };
 EyeFrame eyeFrame(const ViewingTransform& v, double thetaDeg, double phiDeg, double D);
 
+// The world directions of the axes a point's coordinates are measured along after C = T1·…·Tk:
+// axis j is column j of C's 3×3 part (fig 2.13's axes moving to the eye one matrix at a time).
+std::array<Vec3, 3> frameAxes(const Mat4& C);
+
+// The point (xs, ys) of the screen at distance d in front of the eye, in world coordinates; and
+// the screen's corners ±S.
+Vec3 worldOfScreenPoint(const EyeFrame& f, double d, Vec2 s);
+std::vector<Vec3> screenCorners(const EyeFrame& f, double d, double S);
+
 // The screen point (d·Xe/Ze, d·Ye/Ze); nothing for Ze ≤ 0, a point at or behind the eye.
 std::optional<Vec2> project(Vec3 eye, double d);
 
 // The part of the eye-space segment a–b with Ze ≥ near; nothing when all of it is nearer.
 std::optional<std::pair<Vec3, Vec3>> clipNear(Vec3 a, Vec3 b, double near);
 
-// §2.2.4: Z' = α − β/Ze with α = K2/(K2 − K1), β = K1·K2/(K2 − K1): 0 at K1, 1 at K2.
-double normalisedDepth(double Ze, double K1, double K2);
+// Eye-space segments (pairs a, b, a, b, …) cut at Ze = near and projected at distance d.
+std::vector<Vec2> projectSegments(const std::vector<Vec3>& eyePairs, double d, double near);
+
+// The parallel projection that perspective tends to as D and d grow together: (k·Xe, k·Ye).
+Vec2 parallelProject(Vec3 eye, double k);
+
+// A point of the unit screen (±1 across) to pixels of a screen 2L wide, centre (L, M), y down.
+Vec2 pixelFromUnitScreen(Vec2 q, double L, double M);
+
+// §2.2.4: eye-space depth Ze in [K1, K2] to the normalised depth Z' = α − β/Ze, with
+// α = K2/(K2 − K1) and β = K1·K2/(K2 − K1): 0 at K1, 1 at K2, a function of 1/Ze.
+struct DepthMap {
+    double K1 = 1, K2 = 10;
+    bool valid() const { return K1 > 0 && K1 < K2; }
+    double alpha() const { return K2 / (K2 - K1); }
+    double beta() const { return K1 * K2 / (K2 - K1); }
+    double normalised(double Ze) const { return alpha() - beta() / Ze; }
+    // The way back: the depth at which Z' is reached, Ze = β / (α − Z').
+    double depthAt(double zPrime) const { return beta() / (alpha() - zPrime); }
+    // The depth that level k of `levels` equal steps of Z' covers, [depthAt(k/n), depthAt((k+1)/n)].
+    double levelSpan(int k, int levels) const;
+};
 
 } // namespace cg

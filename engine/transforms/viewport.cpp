@@ -1,13 +1,17 @@
 #include "transforms/viewport.hpp"
 
+#include "core/angles.hpp"
 #include "transforms/transform2d.hpp"
+
+#include <algorithm>
+#include <cmath>
 
 namespace cg {
 
-std::optional<WindowToViewport> windowToViewport(const Rect& w, const Rect& v)
+std::optional<ViewportFromWindow> viewportFromWindow(const Rect& w, const Rect& v)
 {
     if (!(w.width() > 0) || !(w.height() > 0)) return std::nullopt;
-    WindowToViewport m;
+    ViewportFromWindow m;
     m.S1 = v.width() / w.width();
     m.S2 = v.height() / w.height();
     m.Tw = translate(-w.xmin, -w.ymin);
@@ -15,6 +19,21 @@ std::optional<WindowToViewport> windowToViewport(const Rect& w, const Rect& v)
     m.Tv = translate(v.xmin, v.ymin);
     m.W = m.Tw * m.S * m.Tv;
     return m;
+}
+
+Mat3 uniformViewportFromWindow(const Rect& w, const Rect& v)
+{
+    const double s = std::min(v.width() / w.width(), v.height() / w.height());
+    // Centred: the spare room of the tighter axis split evenly on both sides.
+    const double padX = (v.width() - s * w.width()) / 2, padY = (v.height() - s * w.height()) / 2;
+    return translate(-w.xmin, -w.ymin) * scale(s, s) * translate(v.xmin + padX, v.ymin + padY);
+}
+
+Rect windowFromViewportRect(const Rect& w, const Rect& v, const Rect& r)
+{
+    const double S1 = v.width() / w.width(), S2 = v.height() / w.height();
+    return {w.xmin + (r.xmin - v.xmin) / S1, w.ymin + (r.ymin - v.ymin) / S2, w.xmin + (r.xmax - v.xmin) / S1,
+            w.ymin + (r.ymax - v.ymin) / S2};
 }
 
 Mat3 flipY() { return scale(1, -1); }
@@ -33,6 +52,18 @@ const std::vector<Display>& displays()
 double screenCoordinateFactor(const Display& d)
 {
     return (d.height / d.dotsDown) / (d.width / d.dotsAcross);
+}
+
+std::vector<Vec2> circleOnDisplay(const Display& d, double factor, Vec2 offset, double unit)
+{
+    const double dotW = unit * d.width / d.dotsAcross, dotH = unit * d.height / d.dotsDown;
+    const double r = 0.32 * d.dotsDown, cx = d.dotsAcross / 2.0, cy = d.dotsDown / 2.0;
+    std::vector<Vec2> pts;
+    for (int i = 0; i < 72; ++i) {
+        const double a = 2 * pi * i / 72;
+        pts.push_back({offset.x + (cx + factor * r * std::cos(a)) * dotW, offset.y + (cy + r * std::sin(a)) * dotH});
+    }
+    return pts;
 }
 
 } // namespace cg

@@ -12,13 +12,21 @@
 namespace cg {
 
 // p · Tw · S · Tv = (S1(x − Xwmin) + Xvmin, S2(y − Ywmin) + Yvmin).
-struct WindowToViewport {
+struct ViewportFromWindow {
     Mat3 Tw, S, Tv, W;
     double S1 = 1, S2 = 1; // viewport extent over window extent, along x and along y
 };
 
 // Nothing when the window has no width or height: S1 or S2 would divide by zero.
-std::optional<WindowToViewport> windowToViewport(const Rect& window, const Rect& viewport);
+std::optional<ViewportFromWindow> viewportFromWindow(const Rect& window, const Rect& viewport);
+
+// The same window with one scale s = min(S1, S2) for both axes, centred in `viewport`: the
+// undistorted picture beside the distorted one.
+Mat3 uniformViewportFromWindow(const Rect& window, const Rect& viewport);
+
+// A rectangle drawn on the viewport of zoom window `window`, back in world units (§2.1.4.4):
+// the next, smaller zoom window.
+Rect windowFromViewportRect(const Rect& window, const Rect& viewport, const Rect& drawn);
 
 // F = diag(1, −1, 1): y down, as on the IBM PC's screen.
 Mat3 flipY();
@@ -36,5 +44,10 @@ const std::vector<Display>& displays();
 
 // SCF = (V / Nv) / (H / Nh): a dot's height over its width. It multiplies x only.
 double screenCoordinateFactor(const Display& d);
+
+// A circle of 0.32·Nv dots about the screen's centre as it comes out on `d`, in physical units
+// (dots × dot size, `unit` per unit of d's width and height) from `offset`, with x multiplied by
+// `factor`: 1 draws what the program thinks is a circle, SCF one that comes out round.
+std::vector<Vec2> circleOnDisplay(const Display& d, double factor, Vec2 offset, double unit);
 
 } // namespace cg
