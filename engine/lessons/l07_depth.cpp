@@ -85,11 +85,11 @@ void precisionStep(Recorder& rec, const DepthMap& m, int levels)
     rec.points("levels", steps, Shape::Markers, Emphasis::Highlight);
     rec.points("level_depths", ticks, Shape::Markers, Emphasis::Result);
     const double half = m.depthAt(0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
-    rec.scalar("ze_half", half, "Ze at Z\u2032 = \u00bd: 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
+    rec.scalar("ze_half", half, "Ze(Z\u2032 = \u00bd) = 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
     rec.scalar("share_half", (half - m.K1) / (m.K2 - m.K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
     const double first = m.levelSpan(0, levels), last = m.levelSpan(levels - 1, levels);
-    rec.scalar("first_step", first, "depth covered by the first level");
-    rec.scalar("last_step", last, "depth covered by the last level");
+    rec.scalar("first_step", first, "Ze(1/n) \u2212 K1");
+    rec.scalar("last_step", last, "K2 \u2212 Ze((n \u2212 1)/n)");
     rec.answer("level_spans", {first, last});
     rec.decision("crowding", {{"first_step", first}, {"last_step", last}}, first < last ? "near_K1" : "even");
 }
