@@ -8,6 +8,7 @@ add_executable(engine_tests
   angles_test.cpp
   clip_test.cpp
   nest_square_test.cpp
+  lesson_programs_test.cpp
   program_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
@@ -15,12 +16,14 @@ add_executable(engine_tests
   viewport_test.cpp
 )
 target_link_libraries(engine_tests PRIVATE cgstep_engine GTest::gtest_main)
+target_include_directories(engine_tests PRIVATE support)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
 
 # Everything from the Qt side: a main that starts a QApplication on the offscreen platform.
 function(cgstep_qt_tests name)
   add_executable(${name} ${ARGN} qt_test_main.cpp)
   target_link_libraries(${name} PRIVATE cgstep_app GTest::gtest Qt6::Test)
+  target_include_directories(${name} PRIVATE support)
   target_compile_definitions(${name} PRIVATE
     CGSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CGSTEP_BINARY="$<TARGET_FILE:cgstep>")

@@ -2,6 +2,7 @@
 // parameters, compared with tests/golden/Lxx.json (strings exactly, numbers to 1e-12). They
 // guard the lessons' numbers through refactors; CGSTEP_UPDATE_GOLDEN=1 rewrites the files, and
 // the commit that does so says which records changed and why.
+#include "catalog.hpp"
 #include "cli/cli.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
@@ -56,12 +57,6 @@ const std::vector<Case>& cases()
         {"L07", {{"default", {}, {}}, {"other", {"K1=0.5", "K2=200", "levels=8"}, {}}}},
     };
     return all;
-}
-
-const LessonCatalog& catalog()
-{
-    static const LessonCatalog c = loadLessonCatalog();
-    return c;
 }
 
 QJsonObject traceOf(const Lesson& lesson, const GoldenRun& run)
@@ -162,12 +157,14 @@ void writeCompact(const QJsonValue& v, QByteArray& out, int indent)
 
 class GoldenTrace : public ::testing::TestWithParam<Case> {};
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.lesson; }
+
 } // namespace
 
 TEST_P(GoldenTrace, MatchesTheStoredTrace)
 {
     const Case& c = GetParam();
-    const Lesson* lesson = catalog().find(QLatin1String(c.lesson));
+    const Lesson* lesson = builtInCatalog().find(QLatin1String(c.lesson));
     ASSERT_NE(lesson, nullptr);
     QJsonObject runs;
     for (const GoldenRun& run : c.runs) {

@@ -1,5 +1,6 @@
 // What the user does with the mouse on L02 and L03: drag an endpoint or a window corner and the
 // outcodes follow; draw a rectangle to zoom and step back to undo it; open a scene file.
+#include "records.hpp"
 #include "window_fixture.hpp"
 
 #include "session/language.hpp"
@@ -20,12 +21,7 @@ namespace cgstep {
 
 namespace {
 
-std::string outcodeDecision(const cg::Step& s)
-{
-    for (const cg::Record& r : s.records)
-        if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && d->test == "outcode") return d->outcome;
-    return {};
-}
+std::string outcodeDecision(const cg::Step& s) { return cg::test::outcomeOf(s, "outcode"); }
 
 struct Window : WindowTest {
     QPoint screenOf(double x, double y) const { return window->planeView()->toScreen({x, y}).toPoint(); }

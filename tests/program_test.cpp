@@ -1,5 +1,6 @@
 // The lesson programs: parameters, steps and L01's records for the default values.
 #include "lessons/lessons.hpp"
+#include "records.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,20 +8,7 @@
 
 namespace cg {
 
-namespace {
-const MatrixRecord* findMatrix(const Step& s, const std::string& name)
-{
-    for (const Record& r : s.records)
-        if (const auto* m = std::get_if<MatrixRecord>(&r); m && m->name == name) return m;
-    return nullptr;
-}
-const Step* findStep(const std::vector<Step>& steps, const std::string& id)
-{
-    for (const Step& s : steps)
-        if (s.id == id) return &s;
-    return nullptr;
-}
-} // namespace
+using namespace test;
 
 TEST(LessonPrograms, RegistryFindsL01)
 {
@@ -107,31 +95,7 @@ TEST(L01, NestManyDrawsCountPlusOneSquares)
         }
 }
 
-} // namespace cg
 
-namespace cg {
-
-namespace {
-std::vector<Step> runLesson(const char* id, const Params& given)
-{
-    const LessonProgram* p = findLessonProgram(id);
-    Recorder rec;
-    p->run(p->withDefaults(given), p->defaultScene(), rec);
-    return rec.takeSteps();
-}
-std::string outcomeOf(const Step& s, const std::string& test)
-{
-    for (const Record& r : s.records)
-        if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == test) return d->outcome;
-    return {};
-}
-const PointsRecord* pointsOf(const Step& s, const std::string& name)
-{
-    for (const Record& r : s.records)
-        if (const auto* p = std::get_if<PointsRecord>(&r); p && p->name == name) return p;
-    return nullptr;
-}
-} // namespace
 
 TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)
 {
@@ -139,13 +103,12 @@ TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)
     const Step* move = findStep(steps, "move_axes");
     ASSERT_NE(move, nullptr);
     EXPECT_EQ(outcomeOf(*move, "printed_matrix"), "loses_x");
-    for (const Record& r : move->records)
-        if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == "new_coordinates") {
-            // P = (5, 4, 2), origin moved to (3, 2, 1): P's new coordinates (2, 2, 1).
-            EXPECT_EQ(std::get<double>(d->inputs[3].second), 2);
-            EXPECT_EQ(std::get<double>(d->inputs[4].second), 2);
-            EXPECT_EQ(std::get<double>(d->inputs[5].second), 1);
-        }
+    // P = (5, 4, 2), origin moved to (3, 2, 1): P's new coordinates (2, 2, 1).
+    const DecisionRecord* d = decisionOf(*move, "new_coordinates");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(inputOf(*d, "x_new"), 2);
+    EXPECT_EQ(inputOf(*d, "y_new"), 2);
+    EXPECT_EQ(inputOf(*d, "z_new"), 1);
     EXPECT_EQ(outcomeOf(*findStep(steps, "turn_points"), "same_numbers"), "equal");
 }
 

@@ -1,4 +1,5 @@
 // The JSON trace's schema (what `cgstep trace L01 --json` prints) and L01's matrices in it.
+#include "catalog.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
 #include "cli/trace_json.hpp"
@@ -13,9 +14,8 @@ namespace {
 
 QJsonObject traceL01(const cg::Params& params)
 {
-    static const LessonCatalog catalog = loadLessonCatalog();
     LessonSession s;
-    s.setLesson(catalog.find(QStringLiteral("L01")));
+    s.setLesson(builtInCatalog().find(QStringLiteral("L01")));
     s.setParams(params);
     // Through text and back, as a consumer of the command's output reads it.
     const QByteArray text = QJsonDocument(traceToJson(QStringLiteral("L01"), s.params(), s.steps())).toJson();

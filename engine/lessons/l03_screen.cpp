@@ -71,6 +71,7 @@ void degenerateStep(Run& r)
                    {{"width", r.window.width()}, {"height", r.window.height()},
                     {"viewport_width", r.viewport.width()}, {"viewport_height", r.viewport.height()}},
                    "degenerate");
+    r.rec.answer("window_extent", {r.window.width(), r.window.height(), r.viewport.width(), r.viewport.height()});
 }
 
 // §2.1.4.2, one matrix at a time: window corner to the origin, scale, viewport corner.

@@ -57,6 +57,7 @@ void degenerateStep(Recorder& rec, const DepthMap& m)
     rec.beginStep("degenerate");
     rec.options().view = ViewKind::Chart;
     rec.decision("depth_range", {{"K1", m.K1}, {"K2", m.K2}}, "degenerate");
+    rec.answer("depth_range", {m.K1, m.K2});
 }
 
 void normaliseStep(Recorder& rec, const DepthMap& m)
@@ -90,7 +91,8 @@ void precisionStep(Recorder& rec, const DepthMap& m, int levels)
     const double first = m.levelSpan(0, levels), last = m.levelSpan(levels - 1, levels);
     rec.scalar("first_step", first, "Ze(1/n) \u2212 K1");
     rec.scalar("last_step", last, "K2 \u2212 Ze((n \u2212 1)/n)");
-    rec.answer("level_spans", {first, last});
+    rec.answer("first_step", {first});
+    rec.answer("last_step", {last});
     rec.decision("crowding", {{"first_step", first}, {"last_step", last}}, first < last ? "near_K1" : "even");
 }
 

@@ -2,6 +2,7 @@
 // tests that drive the app as a user does.
 #pragma once
 
+#include "catalog.hpp"
 #include "session/language.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
@@ -13,12 +14,6 @@
 #include <memory>
 
 namespace cgstep {
-
-inline const LessonCatalog& builtInCatalog()
-{
-    static const LessonCatalog c = loadLessonCatalog();
-    return c;
-}
 
 struct WindowTest : ::testing::Test {
     void SetUp() override
