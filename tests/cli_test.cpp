@@ -1,9 +1,9 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
+#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QFile>
 #include <QProcess>
 #include <QTemporaryDir>
 #include <gtest/gtest.h>
@@ -66,9 +66,9 @@ TEST(Cli, LessonsListsIdsAndTitles)
 
 TEST(Cli, TraceJsonHasTheCompositeMatrices)
 {
-    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--set"), QStringLiteral("theta=90"),
-                          QStringLiteral("--set"), QStringLiteral("L=3"), QStringLiteral("--set"), QStringLiteral("M=2"),
-                          QStringLiteral("--json")});
+    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--set"),
+                             QStringLiteral("theta=90"), QStringLiteral("--set"), QStringLiteral("L=3"),
+                             QStringLiteral("--set"), QStringLiteral("M=2"), QStringLiteral("--json")});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     QJsonParseError e;
     const QJsonObject t = QJsonDocument::fromJson(r.out.toUtf8(), &e).object();
@@ -83,7 +83,8 @@ TEST(Cli, TraceJsonHasTheCompositeMatrices)
 
 TEST(Cli, TraceOneStepAsText)
 {
-    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--step"), QStringLiteral("3")});
+    const Result r =
+        cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--step"), QStringLiteral("3")});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.out.contains(QStringLiteral("reflect_y")));
     EXPECT_TRUE(r.out.contains(QStringLiteral("RefY")));
@@ -102,14 +103,18 @@ TEST(Cli, UnknownOption) { expectRefused({"trace", "L01", "--colour"}, {"colour"
 TEST(Cli, UnknownCommand) { expectRefused({"draw", "L01"}, {"draw", "trace"}); }
 TEST(Cli, UnknownLanguage) { expectRefused({"lessons", "--lang", "fr"}, {"fr", "th", "en"}); }
 TEST(Cli, ExportNeedsOut) { expectRefused({"export", "L01"}, {"--out"}); }
-TEST(Cli, ExportBadSize) { expectRefused({"export", "L01", "--out", "/tmp/x", "--size", "big"}, {"big", "WIDTHxHEIGHT"}); }
+TEST(Cli, ExportBadSize)
+{
+    expectRefused({"export", "L01", "--out", "/tmp/x", "--size", "big"}, {"big", "WIDTHxHEIGHT"});
+}
 TEST(Cli, SceneForALessonWithoutOne) { expectRefused({"trace", "L01", "--scene", "s.json"}, {"L01", "scene"}); }
 TEST(Cli, WindowWithoutDisplaySaysSo) { expectRefused({}, {"display", "export"}); }
 
 TEST(Cli, BrokenLessonFolderIsReportedAndTheRestGoesOn)
 {
     // A folder with no lessons at all: the problem is named, and listing still succeeds.
-    const Result r = cgstep({QStringLiteral("lessons"), QStringLiteral("--lessons"), QStringLiteral("/nonexistent-folder")});
+    const Result r =
+        cgstep({QStringLiteral("lessons"), QStringLiteral("--lessons"), QStringLiteral("/nonexistent-folder")});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent-folder"))) << r.err.toStdString();
 }
@@ -140,18 +145,22 @@ TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
     // Segment 0 crosses from left (0001) to above (1000) and is cut to (2, 6)–(4, 8);
     // segment 1 lies above (1000, 1000); segment 2 is a point inside; segment 3 runs along the
     // bottom edge, which counts as inside.
-    const QString scene = writeTemp(QStringLiteral("s.json"),
+    const QString scene = writeTemp(
+        QStringLiteral("s.json"),
         R"({"window": [2, 2, 10, 8], "segments": [[0, 4, 8, 12], [3, 9, 9, 11], [5, 5, 5, 5], [0, 2, 12, 2]]})");
-    const QJsonArray records = traceJson({QStringLiteral("L02"), QStringLiteral("--scene"), scene})[QStringLiteral("records")].toArray();
+    const QJsonArray records =
+        traceJson({QStringLiteral("L02"), QStringLiteral("--scene"), scene})[QStringLiteral("records")].toArray();
     QMap<int, QJsonObject> codes, clipped;
     for (const QJsonValue& v : records) {
         const QJsonObject r = v.toObject();
-        if (r[QStringLiteral("type")] == QStringLiteral("decision") && r[QStringLiteral("test")] == QStringLiteral("outcode")) {
+        if (r[QStringLiteral("type")] == QStringLiteral("decision") &&
+            r[QStringLiteral("test")] == QStringLiteral("outcode")) {
             const int i = r[QStringLiteral("inputs")][QStringLiteral("segment")].toInt();
             EXPECT_FALSE(codes.contains(i)) << "one outcode decision per segment";
             codes.insert(i, r);
         }
-        if (r[QStringLiteral("type")] == QStringLiteral("segment") && r[QStringLiteral("name")] == QStringLiteral("clipped")) {
+        if (r[QStringLiteral("type")] == QStringLiteral("segment") &&
+            r[QStringLiteral("name")] == QStringLiteral("clipped")) {
             const int i = r[QStringLiteral("inputs")][QStringLiteral("segment")].toInt();
             EXPECT_FALSE(clipped.contains(i)) << "one clipped record per segment";
             clipped.insert(i, r);
@@ -181,8 +190,9 @@ TEST(Cli, BadSceneFileIsNamedWithItsLine)
     const QString scene = writeTemp(QStringLiteral("bad.json"), "{\"window\": [10, 2, 2, 8],\n\"segments\": []}");
     expectRefused({QStringLiteral("trace"), QStringLiteral("L02"), QStringLiteral("--scene"), scene},
                   {QStringLiteral("bad.json:1: window: xmin (10) must be less than xmax (2)")});
-    expectRefused({QStringLiteral("trace"), QStringLiteral("L02"), QStringLiteral("--scene"), QStringLiteral("/no/such.json")},
-                  {QStringLiteral("/no/such.json"), QStringLiteral("cannot be read")});
+    expectRefused(
+        {QStringLiteral("trace"), QStringLiteral("L02"), QStringLiteral("--scene"), QStringLiteral("/no/such.json")},
+        {QStringLiteral("/no/such.json"), QStringLiteral("cannot be read")});
 }
 
 TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
@@ -192,7 +202,8 @@ TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
     EXPECT_EQ(t[QStringLiteral("params")][QStringLiteral("display")].toString(), QStringLiteral("hercules"));
     QMap<QString, QJsonObject> byName;
     for (const QJsonValue& v : t[QStringLiteral("records")].toArray())
-        if (v[QStringLiteral("type")] == QStringLiteral("matrix") && !byName.contains(v[QStringLiteral("name")].toString()))
+        if (v[QStringLiteral("type")] == QStringLiteral("matrix") &&
+            !byName.contains(v[QStringLiteral("name")].toString()))
             byName.insert(v[QStringLiteral("name")].toString(), v.toObject());
     for (const char* n : {"Tw", "S", "Tv", "W", "F", "O"}) EXPECT_TRUE(byName.contains(QLatin1String(n))) << n;
     // Defaults by hand: S = diag(56, 50, 1); W's bottom row (40, 40); O = translate(0, 348).
@@ -218,10 +229,12 @@ TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)
     QJsonArray eye, screen;
     for (const QJsonValue& v : t[QStringLiteral("records")].toArray()) {
         const QJsonObject r = v.toObject();
-        if (r[QStringLiteral("type")] == QStringLiteral("matrix")) matrices.insert(r[QStringLiteral("name")].toString());
+        if (r[QStringLiteral("type")] == QStringLiteral("matrix"))
+            matrices.insert(r[QStringLiteral("name")].toString());
         if (r[QStringLiteral("type")] == QStringLiteral("points") && r[QStringLiteral("name")] == QStringLiteral("eye"))
             eye = r[QStringLiteral("points")].toArray();
-        if (r[QStringLiteral("type")] == QStringLiteral("points") && r[QStringLiteral("name")] == QStringLiteral("screen"))
+        if (r[QStringLiteral("type")] == QStringLiteral("points") &&
+            r[QStringLiteral("name")] == QStringLiteral("screen"))
             screen = r[QStringLiteral("points")].toArray();
     }
     for (const char* n : {"T1", "T2", "T3", "T4", "T"}) EXPECT_TRUE(matrices.contains(QLatin1String(n))) << n;

@@ -31,7 +31,10 @@ Reference parametricClip(Vec2 p1, Vec2 p2, const Rect& w)
             continue;
         }
         const double t = q[i] / p[i];
-        if (p[i] < 0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+        if (p[i] < 0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
     }
     if (t0 > t1) return {false, {}, {}};
     return {true, {p1.x + t0 * dx, p1.y + t0 * dy}, {p1.x + t1 * dx, p1.y + t1 * dy}};
@@ -78,12 +81,12 @@ TEST(Clip, Figure26SixCasesByHand)
             expectPoint(r.b, vb);
         }
     };
-    check({3, 3}, {8, 6}, OutcodeVerdict::Inside, true, {3, 3}, {8, 6});        // line 1
-    check({3, 9}, {9, 11}, OutcodeVerdict::Outside, false);                      // line 2: both T
-    check({11, 1}, {12, 6}, OutcodeVerdict::Outside, false);                     // line 3: both R
-    check({6, 5}, {12, 8}, OutcodeVerdict::Partial, true, {6, 5}, {10, 7});      // line 4
-    check({0, 4}, {8, 12}, OutcodeVerdict::Partial, true, {2, 6}, {4, 8});       // line 5: crosses
-    check({-1, 6}, {3, 10}, OutcodeVerdict::Partial, false);                     // line 6: misses
+    check({3, 3}, {8, 6}, OutcodeVerdict::Inside, true, {3, 3}, {8, 6});    // line 1
+    check({3, 9}, {9, 11}, OutcodeVerdict::Outside, false);                 // line 2: both T
+    check({11, 1}, {12, 6}, OutcodeVerdict::Outside, false);                // line 3: both R
+    check({6, 5}, {12, 8}, OutcodeVerdict::Partial, true, {6, 5}, {10, 7}); // line 4
+    check({0, 4}, {8, 12}, OutcodeVerdict::Partial, true, {2, 6}, {4, 8});  // line 5: crosses
+    check({-1, 6}, {3, 10}, OutcodeVerdict::Partial, false);                // line 6: misses
 }
 
 TEST(Clip, AwkwardSegments)
@@ -132,12 +135,14 @@ TEST(Clip, SeededRandomSegmentsAgreeWithParametricClip)
     for (int i = 0; i < 20000; ++i) {
         Vec2 a{u(rng), u(rng)}, b{u(rng), u(rng)};
         switch (kind(rng)) {
-        case 0: b.y = a.y; break;                                   // horizontal
-        case 1: b.x = a.x; break;                                   // vertical
-        case 2: a = {double(grid(rng)), double(grid(rng))};         // on the integer grid: edges,
-                b = {double(grid(rng)), double(grid(rng))}; break;  // corners, exact touches
-        case 3: b = a; break;                                       // a point
-        case 4: a.y = kWindow.ymax; break;                          // one end on an edge's line
+        case 0: b.y = a.y; break; // horizontal
+        case 1: b.x = a.x; break; // vertical
+        case 2:
+            a = {double(grid(rng)), double(grid(rng))}; // on the integer grid: edges,
+            b = {double(grid(rng)), double(grid(rng))};
+            break;                         // corners, exact touches
+        case 3: b = a; break;              // a point
+        case 4: a.y = kWindow.ymax; break; // one end on an edge's line
         default: break;
         }
         const ClipResult got = clipSegment(a, b, kWindow);
@@ -145,7 +150,8 @@ TEST(Clip, SeededRandomSegmentsAgreeWithParametricClip)
         if (got.visible != want.visible) {
             // Only a touch of zero length may fall either way by rounding.
             const double len = want.visible ? std::hypot(want.b.x - want.a.x, want.b.y - want.a.y) : 0;
-            EXPECT_LT(len, 1e-9) << "segment " << i << ": (" << a.x << ", " << a.y << ")–(" << b.x << ", " << b.y << ")";
+            EXPECT_LT(len, 1e-9) << "segment " << i << ": (" << a.x << ", " << a.y << ")–(" << b.x << ", " << b.y
+                                 << ")";
             continue;
         }
         if (!got.visible) {
@@ -172,7 +178,8 @@ TEST(Clip, TraceOfLineFiveHasEveryDecisionAsAStep)
     EXPECT_EQ(r.intersections, 2);
     std::vector<std::string> ids;
     for (const Step& s : rec.steps()) ids.push_back(s.id);
-    EXPECT_EQ(ids, (std::vector<std::string>{"seg5.outcodes", "seg5.or", "seg5.and", "seg5.clip1", "seg5.clip2", "seg5.result"}));
+    EXPECT_EQ(ids, (std::vector<std::string>{"seg5.outcodes", "seg5.or", "seg5.and", "seg5.clip1", "seg5.clip2",
+                                             "seg5.result"}));
     auto var = [](const Step& s, const std::string& key) {
         for (const auto& [k, v] : s.vars)
             if (k == key) return v;

@@ -14,9 +14,9 @@ int runExport(const QString& lang, const QString& out, const QStringList& extra 
     env.remove(QStringLiteral("DISPLAY"));
     env.remove(QStringLiteral("QT_QPA_PLATFORM"));
     p.setProcessEnvironment(env);
-    p.start(QStringLiteral(CGSTEP_BINARY),
-            QStringList{QStringLiteral("export"), QStringLiteral("L01"), QStringLiteral("--lang"), lang,
-                        QStringLiteral("--out"), out} + extra);
+    p.start(QStringLiteral(CGSTEP_BINARY), QStringList{QStringLiteral("export"), QStringLiteral("L01"),
+                                                       QStringLiteral("--lang"), lang, QStringLiteral("--out"), out} +
+                                               extra);
     EXPECT_TRUE(p.waitForFinished(120000));
     EXPECT_TRUE(p.readAllStandardError().isEmpty());
     return p.exitCode();
@@ -55,7 +55,10 @@ TEST(Export, EveryStepInBothLanguages)
 TEST(Export, ScaleTwoDoublesThePixels)
 {
     QTemporaryDir dir;
-    ASSERT_EQ(runExport(QStringLiteral("en"), dir.path(), {QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--scale"), QStringLiteral("2")}), 0);
+    ASSERT_EQ(runExport(QStringLiteral("en"), dir.path(),
+                        {QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--scale"),
+                         QStringLiteral("2")}),
+              0);
     const QImage img(dir.filePath(QStringLiteral("L01-05-rotate.png")));
     EXPECT_EQ(img.size(), QSize(1600, 1200));
 }
@@ -67,9 +70,9 @@ TEST(Export, AllLessonsInOneFolderSortInLessonAndStepOrder)
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("DISPLAY"));
     p.setProcessEnvironment(env);
-    p.start(QStringLiteral(CGSTEP_BINARY), {QStringLiteral("export"), QStringLiteral("all"), QStringLiteral("--lang"),
-                                            QStringLiteral("th"), QStringLiteral("--size"), QStringLiteral("800x600"),
-                                            QStringLiteral("--out"), dir.path()});
+    p.start(QStringLiteral(CGSTEP_BINARY),
+            {QStringLiteral("export"), QStringLiteral("all"), QStringLiteral("--lang"), QStringLiteral("th"),
+             QStringLiteral("--size"), QStringLiteral("800x600"), QStringLiteral("--out"), dir.path()});
     ASSERT_TRUE(p.waitForFinished(180000));
     ASSERT_EQ(p.exitCode(), 0) << p.readAllStandardError().toStdString();
     const QStringList files = QDir(dir.path()).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
@@ -77,6 +80,7 @@ TEST(Export, AllLessonsInOneFolderSortInLessonAndStepOrder)
     EXPECT_GT(files.size(), 40);
     EXPECT_TRUE(files.contains(QStringLiteral("L02-01-window.png")));
     EXPECT_TRUE(files.contains(QStringLiteral("L03-01-picture.png")));
-    EXPECT_LT(files.indexOf(QStringLiteral("L01-16-nest_many.png")), files.indexOf(QStringLiteral("L02-01-window.png")));
+    EXPECT_LT(files.indexOf(QStringLiteral("L01-16-nest_many.png")),
+              files.indexOf(QStringLiteral("L02-01-window.png")));
     for (const QString& f : files) EXPECT_GT(distinctColours(QImage(dir.filePath(f))), 20) << f.toStdString();
 }

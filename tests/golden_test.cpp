@@ -4,10 +4,10 @@
 // the commit that does so says which records changed and why.
 #include "catalog.hpp"
 #include "cli/cli.hpp"
+#include "cli/trace_json.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
 #include "session/scene_file.hpp"
-#include "cli/trace_json.hpp"
 
 #include <QDir>
 #include <QFile>
@@ -26,7 +26,7 @@ namespace {
 const QString kGolden = QStringLiteral(CGSTEP_SOURCE_DIR "/tests/golden");
 
 struct GoldenRun {
-    QString name;   // "default" or "other"
+    QString name;    // "default" or "other"
     QStringList set; // --set NAME=VALUE
     QString scene;   // a scene file in tests/golden, or none
 };
@@ -41,18 +41,21 @@ struct Case {
 const std::vector<Case>& cases()
 {
     static const std::vector<Case> all = {
-        {"L01", {{"default", {}, {}},
-                 {"other", {"theta=135", "sx=-1.5", "sy=3", "L=-2", "M=4", "mu=0.3", "count=5"}, {}}}},
+        {"L01",
+         {{"default", {}, {}}, {"other", {"theta=135", "sx=-1.5", "sy=3", "L=-2", "M=4", "mu=0.3", "count=5"}, {}}}},
         {"L02", {{"default", {}, {}}, {"other", {}, "L02-other-scene.json"}}},
-        {"L03", {{"default", {}, {}},
-                 {"other", {"display=hercules", "xwmin=-2", "ywmin=-1", "xwmax=12", "ywmax=9", "xvmin=0",
-                            "yvmin=0", "xvmax=720", "yvmax=348", "L=10", "M=340"},
-                  "L03-other-scene.json"}}},
-        {"L04", {{"default", {}, {}},
-                 {"other", {"D=10", "theta=-60", "phi=120", "L=-1", "M=0.5", "N=2", "A=-1", "E=2", "I=1.5",
-                            "angle=-45"}, {}}}},
-        {"L05", {{"default", {}, {}},
-                 {"other", {"L=-2", "M=1", "N=3", "px=-4", "py=6", "pz=-1", "angle=120"}, {}}}},
+        {"L03",
+         {{"default", {}, {}},
+          {"other",
+           {"display=hercules", "xwmin=-2", "ywmin=-1", "xwmax=12", "ywmax=9", "xvmin=0", "yvmin=0", "xvmax=720",
+            "yvmax=348", "L=10", "M=340"},
+           "L03-other-scene.json"}}},
+        {"L04",
+         {{"default", {}, {}},
+          {"other",
+           {"D=10", "theta=-60", "phi=120", "L=-1", "M=0.5", "N=2", "A=-1", "E=2", "I=1.5", "angle=-45"},
+           {}}}},
+        {"L05", {{"default", {}, {}}, {"other", {"L=-2", "M=1", "N=3", "px=-4", "py=6", "pz=-1", "angle=120"}, {}}}},
         {"L06", {{"default", {}, {}}, {"other", {"theta=200", "phi=30", "D=3", "d=2", "S=1"}, {}}}},
         {"L07", {{"default", {}, {}}, {"other", {"K1=0.5", "K2=200", "levels=8"}, {}}}},
     };
@@ -77,10 +80,7 @@ QJsonObject traceOf(const Lesson& lesson, const GoldenRun& run)
     return QJsonDocument::fromJson(text).object();
 }
 
-bool sameNumber(double a, double b)
-{
-    return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)});
-}
+bool sameNumber(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }
 
 // The first difference between two JSON values, as "path: want … got …", or nothing.
 std::string difference(const QJsonValue& want, const QJsonValue& got, const std::string& path)
@@ -103,7 +103,8 @@ std::string difference(const QJsonValue& want, const QJsonValue& got, const std:
     case QJsonValue::Object: {
         const QJsonObject a = want.toObject(), b = got.toObject();
         if (a.keys() != b.keys())
-            return say("keys differ: want " + a.keys().join(u',').toStdString() + ", got " + b.keys().join(u',').toStdString());
+            return say("keys differ: want " + a.keys().join(u',').toStdString() + ", got " +
+                       b.keys().join(u',').toStdString());
         // A record names its step: say which, so that a failure points at the lesson's step.
         const std::string where = a.contains(QLatin1String("step"))
                                       ? path + "(" + a[QLatin1String("step")].toString().toStdString() + " " +
@@ -113,8 +114,7 @@ std::string difference(const QJsonValue& want, const QJsonValue& got, const std:
             if (auto d = difference(a[k], b[k], where + "." + k.toStdString()); !d.empty()) return d;
         return {};
     }
-    default:
-        return want == got ? std::string() : say("differs");
+    default: return want == got ? std::string() : say("differs");
     }
 }
 

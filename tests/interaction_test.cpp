@@ -3,14 +3,14 @@
 #include "records.hpp"
 #include "window_fixture.hpp"
 
+#include "panels/matrix_panel.hpp"
 #include "session/language.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
-#include "window/main_window.hpp"
-#include "panels/matrix_panel.hpp"
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
 #include "views/space_view.hpp"
+#include "window/main_window.hpp"
 
 #include <QFile>
 #include <QTemporaryDir>

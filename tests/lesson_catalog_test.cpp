@@ -90,7 +90,8 @@ TEST(LessonCatalog, ThaiAndEnglishHaveTheSameStepIds)
         EXPECT_NE(l.title(QStringLiteral("th")), l.title(QStringLiteral("en")));
         // Thai text is Thai: every step's Thai body has Thai letters in it.
         for (const auto& t : l.steps.value(QStringLiteral("th")))
-            EXPECT_TRUE(t.body.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")))) << t.title.toStdString();
+            EXPECT_TRUE(t.body.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]"))))
+                << t.title.toStdString();
     }
 }
 
@@ -112,26 +113,31 @@ TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
                 for (const std::string& axis : {s.options.xAxis, s.options.yAxis})
                     if (!axis.empty()) keys << QString::fromStdString(axis);
                 for (const cg::Record& r : s.records) {
-                    std::visit([&](const auto& x) {
-                        using T = std::decay_t<decltype(x)>;
-                        if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
-                            keys << QStringLiteral("test.") + QString::fromStdString(x.test)
-                                 << QStringLiteral("outcome.") + QString::fromStdString(x.outcome);
-                        } else {
-                            keys << QString::fromStdString(x.name);
-                            if constexpr (std::is_same_v<T, cg::SegmentRecord>)
-                                if (!x.visible) keys << QStringLiteral("outcome.none");
-                        }
-                    }, r);
+                    std::visit(
+                        [&](const auto& x) {
+                            using T = std::decay_t<decltype(x)>;
+                            if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
+                                keys << QStringLiteral("test.") + QString::fromStdString(x.test)
+                                     << QStringLiteral("outcome.") + QString::fromStdString(x.outcome);
+                            } else {
+                                keys << QString::fromStdString(x.name);
+                                if constexpr (std::is_same_v<T, cg::SegmentRecord>)
+                                    if (!x.visible) keys << QStringLiteral("outcome.none");
+                            }
+                        },
+                        r);
                 }
                 for (const QString& key : keys)
-                    EXPECT_TRUE(l.hasLabel(kind, key)) << l.id.toStdString() << " step " << s.id << ": no label " << key.toStdString();
+                    EXPECT_TRUE(l.hasLabel(kind, key))
+                        << l.id.toStdString() << " step " << s.id << ": no label " << key.toStdString();
             }
         }
         for (const auto& p : l.program->params()) {
             EXPECT_TRUE(l.hasLabel({}, QStringLiteral("param.") + QString::fromStdString(p.name))) << p.name;
             for (const auto& choice : p.choices)
-                EXPECT_TRUE(l.hasLabel({}, QStringLiteral("choice.%1.%2").arg(QString::fromStdString(p.name), QString::fromStdString(choice))))
+                EXPECT_TRUE(l.hasLabel(
+                    {},
+                    QStringLiteral("choice.%1.%2").arg(QString::fromStdString(p.name), QString::fromStdString(choice))))
                     << p.name << " " << choice;
         }
     }

@@ -67,7 +67,8 @@ std::string notFinite(const Record& r)
                 if (!std::isfinite(x.value)) return "scalar " + x.name;
             } else if constexpr (std::is_same_v<T, DecisionRecord>) {
                 for (const auto& [k, v] : x.inputs)
-                    if (const auto* d = std::get_if<double>(&v); d && !std::isfinite(*d)) return "decision " + x.test + "." + k;
+                    if (const auto* d = std::get_if<double>(&v); d && !std::isfinite(*d))
+                        return "decision " + x.test + "." + k;
             } else {
                 if (x.visible && !(finite({x.a.x, x.a.y, 0}) && finite({x.b.x, x.b.y, 0}))) return "segment " + x.name;
             }
@@ -92,7 +93,8 @@ std::vector<std::string> wordsIn(const std::string& formula)
         std::size_t j = i;
         while (j < formula.size() && std::isalnum(static_cast<unsigned char>(formula[j]))) ++j;
         const std::string w = formula.substr(i, j - i);
-        const bool lower = std::all_of(w.begin(), w.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
+        const bool lower =
+            std::all_of(w.begin(), w.end(), [](char c) { return std::islower(static_cast<unsigned char>(c)); });
         if (lower && w.size() >= 3 && !functions.count(w)) words.push_back(w);
         i = j;
     }
@@ -145,7 +147,8 @@ TEST_P(EveryProgram, FormulasAreSymbolsNotWords)
             std::vector<std::string> texts;
             if (const auto* c = std::get_if<ScalarRecord>(&r)) texts.push_back(c->formula);
             if (const auto* m = std::get_if<MatrixRecord>(&r)) texts = m->symbolic;
-            for (const std::string& t : texts) EXPECT_TRUE(wordsIn(t).empty()) << "step " << s.id << ": \"" << t << "\"";
+            for (const std::string& t : texts)
+                EXPECT_TRUE(wordsIn(t).empty()) << "step " << s.id << ": \"" << t << "\"";
         }
 }
 

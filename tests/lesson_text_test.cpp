@@ -36,7 +36,8 @@ TEST(LessonText, MissingTitle)
 
 TEST(LessonText, PlaceholdersFilledOnlyWhenKnown)
 {
-    const QHash<QString, QString> v{{QStringLiteral("theta"), QStringLiteral("30")}, {QStringLiteral("L"), QStringLiteral("\u22123")}};
+    const QHash<QString, QString> v{{QStringLiteral("theta"), QStringLiteral("30")},
+                                    {QStringLiteral("L"), QStringLiteral("\u22123")}};
     EXPECT_EQ(fillPlaceholders(QStringLiteral("θ = {theta}°, L = {L}, {unknown}, {#kind}"), v),
               QStringLiteral("θ = 30°, L = \u22123, {unknown}, {#kind}"));
 }

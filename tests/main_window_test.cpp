@@ -2,17 +2,17 @@
 // the engine's numbers, the keys, the live language switch and what is remembered.
 #include "window_fixture.hpp"
 
+#include "panels/matrix_panel.hpp"
+#include "panels/param_panel.hpp"
+#include "panels/step_bar.hpp"
+#include "panels/text_panel.hpp"
 #include "session/language.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
-#include "window/main_window.hpp"
-#include "panels/matrix_panel.hpp"
-#include "panels/param_panel.hpp"
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
 #include "views/space_view.hpp"
-#include "panels/step_bar.hpp"
-#include "panels/text_panel.hpp"
+#include "window/main_window.hpp"
 
 #include <QDoubleSpinBox>
 #include <QListWidget>
@@ -56,35 +56,36 @@ TEST_F(WindowFixture, EveryStepInBothLanguagesShowsTheEnginesMatrices)
 {
     LessonSession* s = window->session();
     for (const Lesson& lesson : catalog().lessons)
-    for (const QString& lang : Language::codes()) {
-        ASSERT_TRUE(window->openLesson(lesson.id));
-        Language::instance().set(lang);
-        QCoreApplication::processEvents();
-        for (int i = 0; i < s->stepCount(); ++i) {
-            s->setStepIndex(i);
+        for (const QString& lang : Language::codes()) {
+            ASSERT_TRUE(window->openLesson(lesson.id));
+            Language::instance().set(lang);
             QCoreApplication::processEvents();
-            const cg::Step& step = s->steps()[static_cast<std::size_t>(i)];
-            std::vector<const cg::MatrixRecord*> engine;
-            for (const cg::Record& r : step.records)
-                if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) engine.push_back(m);
-            const QList<MatrixView*> shown = window->matrixPanel()->matrixViews();
-            ASSERT_EQ(shown.size(), static_cast<qsizetype>(engine.size())) << step.id;
-            for (std::size_t k = 0; k < engine.size(); ++k) {
-                const QStringList numbers = shown[static_cast<qsizetype>(k)]->shownNumbers();
-                ASSERT_EQ(numbers.size(), static_cast<qsizetype>(engine[k]->values.size()));
-                for (qsizetype j = 0; j < numbers.size(); ++j)
-                    EXPECT_NEAR(parseShown(numbers[j]), engine[k]->values[static_cast<std::size_t>(j)], 5e-5)
-                        << step.id << " " << engine[k]->name;
+            for (int i = 0; i < s->stepCount(); ++i) {
+                s->setStepIndex(i);
+                QCoreApplication::processEvents();
+                const cg::Step& step = s->steps()[static_cast<std::size_t>(i)];
+                std::vector<const cg::MatrixRecord*> engine;
+                for (const cg::Record& r : step.records)
+                    if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) engine.push_back(m);
+                const QList<MatrixView*> shown = window->matrixPanel()->matrixViews();
+                ASSERT_EQ(shown.size(), static_cast<qsizetype>(engine.size())) << step.id;
+                for (std::size_t k = 0; k < engine.size(); ++k) {
+                    const QStringList numbers = shown[static_cast<qsizetype>(k)]->shownNumbers();
+                    ASSERT_EQ(numbers.size(), static_cast<qsizetype>(engine[k]->values.size()));
+                    for (qsizetype j = 0; j < numbers.size(); ++j)
+                        EXPECT_NEAR(parseShown(numbers[j]), engine[k]->values[static_cast<std::size_t>(j)], 5e-5)
+                            << step.id << " " << engine[k]->name;
+                }
+                // The step's text is there, in the language asked for.
+                const QString md = window->textPanel()->markdownShown();
+                EXPECT_GT(md.size(), 100) << step.id;
+                const bool thai = md.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")));
+                EXPECT_EQ(thai, lang == QStringLiteral("th")) << step.id;
+                EXPECT_FALSE(md.contains(QRegularExpression(QStringLiteral("\\{[a-z_]+\\}"))))
+                    << "placeholders are filled: " << step.id;
+                EXPECT_FALSE(window->stepBar()->positionText().isEmpty());
             }
-            // The step's text is there, in the language asked for.
-            const QString md = window->textPanel()->markdownShown();
-            EXPECT_GT(md.size(), 100) << step.id;
-            const bool thai = md.contains(QRegularExpression(QStringLiteral("[\\x{0E01}-\\x{0E5B}]")));
-            EXPECT_EQ(thai, lang == QStringLiteral("th")) << step.id;
-            EXPECT_FALSE(md.contains(QRegularExpression(QStringLiteral("\\{[a-z_]+\\}")))) << "placeholders are filled: " << step.id;
-            EXPECT_FALSE(window->stepBar()->positionText().isEmpty());
         }
-    }
 }
 
 TEST_F(WindowFixture, LanguageSwitchKeepsTheStepAndChangesEveryString)
@@ -168,27 +169,26 @@ TEST(WindowSettings, LessonStepAndLanguageAreRemembered)
 TEST_F(WindowFixture, TheViewsAreNotBlankOnAnyStep)
 {
     LessonSession* s = window->session();
-    QWidget* views[] = {window->planeView(), window->spaceView(),
-                        window->chartView()};
+    QWidget* views[] = {window->planeView(), window->spaceView(), window->chartView()};
     for (const Lesson& lesson : catalog().lessons)
-    for (int i = (window->openLesson(lesson.id), 0); i < s->stepCount(); ++i) {
-        s->setStepIndex(i);
-        QCoreApplication::processEvents();
-        // Count pixels that are neither white nor grey in the views the step shows: the drawing itself.
-        int coloured = 0, shown = 0;
-        for (QWidget* v : views) {
-            if (!v->isVisible()) continue;
-            ++shown;
-            const QImage img = v->grab().toImage();
-            for (int y = 0; y < img.height(); y += 2)
-                for (int x = 0; x < img.width(); x += 2) {
-                    const QColor c = img.pixelColor(x, y);
-                    if (std::abs(c.red() - c.blue()) > 40 || std::abs(c.green() - c.blue()) > 40) ++coloured;
-                }
+        for (int i = (window->openLesson(lesson.id), 0); i < s->stepCount(); ++i) {
+            s->setStepIndex(i);
+            QCoreApplication::processEvents();
+            // Count pixels that are neither white nor grey in the views the step shows: the drawing itself.
+            int coloured = 0, shown = 0;
+            for (QWidget* v : views) {
+                if (!v->isVisible()) continue;
+                ++shown;
+                const QImage img = v->grab().toImage();
+                for (int y = 0; y < img.height(); y += 2)
+                    for (int x = 0; x < img.width(); x += 2) {
+                        const QColor c = img.pixelColor(x, y);
+                        if (std::abs(c.red() - c.blue()) > 40 || std::abs(c.green() - c.blue()) > 40) ++coloured;
+                    }
+            }
+            EXPECT_GE(shown, 1);
+            EXPECT_GT(coloured, 30) << lesson.id.toStdString() << " " << s->steps()[static_cast<std::size_t>(i)].id;
         }
-        EXPECT_GE(shown, 1);
-        EXPECT_GT(coloured, 30) << lesson.id.toStdString() << " " << s->steps()[static_cast<std::size_t>(i)].id;
-    }
 }
 
 } // namespace cgstep

@@ -58,7 +58,8 @@ TEST(NestSquare, EveryCornerLiesOnThePreviousEdgeAtFractionMu)
         Square first;
         for (int i = 0; i < 4; ++i) {
             const double a = turn + (i * 90 + 225) * 3.14159265358979323846 / 180;
-            first[static_cast<std::size_t>(i)] = {c.x + h * std::sqrt(2.0) * std::cos(a), c.y + h * std::sqrt(2.0) * std::sin(a)};
+            first[static_cast<std::size_t>(i)] = {c.x + h * std::sqrt(2.0) * std::cos(a),
+                                                  c.y + h * std::sqrt(2.0) * std::sin(a)};
         }
         const auto squares = nestSquares(first, nestMatrix(c, mu), 12);
         ASSERT_EQ(squares.size(), 13u);

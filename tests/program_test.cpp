@@ -95,8 +95,6 @@ TEST(L01, NestManyDrawsCountPlusOneSquares)
         }
 }
 
-
-
 TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)
 {
     const auto steps = runLesson("L05", {});

@@ -27,7 +27,8 @@ TEST(SceneFile, GoodClipScene)
 {
     QString error;
     const auto s = parseScene(R"({"window": [2, 2, 10, 8],
-        "segments": [[3, 3, 8, 6], [0, 4, 8, 12], [5, 5, 5, 5]]})", kClip, QStringLiteral("s.json"), &error);
+        "segments": [[3, 3, 8, 6], [0, 4, 8, 12], [5, 5, 5, 5]]})",
+                              kClip, QStringLiteral("s.json"), &error);
     ASSERT_TRUE(s) << error.toStdString();
     const auto& c = std::get<cg::ClipScene>(*s);
     EXPECT_EQ(c.window, (cg::Rect{2, 2, 10, 8}));
@@ -70,10 +71,12 @@ TEST(SceneFile, NumberThatIsNotANumberOrNotFinite)
 
 TEST(SceneFile, MissingPartsAndWrongKinds)
 {
-    EXPECT_EQ(refusal(R"({"segments": []})"), "scene.json:1: window: needs 4 numbers [xmin, ymin, xmax, ymax]; it is missing");
+    EXPECT_EQ(refusal(R"({"segments": []})"),
+              "scene.json:1: window: needs 4 numbers [xmin, ymin, xmax, ymax]; it is missing");
     EXPECT_EQ(refusal(R"({"window": [2, 2, 10, 8]})"), "scene.json:1: segments: is missing");
     EXPECT_EQ(refusal(R"([1, 2])"), "scene.json:1: a scene is one JSON object");
-    EXPECT_EQ(refusal(R"({"zooms": [[1, 1, 2]]})", kZoom), "scene.json:1: zooms[0]: needs 4 numbers [xmin, ymin, xmax, ymax], not 3");
+    EXPECT_EQ(refusal(R"({"zooms": [[1, 1, 2]]})", kZoom),
+              "scene.json:1: zooms[0]: needs 4 numbers [xmin, ymin, xmax, ymax], not 3");
 }
 
 TEST(SceneFile, GoodZoomScene)

@@ -1,8 +1,8 @@
 // The JSON trace's schema (what `cgstep trace L01 --json` prints) and L01's matrices in it.
 #include "catalog.hpp"
+#include "cli/trace_json.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
-#include "cli/trace_json.hpp"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -52,7 +52,8 @@ TEST(TraceJson, TopLevelShape)
     const QJsonObject t = traceL01({});
     EXPECT_EQ(t[QStringLiteral("lesson")].toString(), QStringLiteral("L01"));
     const QJsonObject p = t[QStringLiteral("params")].toObject();
-    for (const char* name : {"theta", "sx", "sy", "L", "M", "mu", "count"}) EXPECT_TRUE(p.contains(QLatin1String(name))) << name;
+    for (const char* name : {"theta", "sx", "sy", "L", "M", "mu", "count"})
+        EXPECT_TRUE(p.contains(QLatin1String(name))) << name;
     EXPECT_EQ(p[QStringLiteral("theta")].toDouble(), 30);
     EXPECT_TRUE(t[QStringLiteral("records")].isArray());
     EXPECT_EQ(t[QStringLiteral("steps")].toArray().size(), 16);
@@ -120,7 +121,7 @@ TEST(TraceJson, NoNegativeZero)
 {
     // cos 90° · something may come out −0; the trace says 0.
     const QByteArray text = QJsonDocument(traceL01({{"theta", 90}})).toJson(QJsonDocument::Compact);
-    EXPECT_FALSE(text.contains("-0,")) ;
+    EXPECT_FALSE(text.contains("-0,"));
     EXPECT_FALSE(text.contains("-0]"));
 }
 
@@ -130,7 +131,9 @@ TEST(TraceJson, FixedPointDecision)
     int seen = 0;
     for (const QJsonValue& v : r) {
         const QJsonObject d = v.toObject();
-        if (d[QStringLiteral("type")] != QStringLiteral("decision") || d[QStringLiteral("step")] != QStringLiteral("fixed_point")) continue;
+        if (d[QStringLiteral("type")] != QStringLiteral("decision") ||
+            d[QStringLiteral("step")] != QStringLiteral("fixed_point"))
+            continue;
         const QJsonObject in = d[QStringLiteral("inputs")].toObject();
         if (in[QStringLiteral("x")].toDouble() == -3 && in[QStringLiteral("y")].toDouble() == -2) {
             EXPECT_EQ(d[QStringLiteral("outcome")].toString(), QStringLiteral("fixed"));

@@ -96,7 +96,8 @@ TEST(Transform2d, CompositeAsPrintedFixesMinusLM)
         const Vec2 p{u(rng), u(rng)}, c{-L, -M};
         const double t = radians(theta);
         const Vec2 d = p - c;
-        expectNear(apply(p, T), {c.x + d.x * std::cos(t) - d.y * std::sin(t), c.y + d.x * std::sin(t) + d.y * std::cos(t)}, 1e-10);
+        expectNear(apply(p, T),
+                   {c.x + d.x * std::cos(t) - d.y * std::sin(t), c.y + d.x * std::sin(t) + d.y * std::cos(t)}, 1e-10);
         // And (L, M) itself moves unless it is the origin.
         if (std::hypot(L, M) > 0.1) {
             const Vec2 q = apply(Vec2{L, M}, T);

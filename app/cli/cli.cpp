@@ -1,14 +1,14 @@
 #include "cli/cli.hpp"
 
-#include "window/export.hpp"
+#include "cli/trace_json.hpp"
+#include "cli/trace_text.hpp"
 #include "session/language.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
-#include "window/main_window.hpp"
 #include "session/number_format.hpp"
 #include "session/scene_file.hpp"
-#include "cli/trace_json.hpp"
-#include "cli/trace_text.hpp"
+#include "window/export.hpp"
+#include "window/main_window.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -127,8 +127,9 @@ QString describeRange(const cg::ParamSpec& p)
     }
     if (p.kind == cg::ParamKind::Integer)
         return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
-    return QStringLiteral("%1 to %2%3").arg(formatNumber(p.min), formatNumber(p.max),
-                                            p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
+    return QStringLiteral("%1 to %2%3")
+        .arg(formatNumber(p.min), formatNumber(p.max),
+             p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
 }
 
 QStringList paramNames(const cg::LessonProgram& program)
@@ -140,7 +141,8 @@ QStringList paramNames(const cg::LessonProgram& program)
 
 LessonCatalog loadCatalog(const Options& o)
 {
-    LessonCatalog c = loadLessonCatalog(o.parser.isSet(o.lessons) ? o.parser.value(o.lessons) : QStringLiteral(":/lessons"));
+    LessonCatalog c =
+        loadLessonCatalog(o.parser.isSet(o.lessons) ? o.parser.value(o.lessons) : QStringLiteral(":/lessons"));
     for (const LessonProblem& p : c.problems) printErr(QStringLiteral("cgstep: ") + p.text() + u'\n');
     return c;
 }
@@ -153,7 +155,9 @@ int stepIndex(const LessonSession& s, const QString& step, QString* error)
         QStringList ids;
         for (const cg::Step& st : s.steps()) ids << QString::fromStdString(st.id);
         *error = QStringLiteral("%1 has no step '%2' (steps: 1 to %3, or %4)")
-                     .arg(s.lesson()->id, step).arg(s.stepCount()).arg(ids.join(QStringLiteral(", ")));
+                     .arg(s.lesson()->id, step)
+                     .arg(s.stepCount())
+                     .arg(ids.join(QStringLiteral(", ")));
     }
     return i;
 }
@@ -175,8 +179,7 @@ int runLessons(const Options& o)
     const LessonCatalog catalog = loadCatalog(o);
     const QString lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
     if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
-    for (const Lesson& l : catalog.lessons)
-        printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
+    for (const Lesson& l : catalog.lessons) printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
     return 0;
 }
 
@@ -229,13 +232,15 @@ void setUpApplicationLook(QApplication& app)
 int runExport(QApplication& app, const Options& o, const QStringList& args)
 {
     setUpApplicationLook(app);
-    if (args.size() < 2) return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
+    if (args.size() < 2)
+        return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
     if (args.size() > 2) return fail(QStringLiteral("export takes one lesson or 'all'; unexpected '%1'").arg(args[2]));
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
     ExportOptions opt;
     opt.outDir = o.parser.value(o.out);
     opt.lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
-    if (!Language::isKnown(opt.lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
+    if (!Language::isKnown(opt.lang))
+        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
     if (o.parser.isSet(o.size) && !parseSize(o.parser.value(o.size), &opt.size))
         return fail(QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)")
                         .arg(o.parser.value(o.size)));
@@ -278,7 +283,10 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
         const QStringList files = exportLessonSteps(window, *l, opt, &error);
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
-        printOut(QStringLiteral("%1: %2 screenshots in %3\n").arg(l->id).arg(files.size()).arg(QDir::toNativeSeparators(opt.outDir)));
+        printOut(QStringLiteral("%1: %2 screenshots in %3\n")
+                     .arg(l->id)
+                     .arg(files.size())
+                     .arg(QDir::toNativeSeparators(opt.outDir)));
     }
     return total > 0 ? 0 : fail(QStringLiteral("no lesson to export"));
 }
@@ -286,7 +294,8 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
 QString initialLanguage(const Options& o, QSettings* settings)
 {
     if (o.parser.isSet(o.lang)) return o.parser.value(o.lang);
-    if (settings && settings->contains(QStringLiteral("language"))) return settings->value(QStringLiteral("language")).toString();
+    if (settings && settings->contains(QStringLiteral("language")))
+        return settings->value(QStringLiteral("language")).toString();
     return QLocale::system().language() == QLocale::Thai ? QStringLiteral("th") : QStringLiteral("en");
 }
 
@@ -441,7 +450,8 @@ int runMain(int argc, char** argv)
         return 0;
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
+        return fail(
+            QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
     if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
         return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang)));
 

@@ -56,7 +56,8 @@ QJsonObject matrixJson(const cg::MatrixRecord& m)
         QJsonArray row, sym;
         for (int c = 0; c < m.cols; ++c) {
             row.append(clean(m.at(r, c)));
-            if (!m.symbolic.empty()) sym.append(QString::fromStdString(m.symbolic[static_cast<std::size_t>(r * m.cols + c)]));
+            if (!m.symbolic.empty())
+                sym.append(QString::fromStdString(m.symbolic[static_cast<std::size_t>(r * m.cols + c)]));
         }
         rows.append(row);
         if (!m.symbolic.empty()) symbolic.append(sym);
@@ -80,8 +81,11 @@ QJsonObject pointsJson(const cg::PointsRecord& p)
         if (p.dim == 3) xy.append(clean(q->z));
         pts.append(xy);
     }
-    QJsonObject o{{"type", "points"}, {"name", QString::fromStdString(p.name)}, {"points", pts},
-                  {"shape", shapeName(p.shape)}, {"emphasis", emphasisName(p.emphasis)}};
+    QJsonObject o{{"type", "points"},
+                  {"name", QString::fromStdString(p.name)},
+                  {"points", pts},
+                  {"shape", shapeName(p.shape)},
+                  {"emphasis", emphasisName(p.emphasis)}};
     if (p.shape == cg::Shape::Polygons) o.insert(QStringLiteral("group"), p.group);
     if (!p.texts.empty()) o.insert(QStringLiteral("texts"), strings(p.texts));
     return o;
@@ -110,12 +114,16 @@ QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
                 if (!r.formula.empty()) s.insert(QStringLiteral("formula"), QString::fromStdString(r.formula));
                 return s;
             } else if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
-                return {{"type", "decision"}, {"test", QString::fromStdString(r.test)},
-                        {"inputs", inputsJson(r.inputs)}, {"outcome", QString::fromStdString(r.outcome)}};
+                return {{"type", "decision"},
+                        {"test", QString::fromStdString(r.test)},
+                        {"inputs", inputsJson(r.inputs)},
+                        {"outcome", QString::fromStdString(r.outcome)}};
             } else {
                 // The visible part; no "points" at all when nothing is visible.
-                QJsonObject s{{"type", "segment"}, {"name", QString::fromStdString(r.name)},
-                              {"inputs", inputsJson(r.inputs)}, {"visible", r.visible}};
+                QJsonObject s{{"type", "segment"},
+                              {"name", QString::fromStdString(r.name)},
+                              {"inputs", inputsJson(r.inputs)},
+                              {"visible", r.visible}};
                 if (r.visible)
                     s.insert(QStringLiteral("points"), QJsonArray{QJsonArray{clean(r.a.x), clean(r.a.y)},
                                                                   QJsonArray{clean(r.b.x), clean(r.b.y)}});
@@ -127,16 +135,18 @@ QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
     return o;
 }
 
-QJsonObject traceToJson(const QString& lessonId, const cg::Params& params,
-                        const std::vector<cg::Step>& steps, int onlyStep)
+QJsonObject traceToJson(const QString& lessonId, const cg::Params& params, const std::vector<cg::Step>& steps,
+                        int onlyStep)
 {
     QJsonObject p;
     const cg::LessonProgram* program = cg::findLessonProgram(lessonId.toStdString());
     for (const auto& [name, value] : params) {
         // A choice is shown by its id ("hercules"), not its index.
         const cg::ParamSpec* spec = program ? program->param(name) : nullptr;
-        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 && value < static_cast<double>(spec->choices.size()))
-            p.insert(QString::fromStdString(name), QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
+        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 &&
+            value < static_cast<double>(spec->choices.size()))
+            p.insert(QString::fromStdString(name),
+                     QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
         else
             p.insert(QString::fromStdString(name), clean(value));
     }

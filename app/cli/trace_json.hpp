@@ -11,7 +11,7 @@ namespace cgstep {
 
 QJsonObject recordToJson(const cg::Record& record, const QString& stepId);
 // All steps, or only the step at `onlyStep` when it is 0 or more.
-QJsonObject traceToJson(const QString& lessonId, const cg::Params& params,
-                        const std::vector<cg::Step>& steps, int onlyStep = -1);
+QJsonObject traceToJson(const QString& lessonId, const cg::Params& params, const std::vector<cg::Step>& steps,
+                        int onlyStep = -1);
 
 } // namespace cgstep

@@ -39,7 +39,10 @@ QString pointsText(const cg::PointsRecord& p)
 {
     QStringList pts;
     for (const auto& q : p.points) {
-        if (!q) { pts << QStringLiteral("(none)"); continue; }
+        if (!q) {
+            pts << QStringLiteral("(none)");
+            continue;
+        }
         QString s = u'(' + formatNumber(q->x) + QStringLiteral(", ") + formatNumber(q->y);
         if (p.dim == 3) s += QStringLiteral(", ") + formatNumber(q->z);
         pts << s + u')';
@@ -49,8 +52,7 @@ QString pointsText(const cg::PointsRecord& p)
 
 } // namespace
 
-QString traceToText(const QString& lessonId, const cg::Params& params,
-                    const std::vector<cg::Step>& steps, int onlyStep)
+QString traceToText(const QString& lessonId, const cg::Params& params, const std::vector<cg::Step>& steps, int onlyStep)
 {
     QStringList ps;
     for (const auto& [name, value] : params) ps << QString::fromStdString(name) + u'=' + formatNumber(value, 6);
@@ -72,10 +74,12 @@ QString traceToText(const QString& lessonId, const cg::Params& params,
                                    .arg(QString::fromStdString(rec.name), formatNumber(rec.value, 6),
                                         QString::fromStdString(rec.formula));
                     } else if constexpr (std::is_same_v<T, cg::SegmentRecord>) {
-                        out += rec.visible ? QStringLiteral("  segment %1: (%2, %3) \u2013 (%4, %5)\n")
-                                                 .arg(QString::fromStdString(rec.name), formatNumber(rec.a.x), formatNumber(rec.a.y),
-                                                      formatNumber(rec.b.x), formatNumber(rec.b.y))
-                                           : QStringLiteral("  segment %1: nothing visible\n").arg(QString::fromStdString(rec.name));
+                        out += rec.visible
+                                   ? QStringLiteral("  segment %1: (%2, %3) \u2013 (%4, %5)\n")
+                                         .arg(QString::fromStdString(rec.name), formatNumber(rec.a.x),
+                                              formatNumber(rec.a.y), formatNumber(rec.b.x), formatNumber(rec.b.y))
+                                   : QStringLiteral("  segment %1: nothing visible\n")
+                                         .arg(QString::fromStdString(rec.name));
                     } else {
                         QStringList in;
                         for (const auto& [k, v] : rec.inputs) in << QString::fromStdString(k) + u'=' + formatValue(v);

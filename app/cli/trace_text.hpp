@@ -7,7 +7,7 @@
 
 namespace cgstep {
 
-QString traceToText(const QString& lessonId, const cg::Params& params,
-                    const std::vector<cg::Step>& steps, int onlyStep = -1);
+QString traceToText(const QString& lessonId, const cg::Params& params, const std::vector<cg::Step>& steps,
+                    int onlyStep = -1);
 
 } // namespace cgstep

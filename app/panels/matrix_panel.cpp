@@ -175,7 +175,8 @@ void MatrixView::paintEvent(QPaintEvent*)
         const double rowsH = std::max(hasSym ? s.height : 0.0, n.height);
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
-        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_) + QStringLiteral(" ="));
+        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter,
+                   headText(m_) + QStringLiteral(" ="));
         double x = leftWidth();
         if (hasSym) {
             drawGrid(p, s, QPointF(x, y + (rowsH - s.height) / 2), symbolFont(), false);
@@ -207,15 +208,18 @@ static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFo
     const QString name = QString::fromStdString(t.name);
     QStringList cols = label(name + QStringLiteral(".columns")).split(QStringLiteral(", "));
     if (cols.size() != t.dim) cols = t.dim == 3 ? QStringList{"x", "y", "z"} : QStringList{"x", "y"};
-    QString html = QStringLiteral("<b>%1</b><table cellspacing='0' cellpadding='2'><tr><th align='right'>#</th>").arg(label(name).toHtmlEscaped());
-    for (const QString& c : cols) html += QStringLiteral("<th align='right'>&nbsp;&nbsp;%1</th>").arg(c.toHtmlEscaped());
+    QString html = QStringLiteral("<b>%1</b><table cellspacing='0' cellpadding='2'><tr><th align='right'>#</th>")
+                       .arg(label(name).toHtmlEscaped());
+    for (const QString& c : cols)
+        html += QStringLiteral("<th align='right'>&nbsp;&nbsp;%1</th>").arg(c.toHtmlEscaped());
     html += QStringLiteral("</tr>");
     for (std::size_t i = 0; i < t.points.size(); ++i) {
         html += QStringLiteral("<tr><td align='right'>%1</td>").arg(i);
         const auto& q = t.points[i];
         const double v[3] = {q ? q->x : 0, q ? q->y : 0, q ? q->z : 0};
         for (int k = 0; k < t.dim; ++k)
-            html += QStringLiteral("<td align='right'>&nbsp;&nbsp;%1</td>").arg(q ? formatNumber(v[k], 3) : QStringLiteral("\u2014"));
+            html += QStringLiteral("<td align='right'>&nbsp;&nbsp;%1</td>")
+                        .arg(q ? formatNumber(v[k], 3) : QStringLiteral("\u2014"));
         html += QStringLiteral("</tr>");
     }
     return html + QStringLiteral("</table>");
@@ -266,8 +270,8 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
                 const QString name = QString::fromStdString(s->name);
                 QString line = QStringLiteral("<b>%1</b>: %2 = <b>%3</b>")
-                                   .arg(label(name).toHtmlEscaped(),
-                                        QString::fromStdString(s->formula).toHtmlEscaped(), formatNumber(s->value));
+                                   .arg(label(name).toHtmlEscaped(), QString::fromStdString(s->formula).toHtmlEscaped(),
+                                        formatNumber(s->value));
                 scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;
@@ -275,7 +279,8 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 const QString test = QStringLiteral("test.") + QString::fromStdString(d->test);
                 const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
                 lines << QStringLiteral("%1 \u2192 <b>%2</b>")
-                             .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(), label(outcome).toHtmlEscaped());
+                             .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(),
+                                  label(outcome).toHtmlEscaped());
             } else if (const auto* t = std::get_if<cg::PointsRecord>(&r); t && t->table) {
                 lines << pointsTable(*t, label);
             } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
@@ -283,8 +288,8 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                                                       .arg(formatNumber(g->a.x), formatNumber(g->a.y),
                                                            formatNumber(g->b.x), formatNumber(g->b.y))
                                                 : label(QStringLiteral("outcome.none"));
-                lines << QStringLiteral("%1: <b>%2</b>").arg(label(QString::fromStdString(g->name)).toHtmlEscaped(),
-                                                             part.toHtmlEscaped());
+                lines << QStringLiteral("%1: <b>%2</b>")
+                             .arg(label(QString::fromStdString(g->name)).toHtmlEscaped(), part.toHtmlEscaped());
             }
         }
     }
@@ -299,10 +304,7 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
 
 QList<MatrixView*> MatrixPanel::matrixViews() const { return findChildren<MatrixView*>(); }
 
-QString MatrixPanel::valuesText() const
-{
-    return scalars_->text() + QStringLiteral("<br/>") + values_->text();
-}
+QString MatrixPanel::valuesText() const { return scalars_->text() + QStringLiteral("<br/>") + values_->text(); }
 
 void MatrixPanel::layOutMatrices()
 {
@@ -324,9 +326,6 @@ void MatrixPanel::changeEvent(QEvent* e)
     QWidget::changeEvent(e);
 }
 
-void MatrixPanel::retranslate()
-{
-    empty_->setText(tr("This step has no matrix: it is about the drawing."));
-}
+void MatrixPanel::retranslate() { empty_->setText(tr("This step has no matrix: it is about the drawing.")); }
 
 } // namespace cgstep

@@ -149,7 +149,8 @@ void ParamPanel::retranslate()
     for (Row& r : rows_) {
         r.label->setText(labelFor(r.name));
         if (r.combo)
-            for (int i = 0; i < r.combo->count(); ++i) r.combo->setItemText(i, choiceLabel(*r.spec, static_cast<std::size_t>(i)));
+            for (int i = 0; i < r.combo->count(); ++i)
+                r.combo->setItemText(i, choiceLabel(*r.spec, static_cast<std::size_t>(i)));
     }
 }
 

@@ -33,9 +33,9 @@ private:
     struct Row {
         QString name;
         QLabel* label;
-        QSlider* slider = nullptr;    // a number: slider and spin box
+        QSlider* slider = nullptr; // a number: slider and spin box
         QDoubleSpinBox* spin = nullptr;
-        QComboBox* combo = nullptr;   // a choice
+        QComboBox* combo = nullptr; // a choice
         const cg::ParamSpec* spec = nullptr;
     };
     void rebuild(const QStringList& names);

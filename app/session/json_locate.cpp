@@ -35,7 +35,10 @@ private:
                 if (key == std::get<QString>(part)) return depth + 1 == path.size() ? keyAt : find(path, depth + 1);
                 skip();
                 space();
-                if (peek() == ',') { ++i_; space(); }
+                if (peek() == ',') {
+                    ++i_;
+                    space();
+                }
             }
             return -1;
         }
@@ -46,7 +49,10 @@ private:
                 if (index == std::get<int>(part)) return find(path, depth + 1);
                 skip();
                 space();
-                if (peek() == ',') { ++i_; space(); }
+                if (peek() == ',') {
+                    ++i_;
+                    space();
+                }
             }
         }
         return -1;
@@ -66,12 +72,18 @@ private:
     void skip()
     {
         const char c = peek();
-        if (c == '"') { string(); return; }
+        if (c == '"') {
+            string();
+            return;
+        }
         if (c == '{' || c == '[') {
             int depth = 0;
             do {
                 const char d = peek();
-                if (d == '"') { string(); continue; }
+                if (d == '"') {
+                    string();
+                    continue;
+                }
                 if (d == '{' || d == '[') ++depth;
                 if (d == '}' || d == ']') --depth;
                 ++i_;

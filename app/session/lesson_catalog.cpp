@@ -1,7 +1,7 @@
 #include "session/lesson_catalog.hpp"
 
-#include "session/language.hpp"
 #include "session/json_locate.hpp"
+#include "session/language.hpp"
 #include "session/loader_text.hpp"
 
 #include <QCoreApplication>
@@ -17,11 +17,9 @@ namespace cgstep {
 
 namespace {
 
-
 class LessonReader {
 public:
-    LessonReader(const QString& folder, QList<LessonProblem>& problems)
-        : folder_(folder), problems_(problems) {}
+    LessonReader(const QString& folder, QList<LessonProblem>& problems) : folder_(folder), problems_(problems) {}
 
     bool read(Lesson& lesson)
     {
@@ -70,7 +68,8 @@ private:
         const QJsonObject root = doc.object();
         lesson.id = root.value(QLatin1String("id")).toString();
         if (lesson.id.isEmpty()) {
-            problem(file, jsonLine(json_, {QStringLiteral("id")}), LoaderText::tr("field \"id\": a lesson id such as \"L01\" is needed"));
+            problem(file, jsonLine(json_, {QStringLiteral("id")}),
+                    LoaderText::tr("field \"id\": a lesson id such as \"L01\" is needed"));
             return;
         }
         lesson.program = cg::findLessonProgram(lesson.id.toStdString());
@@ -78,7 +77,8 @@ private:
             QStringList known;
             for (auto* p : cg::lessonPrograms()) known << QString::fromUtf8(p->id().data(), p->id().size());
             problem(file, jsonLine(json_, {QStringLiteral("id")}),
-                    LoaderText::tr("field \"id\": the engine has no lesson \"%1\" (it has: %2)").arg(lesson.id, known.join(QLatin1String(", "))));
+                    LoaderText::tr("field \"id\": the engine has no lesson \"%1\" (it has: %2)")
+                        .arg(lesson.id, known.join(QLatin1String(", "))));
             return;
         }
         lesson.thesis = root.value(QLatin1String("thesis")).toString();
@@ -90,7 +90,9 @@ private:
     {
         const QString file = QStringLiteral("lesson.json");
         if (!v.isObject()) {
-            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("steps")}), LoaderText::tr("field \"steps\" must be an object of step kinds"));
+            if (!v.isUndefined())
+                problem(file, jsonLine(json_, {QStringLiteral("steps")}),
+                        LoaderText::tr("field \"steps\" must be an object of step kinds"));
             return;
         }
         const auto kinds = lesson.program->stepKinds();
@@ -112,7 +114,8 @@ private:
             for (int i = 0; i < list.size(); ++i) {
                 const QString name = list[i].toString();
                 if (!lesson.program->param(name.toStdString())) {
-                    problem(file, jsonLine(json_, {QStringLiteral("steps"), kind, QStringLiteral("params"), i}), LoaderText::tr("steps.%1.params: %2 has no parameter \"%3\"").arg(kind, lesson.id, name));
+                    problem(file, jsonLine(json_, {QStringLiteral("steps"), kind, QStringLiteral("params"), i}),
+                            LoaderText::tr("steps.%1.params: %2 has no parameter \"%3\"").arg(kind, lesson.id, name));
                     continue;
                 }
                 names << name;
@@ -125,7 +128,9 @@ private:
     {
         const QString file = QStringLiteral("lesson.json");
         if (!v.isObject()) {
-            if (!v.isUndefined()) problem(file, jsonLine(json_, {QStringLiteral("labels")}), LoaderText::tr("field \"labels\" must be an object"));
+            if (!v.isUndefined())
+                problem(file, jsonLine(json_, {QStringLiteral("labels")}),
+                        LoaderText::tr("field \"labels\" must be an object"));
             return;
         }
         const QJsonObject labels = v.toObject();
@@ -135,7 +140,8 @@ private:
                 const QString w = words.value(lang).toString();
                 if (w.isEmpty())
                     problem(file, jsonLine(json_, {QStringLiteral("labels"), it.key()}),
-                            LoaderText::tr("labels.%1: no \"%2\" text (every label needs every language)").arg(it.key(), lang));
+                            LoaderText::tr("labels.%1: no \"%2\" text (every label needs every language)")
+                                .arg(it.key(), lang));
                 else
                     lesson.labels[it.key()].insert(lang, w);
             }
@@ -156,7 +162,8 @@ private:
             if (std::find(kinds.begin(), kinds.end(), kind.toStdString()) == kinds.end()) {
                 problem(file, text.line, LoaderText::tr("{#%1} is not a step of %2").arg(kind, lesson.id));
             } else if (texts.contains(kind)) {
-                problem(file, text.line, LoaderText::tr("{#%1} appears twice (first at line %2)").arg(kind).arg(texts.value(kind).line));
+                problem(file, text.line,
+                        LoaderText::tr("{#%1} appears twice (first at line %2)").arg(kind).arg(texts.value(kind).line));
             } else if (text.body.isEmpty()) {
                 problem(file, text.line, LoaderText::tr("{#%1} has a heading but no text").arg(kind));
             } else {
@@ -176,7 +183,9 @@ private:
                 QString where;
                 for (const QString& other : Language::codes())
                     if (other != lang && lesson.steps.value(other).contains(kind))
-                        where = LoaderText::tr(" (%1.md has it at line %2)").arg(other).arg(lesson.steps.value(other).value(kind).line);
+                        where = LoaderText::tr(" (%1.md has it at line %2)")
+                                    .arg(other)
+                                    .arg(lesson.steps.value(other).value(kind).line);
                 const QString file = lang + QStringLiteral(".md");
                 if (!QFile::exists(path(file))) continue; // already reported as unreadable
                 problem(file, 0, LoaderText::tr("no text for step {#%1}%2").arg(kind, where));
@@ -191,10 +200,7 @@ private:
 
 } // namespace
 
-StepText Lesson::stepText(const QString& kind, const QString& lang) const
-{
-    return steps.value(lang).value(kind);
-}
+StepText Lesson::stepText(const QString& kind, const QString& lang) const { return steps.value(lang).value(kind); }
 
 QString Lesson::label(const QString& kind, const QString& name, const QString& lang) const
 {

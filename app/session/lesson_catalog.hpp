@@ -3,8 +3,8 @@
 // lesson is left out with problems that name file and line; the others still load.
 #pragma once
 
-#include "session/lesson_text.hpp"
 #include "core/program.hpp"
+#include "session/lesson_text.hpp"
 
 #include <QHash>
 #include <QList>
@@ -19,11 +19,11 @@ struct Lesson {
     QString id;
     QString folder; // where it was read from, for messages
     const cg::LessonProgram* program = nullptr;
-    QString thesis; // the thesis sections it covers
-    QHash<QString, QString> titles;                      // language → lesson title
-    QHash<QString, QHash<QString, StepText>> steps;      // language → kind → text
-    QHash<QString, QStringList> stepParams;              // kind → parameters shown
-    QHash<QString, QHash<QString, QString>> labels;      // key → language → words
+    QString thesis;                                 // the thesis sections it covers
+    QHash<QString, QString> titles;                 // language → lesson title
+    QHash<QString, QHash<QString, StepText>> steps; // language → kind → text
+    QHash<QString, QStringList> stepParams;         // kind → parameters shown
+    QHash<QString, QHash<QString, QString>> labels; // key → language → words
 
     QString title(const QString& lang) const { return titles.value(lang, id); }
     StepText stepText(const QString& kind, const QString& lang) const;

@@ -16,8 +16,9 @@ void LessonSession::setLesson(const Lesson* lesson)
     lesson_ = lesson;
     index_ = 0;
     params_ = lesson ? lesson->program->withDefaults(remembered_.value(lesson->id)) : cg::Params{};
-    scene_ = !lesson ? cg::Scene{} : rememberedScenes_.contains(lesson->id) ? rememberedScenes_.value(lesson->id)
-                                                                          : lesson->program->defaultScene();
+    scene_ = !lesson                                  ? cg::Scene{}
+             : rememberedScenes_.contains(lesson->id) ? rememberedScenes_.value(lesson->id)
+                                                      : lesson->program->defaultScene();
     rerun();
     emit lessonChanged();
     emit stepsChanged();
@@ -130,10 +131,12 @@ QHash<QString, QString> LessonSession::placeholderValues(int index) const
     for (const auto& [name, value] : params_) {
         const cg::ParamSpec* spec = lesson_ ? lesson_->program->param(name) : nullptr;
         QString shown = formatNumber(value);
-        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 && value < static_cast<double>(spec->choices.size())) {
+        if (spec && spec->kind == cg::ParamKind::Choice && value >= 0 &&
+            value < static_cast<double>(spec->choices.size())) {
             // A choice reads as its label ("CGA 640×200"), in the current language.
-            const QString key = QStringLiteral("choice.%1.%2").arg(QString::fromStdString(name),
-                                                                    QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
+            const QString key = QStringLiteral("choice.%1.%2")
+                                    .arg(QString::fromStdString(name),
+                                         QString::fromStdString(spec->choices[static_cast<std::size_t>(value)]));
             shown = lesson_->label(QString(), key, Language::instance().current());
         }
         values.insert(QString::fromStdString(name), shown);
@@ -148,16 +151,14 @@ QString LessonSession::stepTitle(int index) const
 {
     if (!lesson_ || index < 0 || index >= stepCount()) return {};
     const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).title,
-                            placeholderValues(index));
+    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).title, placeholderValues(index));
 }
 
 QString LessonSession::stepBody(int index) const
 {
     if (!lesson_ || index < 0 || index >= stepCount()) return {};
     const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).body,
-                            placeholderValues(index));
+    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).body, placeholderValues(index));
 }
 
 QString LessonSession::label(const QString& name) const

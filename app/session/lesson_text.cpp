@@ -30,7 +30,8 @@ ParsedText parseLessonMarkdown(const QString& text)
         if (line.startsWith(QLatin1String("## "))) {
             const auto m = stepHeading.match(line);
             if (!m.hasMatch()) {
-                out.problems.append({lineNo, LoaderText::tr("a step heading must end with its kind, as in \"## Title {#kind}\"")});
+                out.problems.append(
+                    {lineNo, LoaderText::tr("a step heading must end with its kind, as in \"## Title {#kind}\"")});
                 continue;
             }
             close();
@@ -41,7 +42,8 @@ ParsedText parseLessonMarkdown(const QString& text)
         if (open) body.append(line);
     }
     close();
-    if (out.titleLine == 0) out.problems.append({1, LoaderText::tr("the first line must be the lesson's title, \"# Title\"")});
+    if (out.titleLine == 0)
+        out.problems.append({1, LoaderText::tr("the first line must be the lesson's title, \"# Title\"")});
     return out;
 }
 

@@ -15,7 +15,7 @@ struct StepText {
 };
 
 struct ParsedText {
-    QString title;   // from the first `# ` line
+    QString title; // from the first `# ` line
     int titleLine = 0;
     QList<std::pair<QString, StepText>> sections; // kind → text, in file order
     QList<std::pair<int, QString>> problems;      // line → what is wrong

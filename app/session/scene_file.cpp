@@ -29,7 +29,9 @@ public:
         QJsonParseError err;
         const QJsonDocument doc = QJsonDocument::fromJson(text_, &err);
         if (err.error != QJsonParseError::NoError) {
-            error_ = QStringLiteral("%1:%2: %3").arg(file_).arg(lineAtOffset(text_, err.offset))
+            error_ = QStringLiteral("%1:%2: %3")
+                         .arg(file_)
+                         .arg(lineAtOffset(text_, err.offset))
                          .arg(SceneText::tr("JSON syntax: %1").arg(err.errorString()));
             return std::nullopt;
         }
@@ -44,8 +46,10 @@ public:
             if (v.isArray())
                 fail(path, SceneText::tr("needs %1 numbers %2, not %3").arg(n).arg(what).arg(v.toArray().size()));
             else
-                fail(path, SceneText::tr("needs %1 numbers %2; %3").arg(n).arg(what, v.isUndefined() ? SceneText::tr("it is missing")
-                                                                                                      : SceneText::tr("found no list")));
+                fail(path,
+                     SceneText::tr("needs %1 numbers %2; %3")
+                         .arg(n)
+                         .arg(what, v.isUndefined() ? SceneText::tr("it is missing") : SceneText::tr("found no list")));
             return std::nullopt;
         }
         std::vector<double> out;
@@ -68,23 +72,29 @@ public:
         if (!n) return std::nullopt;
         const cg::Rect r{(*n)[0], (*n)[1], (*n)[2], (*n)[3]};
         if (!(r.xmin < r.xmax))
-            return fail(path, SceneText::tr("xmin (%1) must be less than xmax (%2)").arg(r.xmin).arg(r.xmax)), std::nullopt;
+            return fail(path, SceneText::tr("xmin (%1) must be less than xmax (%2)").arg(r.xmin).arg(r.xmax)),
+                   std::nullopt;
         if (!(r.ymin < r.ymax))
-            return fail(path, SceneText::tr("ymin (%1) must be less than ymax (%2)").arg(r.ymin).arg(r.ymax)), std::nullopt;
+            return fail(path, SceneText::tr("ymin (%1) must be less than ymax (%2)").arg(r.ymin).arg(r.ymax)),
+                   std::nullopt;
         return r;
     }
 
     std::optional<QJsonArray> list(const QJsonObject& o, const QString& key)
     {
         const QJsonValue v = o.value(key);
-        if (!v.isArray()) return fail({key}, v.isUndefined() ? SceneText::tr("is missing") : SceneText::tr("must be a list")), std::nullopt;
+        if (!v.isArray())
+            return fail({key}, v.isUndefined() ? SceneText::tr("is missing") : SceneText::tr("must be a list")),
+                   std::nullopt;
         return v.toArray();
     }
 
     void fail(const JsonPath& path, const QString& message)
     {
         const QString where = jsonPathText(path);
-        error_ = QStringLiteral("%1:%2: %3").arg(file_).arg(jsonLine(text_, path))
+        error_ = QStringLiteral("%1:%2: %3")
+                     .arg(file_)
+                     .arg(jsonLine(text_, path))
                      .arg(where.isEmpty() ? message : where + QStringLiteral(": ") + message);
     }
 
@@ -102,7 +112,8 @@ std::optional<cg::Scene> parseClip(SceneReader& r, const QJsonObject& root)
     if (!segments) return std::nullopt;
     cg::ClipScene s{*window, {}};
     for (int i = 0; i < segments->size(); ++i) {
-        const auto n = r.numbers((*segments)[i], {QStringLiteral("segments"), i}, 4, QStringLiteral("[x1, y1, x2, y2]"));
+        const auto n =
+            r.numbers((*segments)[i], {QStringLiteral("segments"), i}, 4, QStringLiteral("[x1, y1, x2, y2]"));
         if (!n) return std::nullopt;
         s.segments.push_back({{(*n)[0], (*n)[1]}, {(*n)[2], (*n)[3]}});
     }
@@ -131,9 +142,12 @@ std::optional<cg::Scene> parseScene(const QByteArray& text, const cg::Scene& lik
     SceneReader r(text, file);
     std::optional<cg::Scene> out;
     if (const auto root = r.root()) {
-        if (std::holds_alternative<cg::ClipScene>(like)) out = parseClip(r, *root);
-        else if (std::holds_alternative<cg::ZoomScene>(like)) out = parseZoom(r, *root);
-        else r.fail({}, SceneText::tr("this lesson takes no scene"));
+        if (std::holds_alternative<cg::ClipScene>(like))
+            out = parseClip(r, *root);
+        else if (std::holds_alternative<cg::ZoomScene>(like))
+            out = parseZoom(r, *root);
+        else
+            r.fail({}, SceneText::tr("this lesson takes no scene"));
     }
     if (!out) *error = r.error();
     return out;

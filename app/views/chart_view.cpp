@@ -46,8 +46,10 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
         plot_->replot(QCustomPlot::rpQueuedReplot);
         return;
     }
-    plot_->xAxis->setLabel(step->options.xAxis.empty() ? QString() : label(QString::fromStdString(step->options.xAxis)));
-    plot_->yAxis->setLabel(step->options.yAxis.empty() ? QString() : label(QString::fromStdString(step->options.yAxis)));
+    plot_->xAxis->setLabel(step->options.xAxis.empty() ? QString()
+                                                       : label(QString::fromStdString(step->options.xAxis)));
+    plot_->yAxis->setLabel(step->options.yAxis.empty() ? QString()
+                                                       : label(QString::fromStdString(step->options.yAxis)));
     for (const cg::Record& r : step->records) {
         const auto* p = std::get_if<cg::PointsRecord>(&r);
         if (!p || p->dim != 2) continue;
@@ -64,7 +66,8 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
         c->setName(label(QString::fromStdString(p->name)));
         if (p->shape == cg::Shape::Markers) {
             c->setLineStyle(QCPCurve::lsNone);
-            c->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, colour, p->emphasis == cg::Emphasis::Highlight ? 9 : 7));
+            c->setScatterStyle(
+                QCPScatterStyle(QCPScatterStyle::ssDisc, colour, p->emphasis == cg::Emphasis::Highlight ? 9 : 7));
         } else {
             c->setPen(penFor(p->emphasis, colour));
         }

@@ -25,8 +25,10 @@ QHash<QString, QColor> assignColours(const std::vector<cg::Step>& steps)
     };
     for (const cg::Step& s : steps)
         for (const cg::Record& r : s.records) {
-            if (const auto* p = std::get_if<cg::PointsRecord>(&r)) take(p->name, p->emphasis);
-            else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) take(g->name, cg::Emphasis::Result);
+            if (const auto* p = std::get_if<cg::PointsRecord>(&r))
+                take(p->name, p->emphasis);
+            else if (const auto* g = std::get_if<cg::SegmentRecord>(&r))
+                take(g->name, cg::Emphasis::Result);
         }
     return colours;
 }

@@ -1,7 +1,7 @@
 #include "views/plane_view.hpp"
 
-#include "views/drawing_style.hpp"
 #include "session/number_format.hpp"
+#include "views/drawing_style.hpp"
 
 #include <QEvent>
 #include <QMouseEvent>
@@ -92,17 +92,14 @@ void PlaneView::setHandles(std::vector<cg::Handle> handles)
     update();
 }
 
-QColor PlaneView::colourOf(const cg::PointsRecord& rec) const
-{
-    return colourFor(colours_, rec.name, rec.emphasis);
-}
+QColor PlaneView::colourOf(const cg::PointsRecord& rec) const { return colourFor(colours_, rec.name, rec.emphasis); }
 
 void PlaneView::fit()
 {
     autoFit_ = true;
     const QRectF bounds = bounds_.value(frame_, QRectF(-5, -5, 10, 10));
-    const QRectF b = bounds.marginsAdded(QMarginsF(bounds.width() * 0.08, bounds.height() * 0.08,
-                                                   bounds.width() * 0.08, bounds.height() * 0.08));
+    const QRectF b = bounds.marginsAdded(
+        QMarginsF(bounds.width() * 0.08, bounds.height() * 0.08, bounds.width() * 0.08, bounds.height() * 0.08));
     // Leave the top-left corner free for the legend.
     const double w = std::max(50, width() - 40), h = std::max(50, height() - 60);
     scale_ = std::min(w / b.width(), h / b.height());
@@ -147,8 +144,8 @@ void PlaneView::paintEvent(QPaintEvent*)
     p.setRenderHint(QPainter::Antialiasing);
     drawGrid(p);
     // Reference drawings under the others; highlights on top.
-    for (auto emphasis : {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result,
-                          cg::Emphasis::Highlight})
+    for (auto emphasis :
+         {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result, cg::Emphasis::Highlight})
         for (const Drawing& d : drawings_)
             if (d.rec.emphasis == emphasis) drawRecord(p, d);
     drawHandles(p);
@@ -249,9 +246,7 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
     };
 
     switch (r.shape) {
-    case cg::Shape::Polygon:
-        outline(0, pts.size(), true);
-        break;
+    case cg::Shape::Polygon: outline(0, pts.size(), true); break;
     case cg::Shape::Polygons: {
         const std::size_t g = r.group > 0 ? static_cast<std::size_t>(r.group) : pts.size();
         fill = Qt::transparent;
@@ -278,8 +273,9 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
             p.drawEllipse(at, 6, 6);
             const auto& q = *r.points[i];
             p.setPen(pen.color().darker(130));
-            p.drawText(at + QPointF(9, -8), i < r.texts.size() ? QString::fromStdString(r.texts[i])
-                                                               : QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3)));
+            p.drawText(at + QPointF(9, -8),
+                       i < r.texts.size() ? QString::fromStdString(r.texts[i])
+                                          : QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3)));
         }
         break;
     }
@@ -295,7 +291,8 @@ void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
             if (!r.points[i]) continue;
             const QPointF at = pts[k++];
             const QString t = i < r.texts.size() ? QString::fromStdString(r.texts[i]) : QString();
-            const QRectF box(at.x() - fm.horizontalAdvance(t) / 2 - 3, at.y() - fm.height() / 2, fm.horizontalAdvance(t) + 6, fm.height());
+            const QRectF box(at.x() - fm.horizontalAdvance(t) / 2 - 3, at.y() - fm.height() / 2,
+                             fm.horizontalAdvance(t) + 6, fm.height());
             p.fillRect(box, QColor(255, 255, 255, 200));
             p.drawText(box, Qt::AlignCenter, t);
         }
@@ -335,8 +332,8 @@ void PlaneView::drawCursorReadout(QPainter& p) const
     const QPointF w = toWorld(cursor_);
     const QString t = QStringLiteral("(%1, %2)").arg(formatNumber(w.x(), 2), formatNumber(w.y(), 2));
     const QFontMetricsF fm(font());
-    const QRectF box(width() - fm.horizontalAdvance(t) - 20, height() - fm.height() - 14,
-                     fm.horizontalAdvance(t) + 12, fm.height() + 6);
+    const QRectF box(width() - fm.horizontalAdvance(t) - 20, height() - fm.height() - 14, fm.horizontalAdvance(t) + 12,
+                     fm.height() + 6);
     p.setPen(Qt::NoPen);
     p.setBrush(QColor(255, 255, 255, 220));
     p.drawRoundedRect(box, 4, 4);
@@ -374,10 +371,14 @@ int PlaneView::handleAt(QPointF screen) const
 
 void PlaneView::updateCursor(QPointF screen)
 {
-    if (drag_ == Drag::Pan) setCursor(Qt::ClosedHandCursor);
-    else if (drag_ == Drag::Handle || handleAt(screen) >= 0) setCursor(Qt::SizeAllCursor);
-    else if (options_.rubberBand) setCursor(Qt::CrossCursor);
-    else setCursor(Qt::OpenHandCursor);
+    if (drag_ == Drag::Pan)
+        setCursor(Qt::ClosedHandCursor);
+    else if (drag_ == Drag::Handle || handleAt(screen) >= 0)
+        setCursor(Qt::SizeAllCursor);
+    else if (options_.rubberBand)
+        setCursor(Qt::CrossCursor);
+    else
+        setCursor(Qt::OpenHandCursor);
 }
 
 void PlaneView::mousePressEvent(QMouseEvent* e)
@@ -409,9 +410,7 @@ void PlaneView::mouseMoveEvent(QMouseEvent* e)
         }
         break;
     case Drag::Rectangle:
-    case Drag::None:
-        hoverHandle_ = handleAt(e->position());
-        break;
+    case Drag::None: hoverHandle_ = handleAt(e->position()); break;
     }
     dragNow_ = e->position();
     updateCursor(e->position());
@@ -452,6 +451,5 @@ void PlaneView::leaveEvent(QEvent*)
     cursor_ = {-1, -1};
     update();
 }
-
 
 } // namespace cgstep

@@ -75,9 +75,9 @@ private:
 
     std::vector<Drawing> drawings_;
     std::vector<cg::Handle> handles_;
-    QHash<QString, QColor> colours_;  // name → colour over the whole lesson
-    QHash<QString, QRectF> bounds_;   // frame → what fit shows
-    QString frame_;                   // the frame on screen
+    QHash<QString, QColor> colours_; // name → colour over the whole lesson
+    QHash<QString, QRectF> bounds_;  // frame → what fit shows
+    QString frame_;                  // the frame on screen
     cg::StepOptions options_;
     QPointF centre_{0, 0}; // world point at the widget's centre
     double scale_ = 40;    // pixels per world unit

@@ -1,8 +1,8 @@
 #include "views/space_view.hpp"
 
-#include "views/drawing_style.hpp"
-#include "transforms/viewing.hpp"
 #include "transforms/transform3d.hpp"
+#include "transforms/viewing.hpp"
+#include "views/drawing_style.hpp"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -51,7 +51,8 @@ void SpaceView::setStep(const cg::Step* step, const LabelFor& label)
     if (step)
         for (const cg::Record& r : step->records)
             if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->dim == 3 && !p->table)
-                drawings_.push_back({*p, label(QString::fromStdString(p->name)), colourFor(colours_, p->name, p->emphasis)});
+                drawings_.push_back(
+                    {*p, label(QString::fromStdString(p->name)), colourFor(colours_, p->name, p->emphasis)});
     update();
 }
 
@@ -100,12 +101,14 @@ void SpaceView::paintEvent(QPaintEvent*)
     p.fillRect(rect(), QColor(0xfb, 0xfb, 0xfd));
     p.setRenderHint(QPainter::Antialiasing);
     drawGround(p);
-    for (auto emphasis : {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result, cg::Emphasis::Highlight})
+    for (auto emphasis :
+         {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result, cg::Emphasis::Highlight})
         for (const Drawing& d : drawings_)
             if (d.rec.emphasis == emphasis) drawRecord(p, d);
     QList<LegendEntry> entries;
     for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.colour, d.rec.emphasis, d.rec.shape == cg::Shape::Markers});
+        if (d.rec.shape != cg::Shape::Labels)
+            entries.append({d.label, d.colour, d.rec.emphasis, d.rec.shape == cg::Shape::Markers});
     drawLegend(p, font(), entries);
     // Where the camera is, for a teacher who wants the same view again.
     p.setPen(QColor(0x70, 0x70, 0x70));

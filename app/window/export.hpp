@@ -24,7 +24,6 @@ QString exportFileName(const QString& lessonId, int index, int count, const QStr
 
 // Walks every step of `lesson` in `window` and writes its PNG; the window's lesson, step and
 // language are put back afterwards. On failure returns what was written and sets *error.
-QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options,
-                              QString* error);
+QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options, QString* error);
 
 } // namespace cgstep

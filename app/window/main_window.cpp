@@ -1,16 +1,16 @@
 #include "window/main_window.hpp"
 
-#include "views/chart_view.hpp"
-#include "window/export.hpp"
-#include "session/language.hpp"
-#include "session/lesson_session.hpp"
 #include "panels/matrix_panel.hpp"
 #include "panels/param_panel.hpp"
-#include "views/plane_view.hpp"
-#include "session/scene_file.hpp"
-#include "views/space_view.hpp"
 #include "panels/step_bar.hpp"
 #include "panels/text_panel.hpp"
+#include "session/language.hpp"
+#include "session/lesson_session.hpp"
+#include "session/scene_file.hpp"
+#include "views/chart_view.hpp"
+#include "views/plane_view.hpp"
+#include "views/space_view.hpp"
+#include "window/export.hpp"
 
 #include <QAction>
 #include <QActionGroup>
@@ -105,7 +105,8 @@ void MainWindow::buildLayout()
     problems_ = new QLabel;
     problems_->setWordWrap(true);
     problems_->setTextFormat(Qt::PlainText);
-    problems_->setStyleSheet(QStringLiteral("background: #fff4d6; color: #5a4000; padding: 6px; border-bottom: 1px solid #e0c870"));
+    problems_->setStyleSheet(
+        QStringLiteral("background: #fff4d6; color: #5a4000; padding: 6px; border-bottom: 1px solid #e0c870"));
     problems_->hide();
     cv->addWidget(problems_);
     views_ = new QSplitter(Qt::Horizontal);
@@ -203,23 +204,28 @@ void MainWindow::buildMenus()
                            [this] { plane_->zoomBy(1.25); });
     zoomOutAction_ = action(viewMenu_, {QKeySequence::ZoomOut}, [this] { plane_->zoomBy(0.8); });
     viewMenu_->addSeparator();
-    largerTextAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Plus),
-                                           QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Equal)},
-                               [this] { changeTextSize(+1); });
-    smallerTextAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Minus),
-                                            QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Underscore)},
-                                [this] { changeTextSize(-1); });
+    largerTextAction_ =
+        action(viewMenu_,
+               {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Plus), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Equal)},
+               [this] { changeTextSize(+1); });
+    smallerTextAction_ = action(
+        viewMenu_,
+        {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Minus), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Underscore)},
+        [this] { changeTextSize(-1); });
     fullScreenAction_ = action(viewMenu_, {QKeySequence(Qt::Key_F11)}, [this] {
-        if (isFullScreen()) showNormal(); else showFullScreen();
+        if (isFullScreen())
+            showNormal();
+        else
+            showFullScreen();
     });
 
     stepMenu_ = menuBar()->addMenu(QString());
     firstAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Home)}, [this] { goToStep(0); });
     previousAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Left), QKeySequence(Qt::Key_PageUp)},
                              [this] { goToStep(session_->stepIndex() - 1); });
-    nextAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_PageDown),
-                                     QKeySequence(Qt::Key_Space)},
-                         [this] { goToStep(session_->stepIndex() + 1); });
+    nextAction_ =
+        action(stepMenu_, {QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_Space)},
+               [this] { goToStep(session_->stepIndex() + 1); });
     lastAction_ = action(stepMenu_, {QKeySequence(Qt::Key_End)}, [this] { goToStep(session_->stepCount() - 1); });
 
     languageMenu_ = menuBar()->addMenu(QString());
@@ -377,8 +383,9 @@ void MainWindow::showProblems(const QList<LessonProblem>& problems)
     }
     QStringList lines;
     for (const LessonProblem& p : problems) lines << p.text();
-    problems_->setText(tr("Problems in the lesson files (%1); the lessons concerned are left out:").arg(problems.size()) +
-                       u'\n' + lines.join(u'\n'));
+    problems_->setText(
+        tr("Problems in the lesson files (%1); the lessons concerned are left out:").arg(problems.size()) + u'\n' +
+        lines.join(u'\n'));
     problems_->show();
 }
 
@@ -434,8 +441,8 @@ void MainWindow::saveScene()
 {
     const Lesson* l = session_->lesson();
     if (!l || !l->program->takesScene()) return;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save the scene of %1").arg(l->id), QString(),
-                                                      tr("Scenes (*.json)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save the scene of %1").arg(l->id), QString(), tr("Scenes (*.json)"));
     if (path.isEmpty()) return;
     QFile f(path);
     if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate) || f.write(sceneToJson(session_->scene())) < 0)

@@ -94,8 +94,8 @@ private:
           *helpMenu_ = nullptr;
     QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
     QAction *exportAction_ = nullptr, *quitAction_ = nullptr;
-    QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr,
-            *largerTextAction_ = nullptr, *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
+    QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr, *largerTextAction_ = nullptr,
+            *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
     QAction *switchLanguageAction_ = nullptr, *aboutAction_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;

@@ -29,10 +29,14 @@ void recordWindowRegions(Recorder& rec, const Rect& w)
     rec.points("window", corners(w), Shape::Polygon, Emphasis::Reference);
     // The edges' lines reach a little past the window: enough to show the nine regions.
     const double reach = 0.6 * std::max(w.width(), w.height()), ex = reach, ey = reach;
-    const std::array<Vec2, 8> lines = {{{w.xmin, w.ymin - ey}, {w.xmin, w.ymax + ey},
-                                        {w.xmax, w.ymin - ey}, {w.xmax, w.ymax + ey},
-                                        {w.xmin - ex, w.ymin}, {w.xmax + ex, w.ymin},
-                                        {w.xmin - ex, w.ymax}, {w.xmax + ex, w.ymax}}};
+    const std::array<Vec2, 8> lines = {{{w.xmin, w.ymin - ey},
+                                        {w.xmin, w.ymax + ey},
+                                        {w.xmax, w.ymin - ey},
+                                        {w.xmax, w.ymax + ey},
+                                        {w.xmin - ex, w.ymin},
+                                        {w.xmax + ex, w.ymin},
+                                        {w.xmin - ex, w.ymax},
+                                        {w.xmax + ex, w.ymax}}};
     rec.points("regions", lines, Shape::Segments, Emphasis::Reference);
     PointsRecord codes{"region_codes", 2, {}, Shape::Labels, Emphasis::Reference};
     const double xs[3] = {w.xmin - 0.5 * ex, (w.xmin + w.xmax) / 2, w.xmax + 0.5 * ex};
@@ -71,7 +75,7 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
                          const std::string& id, const Rect& w, Vec2 p1, Vec2 p2)
 {
     const std::uint8_t orCode = c1 | c2, andCode = c1 & c2;
-    const OutcodeVerdict v = orCode == 0 ? OutcodeVerdict::Inside
+    const OutcodeVerdict v = orCode == 0    ? OutcodeVerdict::Inside
                              : andCode != 0 ? OutcodeVerdict::Outside
                                             : OutcodeVerdict::Partial;
     if (!rec) return v;
@@ -81,16 +85,20 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
         drawScene(*rec, w, p1, p2);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
     }
-    rec->decision("or_test", {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"or", outcodeBits(orCode)}},
-                  orCode == 0 ? "zero" : "nonzero");
+    rec->decision(
+        "or_test",
+        {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"or", outcodeBits(orCode)}},
+        orCode == 0 ? "zero" : "nonzero");
     if (orCode == 0) return v;
     if (splitSteps) {
         rec->beginStep(id + ".and", "clip_and", {{"segment", std::to_string(segment + 1)}});
         drawScene(*rec, w, p1, p2);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
     }
-    rec->decision("and_test", {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
-                  andCode != 0 ? "nonzero" : "zero");
+    rec->decision(
+        "and_test",
+        {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
+        andCode != 0 ? "nonzero" : "zero");
     return v;
 }
 
@@ -99,8 +107,9 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
 std::string cutFormula(const char* u, double u1, double u2, double bound, double v1, double v2)
 {
     const std::string m = " \u2212 ";
-    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaNumber(u1) + ")\u00b7(" +
-           formulaNumber(bound) + m + formulaNumber(v1) + ") / (" + formulaNumber(v2) + m + formulaNumber(v1) + ")";
+    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaNumber(u1) +
+           ")\u00b7(" + formulaNumber(bound) + m + formulaNumber(v1) + ") / (" + formulaNumber(v2) + m +
+           formulaNumber(v1) + ")";
 }
 
 const char* verdictName(OutcodeVerdict v)
@@ -133,9 +142,14 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             const Vec2 p = e == 1 ? p1 : p2;
             const std::uint8_t c = e == 1 ? c1 : c2;
             rec->decision("endpoint_code",
-                          {{"endpoint", static_cast<std::int64_t>(e)}, {"x", p.x}, {"y", p.y},
-                           {"T", bool(c & kTop)}, {"B", bool(c & kBottom)}, {"R", bool(c & kRight)},
-                           {"L", bool(c & kLeft)}, {"code", outcodeBits(c)}},
+                          {{"endpoint", static_cast<std::int64_t>(e)},
+                           {"x", p.x},
+                           {"y", p.y},
+                           {"T", bool(c & kTop)},
+                           {"B", bool(c & kBottom)},
+                           {"R", bool(c & kRight)},
+                           {"L", bool(c & kLeft)},
+                           {"code", outcodeBits(c)}},
                           c == 0 ? "inside" : "outside");
         }
     }
@@ -143,8 +157,10 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else undecided.
     r.verdict = testCodes(rec, segment, c1, c2, true, id, w, p1, p2);
     if (rec) {
-        rec->decision("outcode", {{"segment", static_cast<std::int64_t>(segment)}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}},
-                      verdictName(r.verdict));
+        rec->decision(
+            "outcode",
+            {{"segment", static_cast<std::int64_t>(segment)}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}},
+            verdictName(r.verdict));
     }
 
     // Cohen–Sutherland: move an outside endpoint onto the first edge its code names, retest.
@@ -189,8 +205,12 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             rec->scalar(edge[0] == 'T' || edge[0] == 'B' ? "x_new" : "y_new",
                         edge[0] == 'T' || edge[0] == 'B' ? q.x : q.y, formula);
             rec->decision("intersect",
-                          {{"segment", static_cast<std::int64_t>(segment)}, {"endpoint", static_cast<std::int64_t>(first ? 1 : 2)},
-                           {"edge", std::string(edge)}, {"x", q.x}, {"y", q.y}, {"code", outcodeBits(c)}},
+                          {{"segment", static_cast<std::int64_t>(segment)},
+                           {"endpoint", static_cast<std::int64_t>(first ? 1 : 2)},
+                           {"edge", std::string(edge)},
+                           {"x", q.x},
+                           {"y", q.y},
+                           {"code", outcodeBits(c)}},
                           "moved");
         }
         now = testCodes(rec, segment, c1, c2, false, id, w, p1, p2);

@@ -30,7 +30,7 @@ enum class OutcodeVerdict { Inside, Outside, Partial };
 struct ClipResult {
     OutcodeVerdict verdict = OutcodeVerdict::Inside;
     bool visible = false;
-    Vec2 a, b;          // the visible part, endpoints in the segment's own order
+    Vec2 a, b; // the visible part, endpoints in the segment's own order
     int intersections = 0;
 };
 

@@ -9,7 +9,7 @@ namespace cg {
 
 Mat3 nestMatrix(Vec2 c, double mu, Recorder* rec)
 {
-    const double alpha = std::atan2(mu, 1.0 - mu);        // radians
+    const double alpha = std::atan2(mu, 1.0 - mu); // radians
     const double s = std::sqrt(mu * mu + (1.0 - mu) * (1.0 - mu));
     const double alphaDeg = degrees(alpha);
 
@@ -34,8 +34,15 @@ Mat3 nestMatrix(Vec2 c, double mu, Recorder* rec)
 Symbolic nestMatrixSymbolic()
 {
     const std::string m = "\u2212";
-    return {"s cos \u03b1", "s sin \u03b1", "0", m + "s sin \u03b1", "s cos \u03b1", "0",
-            "cx \u2212 s(cx cos \u03b1 \u2212 cy sin \u03b1)", "cy \u2212 s(cx sin \u03b1 + cy cos \u03b1)", "1"};
+    return {"s cos \u03b1",
+            "s sin \u03b1",
+            "0",
+            m + "s sin \u03b1",
+            "s cos \u03b1",
+            "0",
+            "cx \u2212 s(cx cos \u03b1 \u2212 cy sin \u03b1)",
+            "cy \u2212 s(cx sin \u03b1 + cy cos \u03b1)",
+            "1"};
 }
 
 std::vector<Vec2> pointsAlongEdges(const Square& sq, double mu)

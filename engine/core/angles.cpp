@@ -21,11 +21,14 @@ int multipleOf30(double deg)
 double sinDeg(double deg)
 {
     switch (multipleOf30(deg)) {
-    case 0: case 6: return 0;       // 0°, 180°
-    case 3: return 1;               // 90°
-    case 9: return -1;              // 270°
-    case 1: case 5: return 0.5;     // 30°, 150°
-    case 7: case 11: return -0.5;   // 210°, 330°
+    case 0:
+    case 6: return 0;  // 0°, 180°
+    case 3: return 1;  // 90°
+    case 9: return -1; // 270°
+    case 1:
+    case 5: return 0.5; // 30°, 150°
+    case 7:
+    case 11: return -0.5; // 210°, 330°
     default: return std::sin(radians(deg));
     }
 }

@@ -48,10 +48,7 @@ using Mat3 = Mat<3>;
 using Mat4 = Mat<4>;
 
 // [x y] · M for a 2×2 matrix (§2.1.1).
-inline Vec2 apply(Vec2 p, const Mat2& M)
-{
-    return {p.x * M(0, 0) + p.y * M(1, 0), p.x * M(0, 1) + p.y * M(1, 1)};
-}
+inline Vec2 apply(Vec2 p, const Mat2& M) { return {p.x * M(0, 0) + p.y * M(1, 0), p.x * M(0, 1) + p.y * M(1, 1)}; }
 
 // [x y 1] · M, then back from (x, y, H) to (x/H, y/H) (§2.1.2). Affine M keep H = 1.
 inline Vec2 apply(Vec2 p, const Mat3& M)

@@ -20,7 +20,7 @@ struct ParamSpec {
     std::string name;
     ParamKind kind = ParamKind::Real;
     double min = 0, max = 1, defaultValue = 0;
-    double step = 0.1; // a sensible increment for a slider or spin box
+    double step = 0.1;                     // a sensible increment for a slider or spin box
     std::vector<std::string> choices = {}; // for Choice: the value is an index into these ids
 };
 
@@ -55,8 +55,7 @@ public:
     virtual bool moveHandle(Scene&, std::string_view /*id*/, Vec2 /*to*/) const { return false; }
     // A rectangle dragged on the canvas while `step` is shown, in that step's coordinates.
     // Returns the id of the step to show next, or nothing when the scene did not change.
-    virtual std::optional<std::string> rubberBand(Scene&, const Params&, const Step& /*step*/,
-                                                  const Rect& /*r*/) const
+    virtual std::optional<std::string> rubberBand(Scene&, const Params&, const Step& /*step*/, const Rect& /*r*/) const
     {
         return std::nullopt;
     }

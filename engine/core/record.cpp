@@ -2,16 +2,14 @@
 
 namespace cg {
 
-void Recorder::beginStep(std::string id, std::string kind,
-                         std::vector<std::pair<std::string, std::string>> vars)
+void Recorder::beginStep(std::string id, std::string kind, std::vector<std::pair<std::string, std::string>> vars)
 {
     if (!tracing_) return;
     if (kind.empty()) kind = id;
     steps_.push_back(Step{std::move(id), std::move(kind), group_, std::move(vars), {}, defaults_});
 }
 
-void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
-                      int group)
+void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis, int group)
 {
     if (!tracing_) return;
     PointsRecord r{std::move(name), 2, {}, shape, emphasis, group};

@@ -18,7 +18,7 @@ namespace cg {
 struct MatrixRecord {
     std::string name;
     int rows = 0, cols = 0;
-    std::vector<double> values;   // row by row
+    std::vector<double> values;        // row by row
     std::vector<std::string> symbolic; // row by row; empty when there is no closed form
     std::vector<std::string> factors;  // for a product: the names multiplied, in order
     bool isProduct() const { return !factors.empty(); }
@@ -27,13 +27,13 @@ struct MatrixRecord {
 
 // How a set of points is meant to be seen.
 enum class Shape {
-    Polygon,   // closed outline, first vertex marked
-    Polygons,  // several closed outlines of `group` vertices each
-    Polyline,  // open path
-    Markers,   // separate points, labelled with their coordinates or with `texts`
-    Arrows,    // pairs of points: from, to
-    Segments,  // pairs of points: separate lines
-    Labels,    // `texts` written at the points
+    Polygon,  // closed outline, first vertex marked
+    Polygons, // several closed outlines of `group` vertices each
+    Polyline, // open path
+    Markers,  // separate points, labelled with their coordinates or with `texts`
+    Arrows,   // pairs of points: from, to
+    Segments, // pairs of points: separate lines
+    Labels,   // `texts` written at the points
 };
 
 // What role a drawing plays on its step, from background to the point of the step.
@@ -51,9 +51,9 @@ struct PointsRecord {
     std::vector<std::optional<Vec3>> points;
     Shape shape = Shape::Polygon;
     Emphasis emphasis = Emphasis::Result;
-    int group = 0; // vertices per outline for Shape::Polygons
+    int group = 0;                       // vertices per outline for Shape::Polygons
     std::vector<std::string> texts = {}; // one per point, for Markers and Labels
-    bool table = false; // also listed as a table of coordinates beside the matrices
+    bool table = false;                  // also listed as a table of coordinates beside the matrices
 };
 
 // One named number with the formula it came from ("α = atan(μ / (1 − μ))").
@@ -85,9 +85,9 @@ using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRe
 
 // Which views a step is drawn in.
 enum class ViewKind {
-    Plane,  // the 2D canvas
-    Space,  // the 3D world view beside the screen view (the canvas, in screen units)
-    Chart,  // a chart of curves
+    Plane, // the 2D canvas
+    Space, // the 3D world view beside the screen view (the canvas, in screen units)
+    Chart, // a chart of curves
 };
 
 // How the canvas shows a step and what the user may do on it.
@@ -140,8 +140,7 @@ public:
     Recorder* tracer() { return tracing_ ? this : nullptr; }
 
     // Starts a new step; later records belong to it. kind defaults to id.
-    void beginStep(std::string id, std::string kind = {},
-                   std::vector<std::pair<std::string, std::string>> vars = {});
+    void beginStep(std::string id, std::string kind = {}, std::vector<std::pair<std::string, std::string>> vars = {});
     // Steps begun until endGroup belong to `group`.
     void beginGroup(std::string group) { group_ = std::move(group); }
     void endGroup() { group_.clear(); }
@@ -157,14 +156,16 @@ public:
     {
         add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
     }
-    void points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis,
-                int group = 0);
+    void points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis, int group = 0);
     void points(PointsRecord rec) { add(std::move(rec)); }
     void scalar(std::string name, double value, std::string formula = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
     void segment(SegmentRecord rec) { add(std::move(rec)); }
     // Kept by traced and silent runs alike.
-    void answer(std::string name, std::vector<double> values) { answers_.push_back({std::move(name), std::move(values)}); }
+    void answer(std::string name, std::vector<double> values)
+    {
+        answers_.push_back({std::move(name), std::move(values)});
+    }
     template <int N>
     void answer(std::string name, const Mat<N>& m)
     {

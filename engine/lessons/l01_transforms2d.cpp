@@ -15,7 +15,16 @@ const std::string kMinus = "\u2212";
 
 // An asymmetric "F" so that a mirror image or a wrong turn cannot look right.
 constexpr std::array<Vec2, 10> kFigure = {{
-    {1, 1}, {2, 1}, {2, 2}, {3, 2}, {3, 3}, {2, 3}, {2, 4}, {4, 4}, {4, 5}, {1, 5},
+    {1, 1},
+    {2, 1},
+    {2, 2},
+    {3, 2},
+    {3, 3},
+    {2, 3},
+    {2, 4},
+    {4, 4},
+    {4, 5},
+    {1, 5},
 }};
 
 // The first square of the nest (fig 3.1): centre (1, 1), half side 4, corners counter-clockwise.
@@ -34,11 +43,10 @@ struct Run {
     Symbolic symT3 = translateSymbolic(kMinus + "L", kMinus + "M");
 
     Run(const Params& p, Recorder& r)
-        : rec(r), theta(p.at("theta")), sx(p.at("sx")), sy(p.at("sy")), L(p.at("L")), M(p.at("M")),
-          mu(p.at("mu")), count(static_cast<int>(p.at("count"))), T1(translate(L, M)), T2(rotate(theta)),
-          T3(translate(-L, -M)), T12(T1 * T2), T(T12 * T3)
-    {
-    }
+        : rec(r), theta(p.at("theta")), sx(p.at("sx")), sy(p.at("sy")), L(p.at("L")), M(p.at("M")), mu(p.at("mu")),
+          count(static_cast<int>(p.at("count"))), T1(translate(L, M)), T2(rotate(theta)), T3(translate(-L, -M)),
+          T12(T1 * T2), T(T12 * T3)
+    {}
 
     void figure(Emphasis e) { rec.points("figure", F, Shape::Polygon, e); }
 };
@@ -99,7 +107,8 @@ void compositeStep(Run& r, int factors)
     r.rec.beginStep("composite_t" + std::to_string(factors));
     if (factors >= 1) r.rec.matrix("T1", r.T1, r.symT1);
     if (factors >= 2) r.rec.matrix("T2", r.T2, r.symT2);
-    if (factors == 2) r.rec.product("T1\u00b7T2", r.T12, {"T1", "T2"}, rotateAfterTranslateSymbolic("L", "M", "\u03b8"));
+    if (factors == 2)
+        r.rec.product("T1\u00b7T2", r.T12, {"T1", "T2"}, rotateAfterTranslateSymbolic("L", "M", "\u03b8"));
     if (factors == 3) {
         r.rec.matrix("T3", r.T3, r.symT3);
         r.rec.product("T", r.T, {"T1", "T2", "T3"}, rotateAboutMinusSymbolic("L", "M", "\u03b8"));
@@ -109,7 +118,8 @@ void compositeStep(Run& r, int factors)
     const Emphasis t1 = factors == 1 ? Emphasis::Result : Emphasis::Intermediate;
     r.rec.points("after_t1", applyAll(r.F, r.T1), Shape::Polygon, t1);
     if (factors >= 2)
-        r.rec.points("after_t2", applyAll(r.F, r.T12), Shape::Polygon, factors == 2 ? Emphasis::Result : Emphasis::Intermediate);
+        r.rec.points("after_t2", applyAll(r.F, r.T12), Shape::Polygon,
+                     factors == 2 ? Emphasis::Result : Emphasis::Intermediate);
     if (factors >= 3) r.rec.points("after_t3", applyAll(r.F, r.T), Shape::Polygon, Emphasis::Result);
 }
 
@@ -117,11 +127,13 @@ void compositeStep(Run& r, int factors)
 void fixedPointCheck(Recorder& rec, const char* which, Vec2 p, const Mat3& M)
 {
     const FixedPoint f = checkFixedPoint(p, M);
-    rec.decision("fixed_point",
-                 {{"point", std::string(which)}, {"x", p.x}, {"y", p.y}, {"x_after", f.image.x}, {"y_after", f.image.y}},
-                 f.fixed ? "fixed" : "moved");
+    rec.decision(
+        "fixed_point",
+        {{"point", std::string(which)}, {"x", p.x}, {"y", p.y}, {"x_after", f.image.x}, {"y_after", f.image.y}},
+        f.fixed ? "fixed" : "moved");
     const std::array<Vec2, 1> one = {p};
-    rec.points(std::string("point_") + which, one, Shape::Markers, f.fixed ? Emphasis::Highlight : Emphasis::Intermediate);
+    rec.points(std::string("point_") + which, one, Shape::Markers,
+               f.fixed ? Emphasis::Highlight : Emphasis::Intermediate);
     if (!f.fixed) {
         const std::array<Vec2, 2> path = {p, f.image};
         rec.points(std::string("move_") + which, path, Shape::Arrows, Emphasis::Intermediate);
@@ -195,12 +207,9 @@ public:
     const std::vector<ParamSpec>& params() const override
     {
         static const std::vector<ParamSpec> specs = {
-            {"theta", ParamKind::Angle, -360, 360, 30, 5},
-            {"sx", ParamKind::Real, -4, 4, 2, 0.1},
-            {"sy", ParamKind::Real, -4, 4, 0.5, 0.1},
-            {"L", ParamKind::Real, -10, 10, 3, 0.5},
-            {"M", ParamKind::Real, -10, 10, 2, 0.5},
-            {"mu", ParamKind::Real, 0.01, 0.99, 0.1, 0.01},
+            {"theta", ParamKind::Angle, -360, 360, 30, 5}, {"sx", ParamKind::Real, -4, 4, 2, 0.1},
+            {"sy", ParamKind::Real, -4, 4, 0.5, 0.1},      {"L", ParamKind::Real, -10, 10, 3, 0.5},
+            {"M", ParamKind::Real, -10, 10, 2, 0.5},       {"mu", ParamKind::Real, 0.01, 0.99, 0.1, 0.01},
             {"count", ParamKind::Integer, 1, 60, 15, 1},
         };
         return specs;
@@ -208,10 +217,9 @@ public:
 
     std::vector<std::string> stepKinds() const override
     {
-        return {"figure",       "scale",        "reflect_y",    "reflect_x",
-                "rotate",       "translate_add", "homogeneous", "forms3x3",
-                "composite_t1", "composite_t2", "composite_t3", "fixed_point",
-                "about_lm",     "scale_about",  "nest_one",     "nest_many"};
+        return {"figure",      "scale",       "reflect_y",    "reflect_x",    "rotate",       "translate_add",
+                "homogeneous", "forms3x3",    "composite_t1", "composite_t2", "composite_t3", "fixed_point",
+                "about_lm",    "scale_about", "nest_one",     "nest_many"};
     }
 
     void run(const Params& p, const Scene&, Recorder& rec) const override

@@ -71,7 +71,8 @@ std::vector<Vec2> segmentSteps(Recorder& rec, const ClipScene& sc)
 {
     std::vector<Vec2> visible;
     for (std::size_t i = 0; i < sc.segments.size(); ++i) {
-        const ClipResult r = clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
+        const ClipResult r =
+            clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
         rec.answer("clipped", {r.visible ? 1.0 : 0.0, r.a.x, r.a.y, r.b.x, r.b.y});
         if (r.visible) visible.insert(visible.end(), {r.a, r.b});
     }
@@ -149,8 +150,14 @@ public:
             // A corner keeps the window a window: its sides stay at least a little apart.
             Rect& w = s->window;
             const double gap = 1e-3 * std::max(1.0, std::max(w.width(), w.height()));
-            if (h[8] == '0') w.xmin = std::min(to.x, w.xmax - gap); else w.xmax = std::max(to.x, w.xmin + gap);
-            if (h[10] == '0') w.ymin = std::min(to.y, w.ymax - gap); else w.ymax = std::max(to.y, w.ymin + gap);
+            if (h[8] == '0')
+                w.xmin = std::min(to.x, w.xmax - gap);
+            else
+                w.xmax = std::max(to.x, w.xmin + gap);
+            if (h[10] == '0')
+                w.ymin = std::min(to.y, w.ymax - gap);
+            else
+                w.ymax = std::max(to.y, w.ymin + gap);
             return true;
         }
         if (h.rfind("segment.", 0) == 0) {
@@ -163,7 +170,6 @@ public:
         }
         return false;
     }
-
 };
 
 } // namespace

@@ -68,8 +68,10 @@ void degenerateStep(Run& r)
     r.rec.options().frame = "world";
     r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
     r.rec.decision("window_extent",
-                   {{"width", r.window.width()}, {"height", r.window.height()},
-                    {"viewport_width", r.viewport.width()}, {"viewport_height", r.viewport.height()}},
+                   {{"width", r.window.width()},
+                    {"height", r.window.height()},
+                    {"viewport_width", r.viewport.width()},
+                    {"viewport_height", r.viewport.height()}},
                    "degenerate");
     r.rec.answer("window_extent", {r.window.width(), r.window.height(), r.viewport.width(), r.viewport.height()});
 }
@@ -82,7 +84,8 @@ void toOriginStep(Run& r, const ViewportFromWindow& m)
     r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
     r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Reference);
     r.rec.points("moved", applyAll(r.picture(), m.Tw), Shape::Segments, Emphasis::Result);
-    r.rec.points("window_moved", applyAll(std::span<const Vec2>(corners(r.window)), m.Tw), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("window_moved", applyAll(std::span<const Vec2>(corners(r.window)), m.Tw), Shape::Polygon,
+                 Emphasis::Highlight);
 }
 
 void scaleStep(Run& r, const ViewportFromWindow& m)
@@ -94,7 +97,8 @@ void scaleStep(Run& r, const ViewportFromWindow& m)
     r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
     r.rec.matrix("S", m.S, scaleSymbolic("S1", "S2"));
     r.rec.points("scaled", applyAll(r.picture(), TwS), Shape::Segments, Emphasis::Result);
-    r.rec.points("window_scaled", applyAll(std::span<const Vec2>(corners(r.window)), TwS), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("window_scaled", applyAll(std::span<const Vec2>(corners(r.window)), TwS), Shape::Polygon,
+                 Emphasis::Highlight);
 }
 
 void toViewportStep(Run& r, const ViewportFromWindow& m)
@@ -142,7 +146,8 @@ void flipStep(Run& r, const ViewportFromWindow& m)
     r.rec.product("Ws", WFO, {"W", "F", "O"});
     r.rec.answer("Ws", WFO);
     r.rec.points("screen", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
-    r.rec.points("viewport_on_screen", applyAll(std::span<const Vec2>(corners(r.viewport)), F * O), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("viewport_on_screen", applyAll(std::span<const Vec2>(corners(r.viewport)), F * O), Shape::Polygon,
+                 Emphasis::Highlight);
     r.rec.points("on_screen", applyAll(r.picture(), WFO), Shape::Segments, Emphasis::Result);
     const std::array<Vec2, 1> origin = {{{L, M}}};
     r.rec.points("viewport_origin", origin, Shape::Markers, Emphasis::Highlight);
@@ -162,7 +167,9 @@ void aspectStep(Run& r)
     r.rec.points("circle_plain", circleOnDisplay(d, 1, {0, 0}, unit), Shape::Polygon, Emphasis::Intermediate);
     r.rec.points("circle_scf", circleOnDisplay(d, scf, {0, 0}, unit), Shape::Polygon, Emphasis::Result);
     r.rec.decision("square_dots", {{"display", d.id}, {"SCF", scf}},
-                   std::abs(scf - 1) < 1e-12 ? "square" : scf > 1 ? "tall" : "wide");
+                   std::abs(scf - 1) < 1e-12 ? "square"
+                   : scf > 1                 ? "tall"
+                                             : "wide");
 }
 
 // The four displays side by side, each 1000 units tall, with both circles.
@@ -177,7 +184,8 @@ void aspectAllStep(Run& r)
         const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1150.0 : 0.0};
         const double unit = 1000.0 / e.height;
         for (Vec2 c : corners({at.x, at.y, at.x + e.width * unit, at.y + e.height * unit})) screens.push_back(c);
-        const auto p = loopEdges(circleOnDisplay(e, 1, at, unit)), f = loopEdges(circleOnDisplay(e, screenCoordinateFactor(e), at, unit));
+        const auto p = loopEdges(circleOnDisplay(e, 1, at, unit)),
+                   f = loopEdges(circleOnDisplay(e, screenCoordinateFactor(e), at, unit));
         plain.insert(plain.end(), p.begin(), p.end());
         fixed.insert(fixed.end(), f.begin(), f.end());
         names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
@@ -248,7 +256,7 @@ public:
 
     std::vector<std::string> stepKinds() const override
     {
-        return {"picture", "to_origin", "scale",       "to_viewport", "distortion", "flip",
+        return {"picture", "to_origin",  "scale",       "to_viewport", "distortion", "flip",
                 "aspect",  "aspect_all", "zoom_select", "zoom",        "degenerate"};
     }
 
@@ -256,7 +264,9 @@ public:
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {
-        Run r{rec, p, {p.at("xwmin"), p.at("ywmin"), p.at("xwmax"), p.at("ywmax")},
+        Run r{rec,
+              p,
+              {p.at("xwmin"), p.at("ywmin"), p.at("xwmax"), p.at("ywmax")},
               {p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")}};
         pictureStep(r);
         const auto m = viewportFromWindow(r.window, r.viewport);
@@ -295,7 +305,6 @@ public:
         zs->zooms.push_back(inWorld);
         return "zoom" + std::to_string(k + 1);
     }
-
 };
 
 } // namespace

@@ -23,8 +23,7 @@ struct Run {
     Run(Recorder& r, const Params& params)
         : rec(r), p(params), Rz(rotateZ(params.at("angle"))), Rx(rotateX(params.at("angle"))),
           Tt(translate3(params.at("L"), params.at("M"), params.at("N")))
-    {
-    }
+    {}
     // The world's axes and the screen's edge: on every step.
     void frame() const
     {
@@ -54,7 +53,9 @@ void coordsStep(Run& r)
     r.rec.scalar("phi_back", back.s.phiDeg, "\u03c6 = atan2(\u221a(x\u00b2 + y\u00b2), z)");
     r.rec.scalar("theta_back", back.s.thetaDeg, "\u03b8 = atan2(y, x)");
     r.rec.decision("angles_back", {{"x", P.x}, {"y", P.y}, {"z", P.z}},
-                   !back.phiDefined ? "origin" : !back.thetaDefined ? "pole" : "defined");
+                   !back.phiDefined     ? "origin"
+                   : !back.thetaDefined ? "pole"
+                                        : "defined");
     record3(r.rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
     r.rec.answer("P", {P.x, P.y, P.z});
     const Vec3 foot{P.x, P.y, 0};
@@ -108,16 +109,11 @@ public:
     const std::vector<ParamSpec>& params() const override
     {
         static const std::vector<ParamSpec> specs = {
-            {"D", ParamKind::Real, 0, 20, 6, 0.5},
-            {"theta", ParamKind::Angle, -360, 360, 40, 5},
-            {"phi", ParamKind::Angle, 0, 180, 60, 5},
-            {"L", ParamKind::Real, -10, 10, 2, 0.5},
-            {"M", ParamKind::Real, -10, 10, 3, 0.5},
-            {"N", ParamKind::Real, -10, 10, 1, 0.5},
-            {"A", ParamKind::Real, -3, 3, 1.5, 0.1},
-            {"E", ParamKind::Real, -3, 3, 1, 0.1},
-            {"I", ParamKind::Real, -3, 3, 0.5, 0.1},
-            {"angle", ParamKind::Angle, -360, 360, 30, 5},
+            {"D", ParamKind::Real, 0, 20, 6, 0.5},    {"theta", ParamKind::Angle, -360, 360, 40, 5},
+            {"phi", ParamKind::Angle, 0, 180, 60, 5}, {"L", ParamKind::Real, -10, 10, 2, 0.5},
+            {"M", ParamKind::Real, -10, 10, 3, 0.5},  {"N", ParamKind::Real, -10, 10, 1, 0.5},
+            {"A", ParamKind::Real, -3, 3, 1.5, 0.1},  {"E", ParamKind::Real, -3, 3, 1, 0.1},
+            {"I", ParamKind::Real, -3, 3, 0.5, 0.1},  {"angle", ParamKind::Angle, -360, 360, 30, 5},
         };
         return specs;
     }

@@ -2,8 +2,8 @@
 // and moving the coordinate system is the inverse transform.
 #include "lessons/lessons.hpp"
 
-#include "transforms/transform3d.hpp"
 #include "lessons/space_records.hpp"
+#include "transforms/transform3d.hpp"
 
 #include <cmath>
 
@@ -97,12 +97,9 @@ public:
     const std::vector<ParamSpec>& params() const override
     {
         static const std::vector<ParamSpec> specs = {
-            {"L", ParamKind::Real, -10, 10, 3, 0.5},
-            {"M", ParamKind::Real, -10, 10, 2, 0.5},
-            {"N", ParamKind::Real, -10, 10, 1, 0.5},
-            {"px", ParamKind::Real, -10, 10, 5, 0.5},
-            {"py", ParamKind::Real, -10, 10, 4, 0.5},
-            {"pz", ParamKind::Real, -10, 10, 2, 0.5},
+            {"L", ParamKind::Real, -10, 10, 3, 0.5},       {"M", ParamKind::Real, -10, 10, 2, 0.5},
+            {"N", ParamKind::Real, -10, 10, 1, 0.5},       {"px", ParamKind::Real, -10, 10, 5, 0.5},
+            {"py", ParamKind::Real, -10, 10, 4, 0.5},      {"pz", ParamKind::Real, -10, 10, 2, 0.5},
             {"angle", ParamKind::Angle, -360, 360, 30, 5},
         };
         return specs;

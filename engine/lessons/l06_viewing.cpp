@@ -22,7 +22,9 @@ void eyeDecision(Recorder& rec, Vec3 e, int vertex, bool always = true)
 {
     if (!always && e.z > 0) return;
     rec.decision("in_front", {{"vertex", static_cast<std::int64_t>(vertex)}, {"Ze", e.z}},
-                 e.z > 0 ? "in_front" : e.z == 0 ? "at_eye" : "behind");
+                 e.z > 0    ? "in_front"
+                 : e.z == 0 ? "at_eye"
+                            : "behind");
 }
 
 // What every step of a run shares: the eye, its transform, the house in eye coordinates.
@@ -37,11 +39,10 @@ struct Run {
     double axisLength;
 
     Run(Recorder& r, const Params& p)
-        : rec(r), theta(p.at("theta")), phi(p.at("phi")), D(p.at("D")), d(p.at("d")), S(p.at("S")),
-          eye{theta, phi, D, d, S, 0.1 * d}, v(eye.v()), f(eyeFrame(v, theta, phi, D)), E(applyAll(h.vertices, v.T)),
-          axisLength(std::max(2.0, 0.15 * D))
-    {
-    }
+        : rec(r), theta(p.at("theta")), phi(p.at("phi")), D(p.at("D")), d(p.at("d")),
+          S(p.at("S")), eye{theta, phi, D, d, S, 0.1 * d}, v(eye.v()), f(eyeFrame(v, theta, phi, D)),
+          E(applyAll(h.vertices, v.T)), axisLength(std::max(2.0, 0.15 * D))
+    {}
     // The world, the house on both views, the eye and its line of sight.
     void scene() const
     {
@@ -74,8 +75,9 @@ void centralStep(Run& r)
     r.rec.scalar("ye", Pe.y, "ye = Y = " + formulaNumber(P.y));
     r.rec.scalar("ze", Pe.z, "ze = D \u2212 Z = " + formulaNumber(r.D) + " \u2212 " + formulaNumber(P.z));
     if (s)
-        r.rec.scalar("ys", s->y, "ys = d \u00b7 ye / ze = " + formulaNumber(r.d) + " \u00b7 " + formulaNumber(Pe.y) + " / " +
-                                     formulaNumber(Pe.z));
+        r.rec.scalar("ys", s->y,
+                     "ys = d \u00b7 ye / ze = " + formulaNumber(r.d) + " \u00b7 " + formulaNumber(Pe.y) + " / " +
+                         formulaNumber(Pe.z));
     eyeDecision(r.rec, Pe, 9);
     recordWorldAxes(r.rec, 5);
     recordScreenEdge(r.rec, r.S);
@@ -84,7 +86,8 @@ void centralStep(Run& r)
     record3(r.rec, "screen_plane", screenCorners(f, r.d, r.S), Shape::Polygon, Emphasis::Intermediate);
     record3(r.rec, "ray", {f.at, P}, Shape::Segments, Emphasis::Highlight);
     if (s) {
-        record3(r.rec, "ray_point", {P, worldOfScreenPoint(f, r.d, *s)}, Shape::Markers, Emphasis::Highlight, {"P", "P\u2032"});
+        record3(r.rec, "ray_point", {P, worldOfScreenPoint(f, r.d, *s)}, Shape::Markers, Emphasis::Highlight,
+                {"P", "P\u2032"});
         const std::array<Vec2, 1> pt = {*s};
         r.rec.points("ray_point", pt, Shape::Markers, Emphasis::Highlight);
     }
@@ -201,7 +204,8 @@ void pixelsStep(Run& r)
     r.rec.points("screen_640", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
     const auto edges = r.screenEdges();
     std::vector<Vec2> px;
-    for (Vec2 q : applyAll(std::span<const Vec2>(edges), scale(1 / r.S, 1 / r.S))) px.push_back(pixelFromUnitScreen(q, L, M));
+    for (Vec2 q : applyAll(std::span<const Vec2>(edges), scale(1 / r.S, 1 / r.S)))
+        px.push_back(pixelFromUnitScreen(q, L, M));
     r.rec.points("house_pixels", px, Shape::Segments, Emphasis::Result);
     recordWorldAxes(r.rec, 5);
     recordWireframe(r.rec, "house", r.h, r.h.vertices, Emphasis::Reference, nullptr);
@@ -231,10 +235,8 @@ public:
     const std::vector<ParamSpec>& params() const override
     {
         static const std::vector<ParamSpec> specs = {
-            {"theta", ParamKind::Angle, -360, 360, 35, 5},
-            {"phi", ParamKind::Angle, 0, 180, 65, 5},
-            {"D", ParamKind::Real, 0.5, 100, 20, 0.5},
-            {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
+            {"theta", ParamKind::Angle, -360, 360, 35, 5}, {"phi", ParamKind::Angle, 0, 180, 65, 5},
+            {"D", ParamKind::Real, 0.5, 100, 20, 0.5},     {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
             {"S", ParamKind::Real, 0.1, 50, 2, 0.1},
         };
         return specs;

@@ -23,8 +23,11 @@ void chartStep(Recorder& rec, const char* id, const char* x, const char* y)
 
 void constants(Recorder& rec, const DepthMap& m)
 {
-    rec.scalar("alpha", m.alpha(), "\u03b1 = K2 / (K2 \u2212 K1) = " + formulaNumber(m.K2) + " / " + formulaNumber(m.K2 - m.K1));
-    rec.scalar("beta", m.beta(), "\u03b2 = K1\u00b7K2 / (K2 \u2212 K1) = " + formulaNumber(m.K1 * m.K2) + " / " + formulaNumber(m.K2 - m.K1));
+    rec.scalar("alpha", m.alpha(),
+               "\u03b1 = K2 / (K2 \u2212 K1) = " + formulaNumber(m.K2) + " / " + formulaNumber(m.K2 - m.K1));
+    rec.scalar("beta", m.beta(),
+               "\u03b2 = K1\u00b7K2 / (K2 \u2212 K1) = " + formulaNumber(m.K1 * m.K2) + " / " +
+                   formulaNumber(m.K2 - m.K1));
 }
 
 // Z' at 201 depths from K1 to K2.

@@ -5,13 +5,8 @@ namespace cg {
 const std::vector<const LessonProgram*>& lessonPrograms()
 {
     static const std::vector<const LessonProgram*> all = {
-        &transforms2dLesson(),
-        &clippingLesson(),
-        &screenLesson(),
-        &transforms3dLesson(),
-        &axesLesson(),
-        &viewingLesson(),
-        &depthLesson(),
+        &transforms2dLesson(), &clippingLesson(), &screenLesson(), &transforms3dLesson(),
+        &axesLesson(),         &viewingLesson(),  &depthLesson(),
     };
     return all;
 }

@@ -4,8 +4,8 @@
 #pragma once
 
 #include "core/record.hpp"
-#include "transforms/viewing.hpp"
 #include "models/wireframe.hpp"
+#include "transforms/viewing.hpp"
 
 #include <array>
 #include <string>

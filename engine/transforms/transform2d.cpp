@@ -45,24 +45,40 @@ FixedPoint checkFixedPoint(Vec2 p, const Mat3& M)
 Symbolic rotateAfterTranslateSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c, s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c, "1"};
+    return {c,  s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c,
+            "1"};
 }
 
 Symbolic rotateAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c, s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L,
-            L + " " + s + " + " + M + " " + c + " \u2212 " + M, "1"};
+    return {c,
+            s,
+            "0",
+            minus + s,
+            c,
+            "0",
+            L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L,
+            L + " " + s + " + " + M + " " + c + " \u2212 " + M,
+            "1"};
 }
 
 Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c, s, "0", minus + s, c, "0", L + " \u2212 " + L + " " + c + " + " + M + " " + s,
-            M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c, "1"};
+    return {c,
+            s,
+            "0",
+            minus + s,
+            c,
+            "0",
+            L + " \u2212 " + L + " " + c + " + " + M + " " + s,
+            M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c,
+            "1"};
 }
 
-Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx, const std::string& sy)
+Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx,
+                                 const std::string& sy)
 {
     return {sx, "0", "0", "0", sy, "0", L + " " + sx + " \u2212 " + L, M + " " + sy + " \u2212 " + M, "1"};
 }
@@ -78,20 +94,14 @@ Symbolic scale2Symbolic(const std::string& A, const std::string& D) { return {A,
 Symbolic reflectAboutYAxis2Symbolic() { return {minus + "1", "0", "0", "1"}; }
 Symbolic reflectAboutXAxis2Symbolic() { return {"1", "0", "0", minus + "1"}; }
 
-Symbolic rotate2Symbolic(const std::string& t)
-{
-    return {"cos " + t, "sin " + t, minus + "sin " + t, "cos " + t};
-}
+Symbolic rotate2Symbolic(const std::string& t) { return {"cos " + t, "sin " + t, minus + "sin " + t, "cos " + t}; }
 
 Symbolic translateSymbolic(const std::string& L, const std::string& M)
 {
     return {"1", "0", "0", "0", "1", "0", L, M, "1"};
 }
 
-Symbolic scaleSymbolic(const std::string& A, const std::string& D)
-{
-    return {A, "0", "0", "0", D, "0", "0", "0", "1"};
-}
+Symbolic scaleSymbolic(const std::string& A, const std::string& D) { return {A, "0", "0", "0", D, "0", "0", "0", "1"}; }
 
 Symbolic rotateSymbolic(const std::string& t)
 {

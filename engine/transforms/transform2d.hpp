@@ -11,13 +11,13 @@
 namespace cg {
 
 // §2.1.1: (x, y) · M with a 2×2 M.
-Mat2 scale2(double A, double D);     // (Ax, Dy)
-Mat2 reflectAboutYAxis2();           // (−x, y)
-Mat2 reflectAboutXAxis2();           // (x, −y)
-Mat2 rotate2(double thetaDeg);       // (x cosθ − y sinθ, x sinθ + y cosθ)
+Mat2 scale2(double A, double D); // (Ax, Dy)
+Mat2 reflectAboutYAxis2();       // (−x, y)
+Mat2 reflectAboutXAxis2();       // (x, −y)
+Mat2 rotate2(double thetaDeg);   // (x cosθ − y sinθ, x sinθ + y cosθ)
 
 // §2.1.2: (x, y, 1) · M with a 3×3 M.
-Mat3 translate(double L, double M);  // (x + L, y + M)
+Mat3 translate(double L, double M); // (x + L, y + M)
 Mat3 scale(double A, double D);
 Mat3 rotate(double thetaDeg);
 

@@ -92,9 +92,6 @@ std::array<Vec3, 3> turnedAxes(const Mat4& t)
     return {{{t(0, 0), t(0, 1), t(0, 2)}, {t(1, 0), t(1, 1), t(1, 2)}, {t(2, 0), t(2, 1), t(2, 2)}}};
 }
 
-Vec3 coordinatesAlong(Vec3 p, const std::array<Vec3, 3>& a)
-{
-    return {dot(p, a[0]), dot(p, a[1]), dot(p, a[2])};
-}
+Vec3 coordinatesAlong(Vec3 p, const std::array<Vec3, 3>& a) { return {dot(p, a[0]), dot(p, a[1]), dot(p, a[2])}; }
 
 } // namespace cg

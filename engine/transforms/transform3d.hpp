@@ -24,9 +24,9 @@ std::vector<Vec3> applyAll(std::span<const Vec3> pts, const Mat4& M);
 
 Mat4 translate3(double L, double M, double N);
 Mat4 scale3(double A, double E, double I);
-Mat4 reflectXY(); // z → −z
-Mat4 reflectYZ(); // x → −x
-Mat4 reflectXZ(); // y → −y
+Mat4 reflectXY();         // z → −z
+Mat4 reflectYZ();         // x → −x
+Mat4 reflectXZ();         // y → −y
 Mat4 rotateZ(double deg); // [[c, s, 0], [−s, c, 0], [0, 0, 1]]
 Mat4 rotateX(double deg); // [[1, 0, 0], [0, c, s], [0, −s, c]]
 Mat4 rotateY(double deg); // [[c, 0, −s], [0, 1, 0], [s, 0, c]]

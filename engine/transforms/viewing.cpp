@@ -23,29 +23,56 @@ ViewingTransform eyeFromWorld(double theta, double phi, double D)
 
 Symbolic viewT1Symbolic()
 {
-    return translate3Symbolic(kMinus + "D sin\u03c6 cos\u03b8", kMinus + "D sin\u03c6 sin\u03b8", kMinus + "D cos\u03c6");
+    return translate3Symbolic(kMinus + "D sin\u03c6 cos\u03b8", kMinus + "D sin\u03c6 sin\u03b8",
+                              kMinus + "D cos\u03c6");
 }
 
 Symbolic viewT2Symbolic()
 {
-    return {"sin\u03b8", "cos\u03b8", "0", "0", kMinus + "cos\u03b8", "sin\u03b8", "0", "0",
-            "0", "0", "1", "0", "0", "0", "0", "1"};
+    return {"sin\u03b8", "cos\u03b8", "0", "0", kMinus + "cos\u03b8", "sin\u03b8", "0", "0", "0", "0", "1", "0",
+            "0",         "0",         "0", "1"};
 }
 
 Symbolic viewT3Symbolic()
 {
-    return {"1", "0", "0", "0", "0", kMinus + "cos\u03c6", kMinus + "sin\u03c6", "0",
-            "0", "sin\u03c6", kMinus + "cos\u03c6", "0", "0", "0", "0", "1"};
+    return {"1",
+            "0",
+            "0",
+            "0",
+            "0",
+            kMinus + "cos\u03c6",
+            kMinus + "sin\u03c6",
+            "0",
+            "0",
+            "sin\u03c6",
+            kMinus + "cos\u03c6",
+            "0",
+            "0",
+            "0",
+            "0",
+            "1"};
 }
 
 Symbolic viewT4Symbolic() { return scale3Symbolic(kMinus + "1", "1", "1"); }
 
 Symbolic viewTSymbolic()
 {
-    return {kMinus + "sin\u03b8", kMinus + "cos\u03b8 cos\u03c6", kMinus + "cos\u03b8 sin\u03c6", "0",
-            "cos\u03b8", kMinus + "sin\u03b8 cos\u03c6", kMinus + "sin\u03b8 sin\u03c6", "0",
-            "0", "sin\u03c6", kMinus + "cos\u03c6", "0",
-            "0", "0", "D", "1"};
+    return {kMinus + "sin\u03b8",
+            kMinus + "cos\u03b8 cos\u03c6",
+            kMinus + "cos\u03b8 sin\u03c6",
+            "0",
+            "cos\u03b8",
+            kMinus + "sin\u03b8 cos\u03c6",
+            kMinus + "sin\u03b8 sin\u03c6",
+            "0",
+            "0",
+            "sin\u03c6",
+            kMinus + "cos\u03c6",
+            "0",
+            "0",
+            "0",
+            "D",
+            "1"};
 }
 
 EyeFrame eyeFrame(const ViewingTransform& v, double theta, double phi, double D)

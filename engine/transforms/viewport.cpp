@@ -49,10 +49,7 @@ const std::vector<Display>& displays()
     return all;
 }
 
-double screenCoordinateFactor(const Display& d)
-{
-    return (d.height / d.dotsDown) / (d.width / d.dotsAcross);
-}
+double screenCoordinateFactor(const Display& d) { return (d.height / d.dotsDown) / (d.width / d.dotsAcross); }
 
 std::vector<Vec2> circleOnDisplay(const Display& d, double factor, Vec2 offset, double unit)
 {

@@ -39,9 +39,18 @@ const R* findRecord(const Step& s, const std::string& name)
     return nullptr;
 }
 
-inline const MatrixRecord* findMatrix(const Step& s, const std::string& name) { return findRecord<MatrixRecord>(s, name); }
-inline const PointsRecord* pointsOf(const Step& s, const std::string& name) { return findRecord<PointsRecord>(s, name); }
-inline const DecisionRecord* decisionOf(const Step& s, const std::string& test) { return findRecord<DecisionRecord>(s, test); }
+inline const MatrixRecord* findMatrix(const Step& s, const std::string& name)
+{
+    return findRecord<MatrixRecord>(s, name);
+}
+inline const PointsRecord* pointsOf(const Step& s, const std::string& name)
+{
+    return findRecord<PointsRecord>(s, name);
+}
+inline const DecisionRecord* decisionOf(const Step& s, const std::string& test)
+{
+    return findRecord<DecisionRecord>(s, test);
+}
 
 inline std::string outcomeOf(const Step& s, const std::string& test)
 {
