@@ -18,8 +18,11 @@ add_library(cgstep_app STATIC
   session/scene_file.cpp
   views/chart_view.cpp
   views/drawing_style.cpp
+  views/label_layout.cpp
   views/plane_view.cpp
+  views/record_painter.cpp
   views/space_view.cpp
+  views/step_view.cpp
   window/export.cpp
   window/main_window.cpp
 )

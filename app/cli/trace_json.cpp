@@ -31,13 +31,14 @@ QString shapeName(cg::Shape s)
     return {};
 }
 
-QString emphasisName(cg::Emphasis e)
+QString roleName(cg::Role r)
 {
-    switch (e) {
-    case cg::Emphasis::Reference: return QStringLiteral("reference");
-    case cg::Emphasis::Intermediate: return QStringLiteral("intermediate");
-    case cg::Emphasis::Result: return QStringLiteral("result");
-    case cg::Emphasis::Highlight: return QStringLiteral("highlight");
+    switch (r) {
+    case cg::Role::Subject: return QStringLiteral("subject");
+    case cg::Role::Result: return QStringLiteral("result");
+    case cg::Role::Reference: return QStringLiteral("reference");
+    case cg::Role::Ghost: return QStringLiteral("ghost");
+    case cg::Role::Discarded: return QStringLiteral("discarded");
     }
     return {};
 }
@@ -85,7 +86,7 @@ QJsonObject pointsJson(const cg::PointsRecord& p)
                   {"name", QString::fromStdString(p.name)},
                   {"points", pts},
                   {"shape", shapeName(p.shape)},
-                  {"emphasis", emphasisName(p.emphasis)}};
+                  {"role", roleName(p.role)}};
     if (p.shape == cg::Shape::Polygons) o.insert(QStringLiteral("group"), p.group);
     if (!p.texts.empty()) o.insert(QStringLiteral("texts"), strings(p.texts));
     return o;

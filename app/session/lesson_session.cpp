@@ -167,6 +167,12 @@ QString LessonSession::label(const QString& name) const
     return lesson_->label(QString::fromStdString(step()->kind), name, Language::instance().current());
 }
 
+QString LessonSession::label(const cg::Step& step, const QString& name) const
+{
+    if (!lesson_) return name;
+    return lesson_->label(QString::fromStdString(step.kind), name, Language::instance().current());
+}
+
 void LessonSession::rerun()
 {
     steps_.clear();

@@ -43,6 +43,7 @@ public:
     QString stepTitle(int index) const;
     QString stepBody(int index) const;
     QString label(const QString& name) const; // for the current step's kind
+    QString label(const cg::Step& step, const QString& name) const;
     QHash<QString, QString> placeholderValues(int index) const;
 
 signals:

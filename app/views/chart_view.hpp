@@ -1,34 +1,43 @@
-// A chart of a step's 2D records (QCustomPlot): curves as lines, markers as dots, the axis
-// titles and legend in the current language. The only file that includes qcustomplot.h.
+// A chart of a step's 2D records (QCustomPlot): curves as lines, markers as dots, in their
+// roles' styles, with the axis titles and legend in the current language. The legend goes in
+// the corner of the plot that holds no data, or below the plot when every corner does. The
+// only file that includes qcustomplot.h.
 #pragma once
 
-#include "core/record.hpp"
+#include "views/drawing_style.hpp"
+#include "views/step_view.hpp"
 
-#include <QHash>
 #include <QWidget>
-
-#include <functional>
 
 class QCustomPlot;
 
 namespace cgstep {
 
-class ChartView : public QWidget {
+class ChartView : public QWidget, public StepView {
     Q_OBJECT
 public:
-    using LabelFor = std::function<QString(const QString& name)>;
     explicit ChartView(QWidget* parent = nullptr);
 
-    void setLessonSteps(const std::vector<cg::Step>& steps);
-    void setStep(const cg::Step* step, const LabelFor& label);
-    // Before the window is grabbed at `scale` device pixels per pixel: a sharp buffer, replotted.
-    void prepareGrab(double scale);
+    QWidget* widget() override { return this; }
+    bool shows(const cg::Step& step) const override { return step.options.view == cg::ViewKind::Chart; }
+    void setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor& label) override;
+    void setStep(const cg::Step* step, const LabelFor& label) override;
+    void resetView() override {}
+    void prepareGrab(double scale) override;
+    QList<TextBox> textBoxes() const override;
+
     int curveCount() const;
+    // Where the legend is, in this widget's coordinates.
+    QRectF legendRect() const;
+
+protected:
+    void resizeEvent(QResizeEvent*) override;
 
 private:
     QCustomPlot* plot();
+    void placeLegend();
     QCustomPlot* plot_ = nullptr;
-    QHash<QString, QColor> colours_;
+    Palette palette_;
 };
 
 } // namespace cgstep

@@ -1,100 +1,124 @@
 #include "views/drawing_style.hpp"
 
-#include <QFontMetricsF>
-#include <QPainter>
-
-#include <cmath>
-
 namespace cgstep {
 
-QColor paletteColour(int i)
+QColor resultHue(int i)
 {
-    static const QColor palette[] = {QColor(0x00, 0x72, 0xB2), QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
-                                     QColor(0xE6, 0x9F, 0x00), QColor(0x56, 0xB4, 0xE9), QColor(0x7A, 0x5C, 0x00)};
-    return palette[static_cast<std::size_t>(i) % std::size(palette)];
+    static const QColor hues[] = {QColor(0x00, 0x72, 0xB2), QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
+                                  QColor(0x56, 0xB4, 0xE9), QColor(0x7A, 0x4A, 0x1E)};
+    return hues[static_cast<std::size_t>(i) % std::size(hues)];
 }
 
-QHash<QString, QColor> assignColours(const std::vector<cg::Step>& steps)
+QPen Style::pen() const
 {
-    QHash<QString, QColor> colours;
+    QPen p(colour, width, dash);
+    p.setJoinStyle(Qt::RoundJoin);
+    p.setCapStyle(dash == Qt::SolidLine ? Qt::RoundCap : Qt::FlatCap);
+    return p;
+}
+
+bool Style::looksLike(const Style& o, bool markers) const
+{
+    if (colour.rgb() != o.colour.rgb()) return false;
+    return markers ? glyph == o.glyph : dash == o.dash && std::abs(width - o.width) < 0.6;
+}
+
+namespace {
+// What a legend swatch shows: dots, arrows, an outline with its first vertex marked, or lines.
+int swatchClass(cg::Shape s)
+{
+    switch (s) {
+    case cg::Shape::Markers: return 0;
+    case cg::Shape::Arrows: return 1;
+    case cg::Shape::Polygon: return 2;
+    case cg::Shape::Labels: return -1;
+    default: return 3;
+    }
+}
+
+// Second and third drawings of one role on one step: told apart by the dash.
+Qt::PenStyle variantDash(Qt::PenStyle first, int variant)
+{
+    static const Qt::PenStyle solids[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+    static const Qt::PenStyle dashed[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::SolidLine};
+    const auto& list = first == Qt::SolidLine ? solids : dashed;
+    return list[static_cast<std::size_t>(variant) % 4];
+}
+} // namespace
+
+Style roleStyle(cg::Role role, const QColor& hue, int variant)
+{
+    Style s;
+    switch (role) {
+    case cg::Role::Subject:
+        s = {kSubjectColour, 3.6, Qt::SolidLine, 7, QColor(0xD5, 0x5E, 0x00, 30), true};
+        break;
+    case cg::Role::Result:
+        s = {hue, 2.6, Qt::SolidLine, 6, QColor(hue.red(), hue.green(), hue.blue(), 40), true};
+        break;
+    case cg::Role::Reference:
+        s = {kReferenceColour, 1.5, Qt::SolidLine, 5, QColor(0, 0, 0, 12), false};
+        break;
+    case cg::Role::Ghost: {
+        const QColor light = QColor::fromHslF(hue.hslHueF(), hue.hslSaturationF() * 0.7, 0.72);
+        s = {light, 1.8, Qt::DashLine, 5, Qt::transparent, false};
+        break;
+    }
+    case cg::Role::Discarded:
+        s = {kDiscardedColour, 1.5, Qt::DotLine, 4.5, Qt::transparent, false};
+        break;
+    }
+    s.dash = variantDash(s.dash, variant);
+    s.glyph = variant % 4;
+    return s;
+}
+
+void Palette::assign(const std::vector<cg::Step>& steps)
+{
+    hue_.clear();
     int next = 0;
-    auto take = [&](const std::string& n, cg::Emphasis e) {
-        const QString name = QString::fromStdString(n);
-        if (e != cg::Emphasis::Reference && e != cg::Emphasis::Highlight && !colours.contains(name))
-            colours.insert(name, paletteColour(next++));
-    };
-    for (const cg::Step& s : steps)
-        for (const cg::Record& r : s.records) {
-            if (const auto* p = std::get_if<cg::PointsRecord>(&r))
-                take(p->name, p->emphasis);
-            else if (const auto* g = std::get_if<cg::SegmentRecord>(&r))
-                take(g->name, cg::Emphasis::Result);
+    // Results first: a name that is a ghost on one step and a result on a later one keeps one hue.
+    for (cg::Role pass : {cg::Role::Result, cg::Role::Ghost})
+        for (const cg::Step& s : steps)
+            for (const cg::Record& r : s.records) {
+                QString name;
+                if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->role == pass)
+                    name = QString::fromStdString(p->name);
+                else if (const auto* g = std::get_if<cg::SegmentRecord>(&r); g && pass == cg::Role::Result)
+                    name = QString::fromStdString(g->name);
+                if (!name.isEmpty() && !hue_.contains(name)) hue_.insert(name, next++);
+            }
+}
+
+Style Palette::style(const std::string& name, cg::Role role, int variant) const
+{
+    return roleStyle(role, resultHue(hue_.value(QString::fromStdString(name), 0)), variant);
+}
+
+std::vector<Style> Palette::stepStyles(const cg::Step& step) const
+{
+    std::vector<Style> out;
+    std::vector<const cg::PointsRecord*> seen;
+    for (const cg::Record& r : step.records) {
+        const auto* p = std::get_if<cg::PointsRecord>(&r);
+        if (!p) continue;
+        Style s = style(p->name, p->role);
+        // Markers and lines never look alike; two of one look get the next variant. Labels
+        // are words on the drawing and need no look of their own.
+        const int cls = swatchClass(p->shape);
+        for (int v = 1; v < 8 && cls >= 0; ++v) {
+            bool clash = false;
+            // Within one view (same dimension); one name drawn twice is one thing.
+            for (std::size_t i = 0; i < out.size(); ++i)
+                clash = clash || (seen[i]->dim == p->dim && seen[i]->name != p->name &&
+                                  swatchClass(seen[i]->shape) == cls && out[i].looksLike(s, cls == 0));
+            if (!clash) break;
+            s = style(p->name, p->role, v);
         }
-    return colours;
-}
-
-QColor colourFor(const QHash<QString, QColor>& colours, const std::string& name, cg::Emphasis e)
-{
-    if (e == cg::Emphasis::Reference) return kReferenceColour;
-    if (e == cg::Emphasis::Highlight) return kHighlightColour;
-    return colours.value(QString::fromStdString(name), paletteColour(0));
-}
-
-QPen penFor(cg::Emphasis e, const QColor& colour)
-{
-    QPen pen;
-    switch (e) {
-    case cg::Emphasis::Reference: pen = QPen(kReferenceColour, 1.6, Qt::DashLine); break;
-    case cg::Emphasis::Intermediate: pen = QPen(colour, 1.8, Qt::DashLine); break;
-    default: pen = QPen(colour, 2.6); break;
+        out.push_back(s);
+        seen.push_back(p);
     }
-    pen.setJoinStyle(Qt::RoundJoin);
-    pen.setCapStyle(Qt::RoundCap);
-    return pen;
-}
-
-void drawArrowHead(QPainter& p, QPointF from, QPointF to)
-{
-    const QPointF dir = to - from;
-    const double len = std::hypot(dir.x(), dir.y());
-    if (len < 4) return;
-    const QPointF u = dir / len, n(-u.y(), u.x());
-    p.save();
-    p.setBrush(p.pen().color());
-    p.drawPolygon(QPolygonF{to, to - 11 * u + 4.5 * n, to - 11 * u - 4.5 * n});
-    p.restore();
-}
-
-void drawLegend(QPainter& p, const QFont& font, const QList<LegendEntry>& entries)
-{
-    if (entries.isEmpty()) return;
-    const QFontMetricsF fm(font);
-    double w = 0;
-    for (const LegendEntry& e : entries) w = std::max(w, fm.horizontalAdvance(e.label));
-    const double line = fm.height() + 4;
-    const QRectF box(10, 10, w + 46, line * static_cast<double>(entries.size()) + 10);
-    p.save();
-    p.setPen(QPen(QColor(0, 0, 0, 40), 1));
-    p.setBrush(QColor(255, 255, 255, 225));
-    p.drawRoundedRect(box, 6, 6);
-    p.setFont(font);
-    double y = box.top() + 5;
-    for (const LegendEntry& e : entries) {
-        const QRectF swatch(box.left() + 10, y + line / 2 - 6, 22, 12);
-        if (e.marker) {
-            p.setPen(Qt::NoPen);
-            p.setBrush(e.colour);
-            p.drawEllipse(swatch.center(), 5, 5);
-        } else {
-            p.setPen(penFor(e.emphasis, e.colour));
-            p.setBrush(Qt::NoBrush);
-            p.drawLine(QPointF(swatch.left(), swatch.center().y()), QPointF(swatch.right(), swatch.center().y()));
-        }
-        p.setPen(QColor(0x20, 0x20, 0x20));
-        p.drawText(QPointF(swatch.right() + 8, y + (line + fm.ascent() - fm.descent()) / 2), e.label);
-        y += line;
-    }
-    p.restore();
+    return out;
 }
 
 } // namespace cgstep

@@ -1,41 +1,52 @@
-// The look the 2D canvas, the 3D world view and the chart share: one colour per record name
-// over a whole lesson, pens by emphasis, and the legend box.
+// The look every view shares (DESIGN.md, "Colours by role"): one style per role, the same in
+// every lesson; a hue per record name over a lesson, so that a drawing keeps its colour from
+// step to step; and looks that differ within a step, so that no two legend entries are alike.
 #pragma once
 
 #include "core/record.hpp"
 
 #include <QColor>
 #include <QHash>
-#include <QList>
 #include <QPen>
-
-class QPainter;
 
 namespace cgstep {
 
-// Okabe–Ito colours: told apart by most colour-blind students, and on a washed-out projector.
-QColor paletteColour(int i);
-inline const QColor kReferenceColour(0x8a, 0x8a, 0x8a);
-inline const QColor kHighlightColour(0xD5, 0x5E, 0x00);
+// Okabe–Ito colours, told apart by most colour-blind students and on a washed-out projector.
+// The subject's vermillion is kept for the subject alone.
+inline const QColor kSubjectColour(0xD5, 0x5E, 0x00);
+inline const QColor kReferenceColour(0x7a, 0x7a, 0x7a);
+inline const QColor kDiscardedColour(0xb8, 0xa0, 0xa0);
+QColor resultHue(int i); // blue, bluish green, reddish purple, sky blue, dark brown
 
-// Colours by name for every record that is neither a reference nor a highlight, in the order
-// names first appear in the lesson's run, so that a drawing keeps its colour from step to step.
-QHash<QString, QColor> assignColours(const std::vector<cg::Step>& steps);
-QColor colourFor(const QHash<QString, QColor>& colours, const std::string& name, cg::Emphasis e);
-
-// The pen a line of this emphasis is drawn with.
-QPen penFor(cg::Emphasis e, const QColor& colour);
-
-// A filled arrowhead at `to`, pointing away from `from`, in the painter's pen colour.
-void drawArrowHead(QPainter& p, QPointF from, QPointF to);
-
-struct LegendEntry {
-    QString label;
+struct Style {
     QColor colour;
-    cg::Emphasis emphasis;
-    bool marker; // a dot rather than a line
+    double width = 2;
+    Qt::PenStyle dash = Qt::SolidLine;
+    double marker = 5;             // a marker's radius, pixels
+    QColor fill = Qt::transparent; // a polygon's fill
+    bool bold = false;             // its texts
+    int glyph = 0;                 // a marker's shape: 0 disc, 1 square, 2 diamond, 3 triangle
+    QPen pen() const;
+    // Two styles a student could not tell apart in a legend, as lines or as markers.
+    bool looksLike(const Style& o, bool markers) const;
 };
-// The legend in the top-left corner of a view.
-void drawLegend(QPainter& p, const QFont& font, const QList<LegendEntry>& entries);
+
+// The style of every role, with `hue` for the roles that take one (result, ghost) and `variant`
+// (0, 1, 2, …) for a second and third drawing of the same role and hue on one step.
+Style roleStyle(cg::Role role, const QColor& hue, int variant = 0);
+
+// The hue of each record name over a lesson's run, in the order names first appear as results
+// or ghosts (a ghost keeps the hue it had as a result); and the styles of one step's records.
+class Palette {
+public:
+    void assign(const std::vector<cg::Step>& steps);
+    // One style per points record of `step`, in record order; two records whose looks would be
+    // alike get different variants (they are different things).
+    std::vector<Style> stepStyles(const cg::Step& step) const;
+    Style style(const std::string& name, cg::Role role, int variant = 0) const;
+
+private:
+    QHash<QString, int> hue_;
+};
 
 } // namespace cgstep

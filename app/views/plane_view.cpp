@@ -1,12 +1,10 @@
 #include "views/plane_view.hpp"
 
 #include "session/number_format.hpp"
-#include "views/drawing_style.hpp"
 
 #include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QPainterPath>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -15,21 +13,80 @@ namespace cgstep {
 
 namespace {
 
-const QColor kHighlight = kHighlightColour;
-const QColor kGrid(0xe4, 0xe4, 0xe4);
+const QColor kGrid(0xe8, 0xe8, 0xe8);
 const QColor kAxis(0x40, 0x40, 0x40);
+constexpr double kMargin = 16; // pixels between the fitted drawing and the canvas's edge
 
-// The grid spacing: 1, 2 or 5 times a power of ten, at least `minPixels` apart on screen.
-double niceSpacing(double pixelsPerUnit, double minPixels)
+// 1, 2 or 5 times a power of ten, at least `minWorld` long.
+double niceAbove(double minWorld)
 {
-    const double raw = minPixels / pixelsPerUnit;
-    const double p = std::pow(10.0, std::floor(std::log10(raw)));
+    const double p = std::pow(10.0, std::floor(std::log10(minWorld)));
     for (double m : {1.0, 2.0, 5.0, 10.0})
-        if (m * p >= raw) return m * p;
+        if (m * p >= minWorld * (1 - 1e-12)) return m * p;
     return 10 * p;
 }
 
-QPointF xy(const cg::Vec3& v) { return {v.x, v.y}; }
+// The points of a record, as world points the legend must not cover: vertices, and along each
+// line a point every eighth of its length.
+void sample(const cg::PointsRecord& r, std::vector<QPointF>& out)
+{
+    std::vector<QPointF> v;
+    for (const auto& q : r.points)
+        if (q) v.emplace_back(q->x, q->y);
+    out.insert(out.end(), v.begin(), v.end());
+    auto along = [&](QPointF a, QPointF b) {
+        for (int k = 1; k < 8; ++k) out.push_back(a + (b - a) * (k / 8.0));
+    };
+    switch (r.shape) {
+    case cg::Shape::Segments:
+    case cg::Shape::Arrows:
+        for (std::size_t i = 0; i + 1 < v.size(); i += 2) along(v[i], v[i + 1]);
+        break;
+    case cg::Shape::Polyline:
+    case cg::Shape::Polygon:
+    case cg::Shape::Polygons:
+        for (std::size_t i = 0; i + 1 < v.size(); ++i) along(v[i], v[i + 1]);
+        break;
+    default: break;
+    }
+}
+
+// A clipped segment's visible part, drawn as a result.
+cg::PointsRecord asPoints(const cg::SegmentRecord& g)
+{
+    cg::PointsRecord p{g.name, 2, {}, cg::Shape::Segments, cg::Role::Result};
+    p.points = {cg::Vec3{g.a.x, g.a.y, 0}, cg::Vec3{g.b.x, g.b.y, 0}};
+    return p;
+}
+
+// The 2D drawings of a step, in record order.
+std::vector<cg::PointsRecord> planeRecords(const cg::Step& s)
+{
+    std::vector<cg::PointsRecord> out;
+    for (const cg::Record& r : s.records) {
+        if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->dim == 2) out.push_back(*p);
+        else if (const auto* g = std::get_if<cg::SegmentRecord>(&r); g && g->visible) out.push_back(asPoints(*g));
+    }
+    return out;
+}
+
+class PlaneProjection : public Projection {
+public:
+    explicit PlaneProjection(const PlaneView& v) : v_(v) {}
+    std::optional<QPointF> point(const cg::Vec3& p) const override
+    {
+        // A point just in front of the eye projects very far out; keep the painter's numbers sane.
+        const QPointF s = v_.toScreen({p.x, p.y});
+        return QPointF(std::clamp(s.x(), -1e6, 1e6), std::clamp(s.y(), -1e6, 1e6));
+    }
+    std::optional<QLineF> line(const cg::Vec3& a, const cg::Vec3& b) const override
+    {
+        return QLineF(*point(a), *point(b));
+    }
+
+private:
+    const PlaneView& v_;
+};
 
 } // namespace
 
@@ -41,44 +98,61 @@ PlaneView::PlaneView(QWidget* parent) : QWidget(parent)
     setCursor(Qt::OpenHandCursor);
 }
 
-void PlaneView::setLessonSteps(const std::vector<cg::Step>& steps)
+void PlaneView::setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor& label)
 {
-    QHash<QString, QRectF> boxes;
-    for (const cg::Step& s : steps) {
-        QRectF& box = boxes[QString::fromStdString(s.options.frame)];
-        for (const cg::Record& r : s.records) {
-            const auto* pts = std::get_if<cg::PointsRecord>(&r);
-            if (!pts || pts->dim != 2) continue;
-            // A step that names a record to fit (the screen's edge) fits that alone.
-            if (!s.options.fitRecord.empty() && pts->name != s.options.fitRecord) continue;
-            for (const auto& q : pts->points)
-                if (q) box = box.united(QRectF(q->x, q->y, 0, 0).adjusted(-1e-9, -1e-9, 1e-9, 1e-9));
-        }
-    }
-    // Always show the origin and axes, and never less than a unit square.
-    for (QRectF& box : boxes) box = box.united(QRectF(-1, -1, 2, 2));
-    bounds_ = boxes;
-    colours_ = assignColours(steps);
+    steps_ = steps;
+    stepLabel_ = label;
+    std::vector<cg::Step> planeSteps;
+    palette_.assign(steps_);
     if (autoFit_ && drag_ == Drag::None) fit();
+}
+
+PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
+{
+    Fit f;
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    const QFont legendFont = font();
+    for (const cg::Step& s : steps_) {
+        // The steps of the current one's named frame, or the current step alone.
+        const bool same = current.options.frame.empty() ? s.id == current.id : s.options.frame == current.options.frame;
+        if (!same) continue;
+        QList<LegendEntry> entries;
+        for (const cg::PointsRecord& p : planeRecords(s)) {
+            const auto& only = s.options.fit;
+            if (p.shape != cg::Shape::Labels)
+                entries.append({stepLabel_ ? stepLabel_(s, QString::fromStdString(p.name)) : QString::fromStdString(p.name), p.shape, {}});
+            if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end()) continue;
+            for (const auto& q : p.points)
+                if (q) x0 = std::min(x0, q->x), x1 = std::max(x1, q->x), y0 = std::min(y0, q->y), y1 = std::max(y1, q->y);
+            sample(p, f.samples);
+        }
+        f.legend = f.legend.expandedTo(legendSize(entries, legendFont));
+        f.legendWide = f.legendWide.expandedTo(legendSize(entries, legendFont, std::max(120, width()) - 2 * kMargin));
+    }
+    f.bounds = x0 <= x1 ? QRectF(QPointF(x0, y0), QPointF(x1, y1)) : QRectF(-1, -1, 2, 2);
+    // The origin in view on a drawing in world units, and never less than a unit square.
+    if (!current.options.yDown) f.bounds = f.bounds.united(QRectF(-1, -1, 2, 2));
+    if (f.bounds.width() <= 0) f.bounds.adjust(-1, 0, 1, 0);
+    if (f.bounds.height() <= 0) f.bounds.adjust(0, -1, 0, 1);
+    return f;
 }
 
 void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
 {
     drawings_.clear();
+    step_ = step;
+    label_ = label;
     const cg::StepOptions before = options_;
     options_ = step ? step->options : cg::StepOptions{};
-    if (step)
-        for (const cg::Record& r : step->records) {
-            if (const auto* pts = std::get_if<cg::PointsRecord>(&r); pts && pts->dim == 2) {
-                drawings_.push_back({*pts, label(QString::fromStdString(pts->name)), colourOf(*pts)});
-            } else if (const auto* seg = std::get_if<cg::SegmentRecord>(&r); seg && seg->visible) {
-                // The visible part of a clipped segment, drawn as the step's result.
-                cg::PointsRecord p{seg->name, 2, {}, cg::Shape::Segments, cg::Emphasis::Result};
-                p.points = {cg::Vec3{seg->a.x, seg->a.y, 0}, cg::Vec3{seg->b.x, seg->b.y, 0}};
-                drawings_.push_back({p, label(QString::fromStdString(seg->name)), colourOf(p)});
-            }
-        }
-    const QString frame = QString::fromStdString(options_.frame);
+    if (step) {
+        const std::vector<cg::PointsRecord> recs = planeRecords(*step);
+        cg::Step flat; // the palette's look-alike check runs over what this view draws
+        for (const auto& r : recs) flat.records.emplace_back(r);
+        const std::vector<Style> styles = palette_.stepStyles(flat);
+        for (std::size_t i = 0; i < recs.size(); ++i)
+            drawings_.push_back({recs[i], label(QString::fromStdString(recs[i].name)), styles[i]});
+    }
+    const QString frame = step ? QString::fromStdString(step->options.frame.empty() ? "step:" + step->id : step->options.frame) : QString();
     if (frame != frame_ || before.yDown != options_.yDown) {
         frame_ = frame;
         if (drag_ == Drag::None) fit();
@@ -92,18 +166,47 @@ void PlaneView::setHandles(std::vector<cg::Handle> handles)
     update();
 }
 
-QColor PlaneView::colourOf(const cg::PointsRecord& rec) const { return colourFor(colours_, rec.name, rec.emphasis); }
-
 void PlaneView::fit()
 {
     autoFit_ = true;
-    const QRectF bounds = bounds_.value(frame_, QRectF(-5, -5, 10, 10));
-    const QRectF b = bounds.marginsAdded(
-        QMarginsF(bounds.width() * 0.08, bounds.height() * 0.08, bounds.width() * 0.08, bounds.height() * 0.08));
-    // Leave the top-left corner free for the legend.
-    const double w = std::max(50, width() - 40), h = std::max(50, height() - 60);
-    scale_ = std::min(w / b.width(), h / b.height());
-    centre_ = b.center() + QPointF(-18 / scale_, (options_.yDown ? -18 : 18) / scale_);
+    if (!step_) return update();
+    const Fit f = fitFor(*step_);
+    const QRectF b = f.bounds;
+    const double W = std::max(120, width()), H = std::max(120, height());
+    const double lw = f.legend.width(), lh = f.legendWide.height();
+    auto scaleIn = [&](double w, double h) { return std::max(1e-6, std::min(w / b.width(), h / b.height())); };
+    // The drawing as large as it goes with the legend in a corner it leaves free; else beside
+    // it (a column at the left) or above it (a row at the top), whichever leaves it larger.
+    struct Layout {
+        double scale;
+        QRectF area; // the pixels the drawing is centred in
+    };
+    std::vector<Layout> layouts = {
+        {scaleIn(W - 2 * kMargin, H - 2 * kMargin), QRectF(kMargin, kMargin, W - 2 * kMargin, H - 2 * kMargin)},
+    };
+    const double colScale = scaleIn(W - lw - 3 * kMargin, H - 2 * kMargin);
+    const double rowScale = scaleIn(W - 2 * kMargin, H - lh - 3 * kMargin);
+    const Layout col{colScale, QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin)};
+    const Layout row{rowScale, QRectF(kMargin, lh + 2 * kMargin, W - 2 * kMargin, H - lh - 3 * kMargin)};
+    layouts.push_back(colScale >= rowScale ? col : row);
+    for (const Layout& l : layouts) {
+        scale_ = l.scale;
+        legendWidth_ = &l == &layouts.back() && colScale < rowScale ? W - 2 * kMargin : 0;
+        const QSizeF legend = legendWidth_ > 0 ? f.legendWide : f.legend;
+        const QPointF mid = l.area.center() - QPointF(W / 2, H / 2); // the area's centre off the widget's
+        centre_ = b.center() - QPointF(mid.x() / scale_, (options_.yDown ? mid.y() : -mid.y()) / scale_);
+        if (lw == 0) break;
+        // Free when some corner of the legend's size covers no sample of the drawings.
+        bool free = false;
+        const double w = legend.width(), h = legend.height();
+        for (QPointF corner : {QPointF(10, 10), QPointF(W - w - 10, 10), QPointF(10, H - h - 10), QPointF(W - w - 10, H - h - 10)}) {
+            const QRectF box(corner, legend);
+            bool hit = false;
+            for (const QPointF& s : f.samples) hit = hit || box.contains(toScreen(s));
+            free = free || !hit;
+        }
+        if (free) break;
+    }
     update();
 }
 
@@ -112,7 +215,7 @@ void PlaneView::zoomBy(double factor) { zoomAbout(factor, rect().center()); }
 void PlaneView::zoomAbout(double factor, QPointF screen)
 {
     const QPointF before = toWorld(screen);
-    scale_ = std::clamp(scale_ * factor, 1e-3, 1e6);
+    scale_ = std::clamp(scale_ * factor, 1e-6, 1e7);
     const QPointF after = toWorld(screen);
     centre_ += before - after;
     autoFit_ = false;
@@ -137,24 +240,66 @@ QRectF PlaneView::visibleWorld() const
     return QRectF(a, b).normalized();
 }
 
+QList<LegendEntry> PlaneView::legendEntries() const
+{
+    // Labels carry their own words on the drawing; everything else gets a line here.
+    QList<LegendEntry> entries;
+    for (const Drawing& d : drawings_)
+        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    return entries;
+}
+
+// The corner of the legend's size that covers fewest points of the drawing: top left first.
+QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
+{
+    const double W = width(), H = height();
+    std::vector<QPointF> pts;
+    for (const Drawing& d : drawings_) {
+        std::vector<QPointF> world;
+        sample(d.rec, world);
+        for (const QPointF& w : world) pts.push_back(toScreen(w));
+    }
+    QRectF best;
+    int fewest = -1;
+    for (QPointF c : {QPointF(10, 10), QPointF(W - size.width() - 10, 10), QPointF(10, H - size.height() - 10),
+                      QPointF(W - size.width() - 10, H - size.height() - 10)}) {
+        const QRectF box(c, size);
+        int n = 0;
+        for (const QPointF& p : pts) n += box.contains(p);
+        if (fewest < 0 || n < fewest) fewest = n, best = box;
+    }
+    return best;
+}
+
 void PlaneView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
     p.fillRect(rect(), Qt::white);
     p.setRenderHint(QPainter::Antialiasing);
-    drawGrid(p);
-    // Reference drawings under the others; highlights on top.
-    for (auto emphasis :
-         {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result, cg::Emphasis::Highlight})
+    LabelLayout labels(QRectF(rect()).adjusted(2, 2, -2, -2));
+
+    // The legend's place first: the grid's numbers and the labels keep off it.
+    const QList<LegendEntry> entries = legendEntries();
+    legendRect_ = entries.isEmpty() ? QRectF() : chooseLegendCorner(legendSize(entries, font(), legendWidth_));
+    if (!legendRect_.isNull()) labels.block(legendRect_);
+    drawGrid(p, labels);
+
+    // References under the others; the subject on top.
+    const PlaneProjection proj(*this);
+    RecordPainter painter(p, proj, labels, font(), [this](const std::string& t) { return fillLabelKeys(t, label_); });
+    for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
         for (const Drawing& d : drawings_)
-            if (d.rec.emphasis == emphasis) drawRecord(p, d);
-    drawHandles(p);
+            if (d.rec.role == role) painter.draw(d.rec, d.style);
+    drawHandles(p, labels);
     if (drag_ == Drag::Rectangle) {
-        p.setPen(QPen(kHighlight, 1.5, Qt::DashLine));
+        p.setPen(QPen(kSubjectColour, 1.5, Qt::DashLine));
         p.setBrush(QColor(0xD5, 0x5E, 0x00, 24));
         p.drawRect(QRectF(dragFrom_, dragNow_).normalized());
     }
-    drawLegend(p);
+    labels.place();
+    labels.paint(p);
+    if (!legendRect_.isNull()) drawLegend(p, font(), entries, legendRect_.topLeft(), &labels, legendWidth_);
+    texts_ = labels.boxes();
     drawCursorReadout(p);
     if (!painted_) {
         painted_ = true;
@@ -162,14 +307,21 @@ void PlaneView::paintEvent(QPaintEvent*)
     }
 }
 
-void PlaneView::drawGrid(QPainter& p) const
+void PlaneView::drawGrid(QPainter& p, LabelLayout& labels) const
 {
     const QRectF w = visibleWorld();
-    const double step = niceSpacing(scale_, 48);
     QFont small = font();
     small.setPointSizeF(font().pointSizeF() * 0.85);
     p.setFont(small);
     const QFontMetricsF fm(small);
+    // Spacing: at least 48 pixels, and wider than the widest number it writes with room to spare.
+    double step = niceAbove(48 / scale_);
+    for (int i = 0; i < 6; ++i) {
+        const double widest = std::max(fm.horizontalAdvance(formatNumber(w.left(), 6)), fm.horizontalAdvance(formatNumber(w.right(), 6)));
+        const double widestStep = std::max(widest, fm.horizontalAdvance(formatNumber(step, 6)));
+        if (step * scale_ >= widestStep + 18) break;
+        step = niceAbove(step * 1.01);
+    }
 
     // Lines, then the two axes over them.
     p.setPen(QPen(kGrid, 1));
@@ -186,144 +338,45 @@ void PlaneView::drawGrid(QPainter& p) const
     p.drawLine(QPointF(0, ay), QPointF(width(), ay));
     p.drawLine(QPointF(ax, 0), QPointF(ax, height()));
 
+    // The axes' names and the origin's 0, then the numbers that leave them and the legend free.
+    QFont axisFont = small;
+    axisFont.setItalic(true);
+    axisFont.setBold(true);
+    const QFontMetricsF afm(axisFont);
+    auto fixedText = [&](const QRectF& r, const QString& t, const QFont& f) {
+        if (!labels.isFree(r)) return;
+        p.setFont(f);
+        p.setPen(kAxis);
+        p.drawText(r, Qt::AlignCenter, t);
+        labels.fixed(r, t);
+    };
+    const QSizeF xs(afm.horizontalAdvance(QStringLiteral("x")) + 4, afm.height());
+    fixedText(QRectF(QPointF(width() - xs.width() - 6, ay - xs.height() - 3), xs), QStringLiteral("x"), axisFont);
+    fixedText(QRectF(QPointF(ax + 6, options_.yDown ? height() - xs.height() - 6 : 4), xs), QStringLiteral("y"), axisFont);
+    if (o.x() >= 0 && o.x() < width() && o.y() >= 0 && o.y() < height())
+        fixedText(QRectF(o.x() - fm.horizontalAdvance(QStringLiteral("0")) - 8, o.y() + 3, fm.horizontalAdvance(QStringLiteral("0")) + 4, fm.height()),
+                  QStringLiteral("0"), small);
+
     p.setPen(kAxis);
     for (double x = std::ceil(w.left() / step) * step; x <= w.right(); x += step) {
         if (std::abs(x) < step * 1e-6) continue;
         const double sx = toScreen({x, 0}).x();
         p.drawLine(QPointF(sx, ay - 3), QPointF(sx, ay + 3));
         const QString t = formatNumber(x, 6);
-        const double ty = ay + fm.ascent() + 4 > height() - 2 ? ay - 6 : ay + fm.ascent() + 4;
-        p.drawText(QPointF(sx - fm.horizontalAdvance(t) / 2, ty), t);
+        const double tw = fm.horizontalAdvance(t) + 2;
+        const double ty = ay + fm.height() + 4 > height() - 2 ? ay - 5 - fm.height() : ay + 4;
+        fixedText(QRectF(sx - tw / 2, ty, tw, fm.height()), t, small);
     }
     for (double y = std::ceil(w.top() / step) * step; y <= w.bottom(); y += step) {
         if (std::abs(y) < step * 1e-6) continue;
         const double sy = toScreen({0, y}).y();
+        p.setPen(kAxis);
         p.drawLine(QPointF(ax - 3, sy), QPointF(ax + 3, sy));
         const QString t = formatNumber(y, 6);
-        const double tx = ax - fm.horizontalAdvance(t) - 6 < 2 ? ax + 6 : ax - fm.horizontalAdvance(t) - 6;
-        p.drawText(QPointF(tx, sy + fm.ascent() / 2 - 1), t);
+        const double tw = fm.horizontalAdvance(t) + 2;
+        const double tx = ax - tw - 6 < 2 ? ax + 6 : ax - tw - 6;
+        fixedText(QRectF(tx, sy - fm.height() / 2, tw, fm.height()), t, small);
     }
-    QFont axisFont = small;
-    axisFont.setItalic(true);
-    axisFont.setBold(true);
-    p.setFont(axisFont);
-    p.drawText(QPointF(width() - 16, ay - 6), QStringLiteral("x"));
-    p.drawText(QPointF(ax + 8, options_.yDown ? height() - 8 : 14), QStringLiteral("y"));
-    if (o.x() >= 0 && o.x() < width() && o.y() >= 0 && o.y() < height())
-        p.drawText(QPointF(o.x() - 12, o.y() + 14), QStringLiteral("0"));
-}
-
-void PlaneView::drawRecord(QPainter& p, const Drawing& d) const
-{
-    const cg::PointsRecord& r = d.rec;
-    std::vector<QPointF> pts;
-    for (const auto& q : r.points)
-        if (q) {
-            // A point just in front of the eye projects very far out; keep the painter's numbers sane.
-            const QPointF s = toScreen(xy(*q));
-            pts.push_back({std::clamp(s.x(), -1e6, 1e6), std::clamp(s.y(), -1e6, 1e6)});
-        }
-    if (pts.empty()) return;
-
-    QPen pen = penFor(r.emphasis, d.colour);
-    QColor fill = d.colour;
-    fill.setAlpha(44);
-    if (r.emphasis == cg::Emphasis::Reference) fill = QColor(0, 0, 0, 14);
-    // Stages on the way and highlighted outlines (a window, a viewport) are lines, not shapes.
-    if (r.emphasis == cg::Emphasis::Intermediate || r.emphasis == cg::Emphasis::Highlight) fill = Qt::transparent;
-
-    auto outline = [&](std::size_t from, std::size_t n, bool markFirst) {
-        QPolygonF poly;
-        for (std::size_t i = from; i < from + n && i < pts.size(); ++i) poly << pts[i];
-        p.setPen(pen);
-        p.setBrush(fill);
-        p.drawPolygon(poly);
-        if (markFirst && !poly.isEmpty()) {
-            p.setPen(Qt::NoPen);
-            p.setBrush(pen.color());
-            p.drawEllipse(poly.first(), 4.2, 4.2);
-        }
-    };
-
-    switch (r.shape) {
-    case cg::Shape::Polygon: outline(0, pts.size(), true); break;
-    case cg::Shape::Polygons: {
-        const std::size_t g = r.group > 0 ? static_cast<std::size_t>(r.group) : pts.size();
-        fill = Qt::transparent;
-        pen.setWidthF(1.6);
-        for (std::size_t i = 0; i + g <= pts.size(); i += g) outline(i, g, false);
-        break;
-    }
-    case cg::Shape::Polyline: {
-        p.setPen(pen);
-        p.setBrush(Qt::NoBrush);
-        p.drawPolyline(pts.data(), static_cast<int>(pts.size()));
-        break;
-    }
-    case cg::Shape::Markers: {
-        QFont f = font();
-        f.setPointSizeF(font().pointSizeF() * 0.9);
-        p.setFont(f);
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < r.points.size(); ++i) {
-            if (!r.points[i]) continue;
-            const QPointF at = pts[k++];
-            p.setPen(QPen(Qt::white, 1.5));
-            p.setBrush(pen.color());
-            p.drawEllipse(at, 6, 6);
-            const auto& q = *r.points[i];
-            p.setPen(pen.color().darker(130));
-            p.drawText(at + QPointF(9, -8),
-                       i < r.texts.size() ? QString::fromStdString(r.texts[i])
-                                          : QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3)));
-        }
-        break;
-    }
-    case cg::Shape::Labels: {
-        QFont f = font();
-        f.setBold(r.emphasis != cg::Emphasis::Reference);
-        f.setFamilies({QStringLiteral("DejaVu Sans Mono")});
-        p.setFont(f);
-        p.setPen(r.emphasis == cg::Emphasis::Reference ? QColor(0x70, 0x70, 0x70) : pen.color());
-        const QFontMetricsF fm(f);
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < r.points.size(); ++i) {
-            if (!r.points[i]) continue;
-            const QPointF at = pts[k++];
-            const QString t = i < r.texts.size() ? QString::fromStdString(r.texts[i]) : QString();
-            const QRectF box(at.x() - fm.horizontalAdvance(t) / 2 - 3, at.y() - fm.height() / 2,
-                             fm.horizontalAdvance(t) + 6, fm.height());
-            p.fillRect(box, QColor(255, 255, 255, 200));
-            p.drawText(box, Qt::AlignCenter, t);
-        }
-        break;
-    }
-    case cg::Shape::Segments: {
-        p.setPen(pen);
-        p.setBrush(Qt::NoBrush);
-        for (std::size_t i = 0; i + 1 < pts.size(); i += 2) p.drawLine(pts[i], pts[i + 1]);
-        break;
-    }
-    case cg::Shape::Arrows: {
-        pen.setStyle(Qt::SolidLine);
-        p.setPen(pen);
-        for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
-            p.drawLine(pts[i], pts[i + 1]);
-            drawArrowHead(p, pts[i], pts[i + 1]);
-        }
-        break;
-    }
-    }
-}
-
-void PlaneView::drawLegend(QPainter& p) const
-{
-    // Labels carry their own words on the drawing; everything else gets a line here.
-    QList<LegendEntry> entries;
-    for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels)
-            entries.append({d.label, d.colour, d.rec.emphasis, d.rec.shape == cg::Shape::Markers});
-    cgstep::drawLegend(p, font(), entries);
 }
 
 void PlaneView::drawCursorReadout(QPainter& p) const
@@ -371,14 +424,10 @@ int PlaneView::handleAt(QPointF screen) const
 
 void PlaneView::updateCursor(QPointF screen)
 {
-    if (drag_ == Drag::Pan)
-        setCursor(Qt::ClosedHandCursor);
-    else if (drag_ == Drag::Handle || handleAt(screen) >= 0)
-        setCursor(Qt::SizeAllCursor);
-    else if (options_.rubberBand)
-        setCursor(Qt::CrossCursor);
-    else
-        setCursor(Qt::OpenHandCursor);
+    if (drag_ == Drag::Pan) setCursor(Qt::ClosedHandCursor);
+    else if (drag_ == Drag::Handle || handleAt(screen) >= 0) setCursor(Qt::SizeAllCursor);
+    else if (options_.rubberBand) setCursor(Qt::CrossCursor);
+    else setCursor(Qt::OpenHandCursor);
 }
 
 void PlaneView::mousePressEvent(QMouseEvent* e)
@@ -431,16 +480,18 @@ void PlaneView::mouseReleaseEvent(QMouseEvent* e)
     update();
 }
 
-void PlaneView::drawHandles(QPainter& p) const
+void PlaneView::drawHandles(QPainter& p, LabelLayout& labels) const
 {
     if (!options_.dragHandles) return;
+    // A thin square ring around the point, so that the mark inside it keeps its own look.
     for (std::size_t i = 0; i < handles_.size(); ++i) {
         const QPointF at = toScreen({handles_[i].at.x, handles_[i].at.y});
         const bool hot = static_cast<int>(i) == hoverHandle_ || static_cast<int>(i) == dragHandle_;
-        p.setPen(QPen(QColor(0x30, 0x30, 0x30), hot ? 2 : 1.2));
-        p.setBrush(hot ? QColor(0xff, 0xe0, 0x80) : QColor(255, 255, 255, 230));
-        const double r = hot ? 5.5 : 4;
+        const double r = hot ? 10 : 8.5;
+        p.setPen(QPen(QColor(0x30, 0x30, 0x30), hot ? 2 : 1.1));
+        p.setBrush(hot ? QColor(0xff, 0xe0, 0x80, 120) : QColor(Qt::transparent));
         p.drawRect(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
+        labels.block(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
     }
 }
 

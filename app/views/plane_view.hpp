@@ -1,32 +1,31 @@
 // The 2D canvas: a step's points on a grid labelled in world units, y up (or y down for a
-// screen). The wheel zooms about the cursor, a drag pans, a double click fits again. On steps
-// that allow it, the scene's points can be dragged, or a rectangle drawn for the program.
+// screen). It fits the records that matter for the step, leaving a corner free for the legend;
+// the wheel zooms about the cursor, a drag pans, a double click fits again. On steps that allow
+// it, the scene's points can be dragged, or a rectangle drawn for the program.
 #pragma once
 
-#include "core/record.hpp"
 #include "core/scene.hpp"
+#include "views/drawing_style.hpp"
+#include "views/record_painter.hpp"
+#include "views/step_view.hpp"
 
-#include <QColor>
-#include <QHash>
 #include <QRectF>
 #include <QWidget>
 
-#include <functional>
-
 namespace cgstep {
 
-class PlaneView : public QWidget {
+class PlaneView : public QWidget, public StepView {
     Q_OBJECT
 public:
-    using LabelFor = std::function<QString(const QString& name)>;
-
     explicit PlaneView(QWidget* parent = nullptr);
 
-    // The whole run of a lesson: the region "fit" shows for each frame (every step of a frame,
-    // so that nothing jumps from step to step) and the colour of each name, the same on every step.
-    void setLessonSteps(const std::vector<cg::Step>& steps);
-    // What to draw now: the step's points and segments, with the words for their names.
-    void setStep(const cg::Step* step, const LabelFor& label);
+    QWidget* widget() override { return this; }
+    bool shows(const cg::Step& step) const override { return step.options.view != cg::ViewKind::Chart; }
+    void setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor& label) override;
+    void setStep(const cg::Step* step, const LabelFor& label) override;
+    void resetView() override { fit(); }
+    QList<TextBox> textBoxes() const override { return texts_; }
+
     // The scene's draggable points; shown on steps that allow dragging.
     void setHandles(std::vector<cg::Handle> handles);
 
@@ -36,6 +35,7 @@ public:
     QPointF toWorld(QPointF screen) const;
     QRectF visibleWorld() const;
     bool yDown() const { return options_.yDown; }
+    QRectF legendRect() const { return legendRect_; }
 
     QSize sizeHint() const override { return {720, 600}; }
     QSize minimumSizeHint() const override { return {240, 200}; }
@@ -59,26 +59,36 @@ private:
     struct Drawing {
         cg::PointsRecord rec;
         QString label;
-        QColor colour;
+        Style style;
+    };
+    // What a fit must keep in view: the region, sample points of the drawings, the legend's size.
+    struct Fit {
+        QRectF bounds;
+        std::vector<QPointF> samples; // world coordinates
+        QSizeF legend;     // in one column
+        QSizeF legendWide; // in as many columns as the canvas's width holds
     };
     enum class Drag { None, Pan, Handle, Rectangle };
 
+    Fit fitFor(const cg::Step& step) const;
+    QList<LegendEntry> legendEntries() const;
+    QRectF chooseLegendCorner(const QSizeF& size) const;
     void zoomAbout(double factor, QPointF screen);
-    void drawGrid(QPainter& p) const;
-    void drawRecord(QPainter& p, const Drawing& d) const;
-    void drawLegend(QPainter& p) const;
-    void drawHandles(QPainter& p) const;
+    void drawGrid(QPainter& p, LabelLayout& labels) const;
+    void drawHandles(QPainter& p, LabelLayout& labels) const;
     void drawCursorReadout(QPainter& p) const;
-    QColor colourOf(const cg::PointsRecord& rec) const;
     int handleAt(QPointF screen) const;
     void updateCursor(QPointF screen);
 
+    std::vector<cg::Step> steps_;
+    StepLabelFor stepLabel_;
+    Palette palette_;
     std::vector<Drawing> drawings_;
     std::vector<cg::Handle> handles_;
-    QHash<QString, QColor> colours_; // name → colour over the whole lesson
-    QHash<QString, QRectF> bounds_;  // frame → what fit shows
-    QString frame_;                  // the frame on screen
+    LabelFor label_;
+    const cg::Step* step_ = nullptr;
     cg::StepOptions options_;
+    QString frame_; // the named frame on screen, or the step's id
     QPointF centre_{0, 0}; // world point at the widget's centre
     double scale_ = 40;    // pixels per world unit
     bool autoFit_ = true;
@@ -87,6 +97,9 @@ private:
     int dragHandle_ = -1, hoverHandle_ = -1;
     QPointF dragFrom_, dragNow_;
     QPointF cursor_{-1, -1}; // last mouse position, for the coordinate readout
+    QRectF legendRect_;
+    double legendWidth_ = 0; // the width the legend may take in columns; 0 for one column
+    QList<TextBox> texts_;
 };
 
 } // namespace cgstep

@@ -2,7 +2,6 @@
 
 #include "transforms/transform3d.hpp"
 #include "transforms/viewing.hpp"
-#include "views/drawing_style.hpp"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -14,7 +13,29 @@ namespace cgstep {
 
 namespace {
 constexpr double kDistance = 3.2; // camera distance in scene radii
-}
+constexpr double kMargin = 16;
+
+class SpaceProjection : public Projection {
+public:
+    explicit SpaceProjection(const SpaceView& v) : v_(v) {}
+    std::optional<QPointF> point(const cg::Vec3& p) const override
+    {
+        const cg::Vec3 e = v_.toEye(p);
+        if (e.z <= v_.nearPlane()) return std::nullopt;
+        return v_.toPixels(e);
+    }
+    std::optional<QLineF> line(const cg::Vec3& a, const cg::Vec3& b) const override
+    {
+        const auto cut = cg::clipNear(v_.toEye(a), v_.toEye(b), v_.nearPlane());
+        if (!cut) return std::nullopt;
+        return QLineF(v_.toPixels(cut->first), v_.toPixels(cut->second));
+    }
+    bool fills() const override { return false; }
+
+private:
+    const SpaceView& v_;
+};
+} // namespace
 
 SpaceView::SpaceView(QWidget* parent) : QWidget(parent)
 {
@@ -24,22 +45,22 @@ SpaceView::SpaceView(QWidget* parent) : QWidget(parent)
     updateCamera();
 }
 
-void SpaceView::setLessonSteps(const std::vector<cg::Step>& steps)
+void SpaceView::setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor&)
 {
-    colours_ = assignColours(steps);
-    // One bounding sphere over the whole lesson, so that the scene does not jump between steps.
+    palette_.assign(steps);
+    // One bounding box over the whole lesson, so that the scene does not jump between steps.
+    lessonPoints_.clear();
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    bool any = false;
     for (const cg::Step& s : steps)
         for (const cg::Record& r : s.records)
             if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->dim == 3 && !p->table)
                 for (const auto& q : p->points)
                     if (q) {
+                        lessonPoints_.push_back(*q);
                         const double v[3] = {q->x, q->y, q->z};
                         for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
-                        any = true;
                     }
-    if (!any) return;
+    if (lessonPoints_.empty()) return;
     centre_ = {(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2};
     radius_ = std::max(1.0, 0.5 * std::hypot(hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]));
     updateCamera();
@@ -48,11 +69,16 @@ void SpaceView::setLessonSteps(const std::vector<cg::Step>& steps)
 void SpaceView::setStep(const cg::Step* step, const LabelFor& label)
 {
     drawings_.clear();
-    if (step)
+    label_ = label;
+    if (step) {
+        const std::vector<Style> styles = palette_.stepStyles(*step);
+        std::size_t k = 0;
         for (const cg::Record& r : step->records)
-            if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->dim == 3 && !p->table)
-                drawings_.push_back(
-                    {*p, label(QString::fromStdString(p->name)), colourFor(colours_, p->name, p->emphasis)});
+            if (const auto* p = std::get_if<cg::PointsRecord>(&r)) {
+                if (p->dim == 3 && !p->table) drawings_.push_back({*p, label(QString::fromStdString(p->name)), styles[k]});
+                ++k;
+            }
+    }
     update();
 }
 
@@ -77,22 +103,51 @@ void SpaceView::updateCamera()
     update();
 }
 
-cg::Vec3 SpaceView::toEye(const cg::Vec3& w) const
-{
-    return cg::apply(cg::Vec3{w.x - centre_.x, w.y - centre_.y, w.z - centre_.z}, camera_);
-}
+cg::Vec3 SpaceView::toEye(const cg::Vec3& w) const { return cg::apply(w - centre_, camera_); }
 
 QPointF SpaceView::toPixels(const cg::Vec3& e) const
 {
-    // The scene's sphere fills most of the smaller side: f·r/D ≈ 0.45·min(w, h).
-    const double f = zoom_ * 0.48 * std::min(width(), height()) * kDistance;
-    return {width() / 2.0 + f * e.x / e.z, height() / 2.0 - f * e.y / e.z};
+    const double f = zoom_ * fit_;
+    return {width() / 2.0 + offset_.x() + f * e.x / e.z, height() / 2.0 + offset_.y() - f * e.y / e.z};
 }
 
-void SpaceView::drawLine(QPainter& p, cg::Vec3 a, cg::Vec3 b) const
+// The lesson's points as the camera sees them, fitted into the widget with the legend's corner
+// left free: beside the scene (a column) or above it (a row), whichever leaves it larger.
+void SpaceView::fitToView(const QList<LegendEntry>& entries)
 {
-    const auto cut = cg::clipNear(toEye(a), toEye(b), 0.05 * radius_);
-    if (cut) p.drawLine(toPixels(cut->first), toPixels(cut->second));
+    const QSizeF legend = legendSize(entries, font()), wide = legendSize(entries, font(), width() - 2 * kMargin);
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (const cg::Vec3& w : lessonPoints_) {
+        const cg::Vec3 e = toEye(w);
+        if (e.z <= nearPlane()) continue;
+        x0 = std::min(x0, e.x / e.z), x1 = std::max(x1, e.x / e.z);
+        y0 = std::min(y0, e.y / e.z), y1 = std::max(y1, e.y / e.z);
+    }
+    if (x0 > x1) x0 = -1, x1 = 1, y0 = -1, y1 = 1;
+    const double bw = std::max(x1 - x0, 1e-6), bh = std::max(y1 - y0, 1e-6);
+    const double W = width(), H = height(), lw = legend.width(), lh = wide.height();
+    const double col = std::min((W - lw - 3 * kMargin) / bw, (H - 2 * kMargin) / bh);
+    const double row = std::min((W - 2 * kMargin) / bw, (H - lh - 3 * kMargin - 18) / bh);
+    QRectF area;
+    legendWidth_ = col >= row ? 0 : W - 2 * kMargin;
+    if (col >= row) {
+        fit_ = std::max(col, 1.0);
+        area = QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin);
+    } else {
+        fit_ = std::max(row, 1.0);
+        area = QRectF(kMargin, lh + 2 * kMargin, W - 2 * kMargin, H - lh - 3 * kMargin - 18);
+    }
+    // The box's middle at the area's middle (y up in eye units, down in pixels).
+    const QPointF mid((x0 + x1) / 2 * fit_, -(y0 + y1) / 2 * fit_);
+    offset_ = area.center() - QPointF(W / 2, H / 2) - mid;
+}
+
+QList<LegendEntry> SpaceView::legendEntries() const
+{
+    QList<LegendEntry> entries;
+    for (const Drawing& d : drawings_)
+        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    return entries;
 }
 
 void SpaceView::paintEvent(QPaintEvent*)
@@ -100,20 +155,29 @@ void SpaceView::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.fillRect(rect(), QColor(0xfb, 0xfb, 0xfd));
     p.setRenderHint(QPainter::Antialiasing);
-    drawGround(p);
-    for (auto emphasis :
-         {cg::Emphasis::Reference, cg::Emphasis::Intermediate, cg::Emphasis::Result, cg::Emphasis::Highlight})
-        for (const Drawing& d : drawings_)
-            if (d.rec.emphasis == emphasis) drawRecord(p, d);
-    QList<LegendEntry> entries;
-    for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels)
-            entries.append({d.label, d.colour, d.rec.emphasis, d.rec.shape == cg::Shape::Markers});
-    drawLegend(p, font(), entries);
+    const QList<LegendEntry> entries = legendEntries();
+    fitToView(entries);
+    LabelLayout labels(QRectF(rect()).adjusted(2, 2, -2, -2));
+    const QRectF legendBox(QPointF(kMargin * 0.6, kMargin * 0.6), legendSize(entries, font(), legendWidth_));
+    if (!entries.isEmpty()) labels.block(legendBox);
     // Where the camera is, for a teacher who wants the same view again.
+    const QString where = QStringLiteral("\u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(std::lround(theta_)).arg(std::lround(phi_));
+    const QFontMetricsF fm(font());
+    const QRectF whereBox(width() - fm.horizontalAdvance(where) - 12, height() - fm.height() - 8, fm.horizontalAdvance(where) + 4, fm.height());
     p.setPen(QColor(0x70, 0x70, 0x70));
-    p.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignRight | Qt::AlignBottom,
-               QStringLiteral("\u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(std::lround(theta_)).arg(std::lround(phi_)));
+    p.drawText(whereBox, Qt::AlignCenter, where);
+    labels.fixed(whereBox, where);
+
+    drawGround(p);
+    const SpaceProjection proj(*this);
+    RecordPainter painter(p, proj, labels, font(), [this](const std::string& t) { return fillLabelKeys(t, label_); });
+    for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
+        for (const Drawing& d : drawings_)
+            if (d.rec.role == role) painter.draw(d.rec, d.style);
+    labels.place();
+    labels.paint(p);
+    if (!entries.isEmpty()) drawLegend(p, font(), entries, legendBox.topLeft(), &labels, legendWidth_);
+    texts_ = labels.boxes();
 }
 
 void SpaceView::drawGround(QPainter& p) const
@@ -122,70 +186,11 @@ void SpaceView::drawGround(QPainter& p) const
     // unit apart (or 2, 5, 10 when the scene is large), over about half the scene's size.
     const double step = radius_ < 12 ? 1 : radius_ < 30 ? 2 : radius_ < 60 ? 5 : 10;
     const int n = static_cast<int>(std::ceil(0.6 * radius_ / step));
+    const SpaceProjection proj(*this);
     p.setPen(QPen(QColor(0xe4, 0xe4, 0xea), 1));
     for (int i = -n; i <= n; ++i) {
-        drawLine(p, {i * step, -n * step, 0}, {i * step, n * step, 0});
-        drawLine(p, {-n * step, i * step, 0}, {n * step, i * step, 0});
-    }
-}
-
-void SpaceView::drawRecord(QPainter& p, const Drawing& d) const
-{
-    const cg::PointsRecord& r = d.rec;
-    QPen pen = penFor(r.emphasis, d.colour);
-    p.setPen(pen);
-    p.setBrush(Qt::NoBrush);
-    std::vector<cg::Vec3> pts;
-    for (const auto& q : r.points)
-        if (q) pts.push_back(*q);
-    switch (r.shape) {
-    case cg::Shape::Segments:
-    case cg::Shape::Arrows:
-        for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
-            drawLine(p, pts[i], pts[i + 1]);
-            if (r.shape != cg::Shape::Arrows) continue;
-            const cg::Vec3 ea = toEye(pts[i]), eb = toEye(pts[i + 1]);
-            if (ea.z <= 0.05 * radius_ || eb.z <= 0.05 * radius_) continue;
-            drawArrowHead(p, toPixels(ea), toPixels(eb));
-        }
-        break;
-    case cg::Shape::Polygon:
-    case cg::Shape::Polyline: {
-        for (std::size_t i = 0; i + 1 < pts.size(); ++i) drawLine(p, pts[i], pts[i + 1]);
-        if (r.shape == cg::Shape::Polygon && pts.size() > 2) drawLine(p, pts.back(), pts.front());
-        break;
-    }
-    case cg::Shape::Polygons: {
-        const std::size_t g = r.group > 0 ? static_cast<std::size_t>(r.group) : pts.size();
-        for (std::size_t s = 0; s + g <= pts.size(); s += g)
-            for (std::size_t i = 0; i < g; ++i) drawLine(p, pts[s + i], pts[s + (i + 1) % g]);
-        break;
-    }
-    case cg::Shape::Markers:
-    case cg::Shape::Labels: {
-        QFont f = font();
-        f.setBold(r.shape == cg::Shape::Labels || r.emphasis == cg::Emphasis::Highlight);
-        p.setFont(f);
-        std::size_t k = 0;
-        for (std::size_t i = 0; i < r.points.size(); ++i) {
-            if (!r.points[i]) continue;
-            const cg::Vec3 e = toEye(pts[k++]);
-            if (e.z <= 0.05 * radius_) continue;
-            const QPointF at = toPixels(e);
-            const QString text = i < r.texts.size() ? QString::fromStdString(r.texts[i]) : QString();
-            if (r.shape == cg::Shape::Markers) {
-                p.setPen(QPen(Qt::white, 1.5));
-                p.setBrush(pen.color());
-                p.drawEllipse(at, 5.5, 5.5);
-                p.setPen(pen.color().darker(130));
-                p.drawText(at + QPointF(8, -7), text);
-            } else {
-                p.setPen(pen.color().darker(r.emphasis == cg::Emphasis::Reference ? 160 : 110));
-                p.drawText(QRectF(at.x() - 40, at.y() - 12, 80, 24), Qt::AlignCenter, text);
-            }
-        }
-        break;
-    }
+        for (auto l : {proj.line({i * step, -n * step, 0}, {i * step, n * step, 0}), proj.line({-n * step, i * step, 0}, {n * step, i * step, 0})})
+            if (l) p.drawLine(*l);
     }
 }
 

@@ -1,26 +1,30 @@
 // The world view: a step's 3D records (the object, the world's axes, the eye, its axes, the
 // screen plane) seen by a camera of the user's own that orbits the scene with the mouse. The
 // camera is the engine's own viewing transform, so this view is one more use of lesson L06.
+// The scene is fitted to the view, leaving a corner free for the legend.
 #pragma once
 
 #include "core/matrix.hpp"
-#include "core/record.hpp"
+#include "views/drawing_style.hpp"
+#include "views/record_painter.hpp"
+#include "views/step_view.hpp"
 
-#include <QHash>
 #include <QWidget>
-
-#include <functional>
 
 namespace cgstep {
 
-class SpaceView : public QWidget {
+class SpaceView : public QWidget, public StepView {
     Q_OBJECT
 public:
-    using LabelFor = std::function<QString(const QString& name)>;
     explicit SpaceView(QWidget* parent = nullptr);
 
-    void setLessonSteps(const std::vector<cg::Step>& steps);
-    void setStep(const cg::Step* step, const LabelFor& label);
+    QWidget* widget() override { return this; }
+    bool shows(const cg::Step& step) const override { return step.options.view == cg::ViewKind::Space; }
+    void setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor& label) override;
+    void setStep(const cg::Step* step, const LabelFor& label) override;
+    void resetView() override { resetCamera(); }
+    QList<TextBox> textBoxes() const override { return texts_; }
+
     void resetCamera();
     // The camera's direction, as a lesson's eye: θ about Z from X, φ from Z.
     double cameraTheta() const { return theta_; }
@@ -29,6 +33,11 @@ public:
 
     QSize sizeHint() const override { return {560, 600}; }
     QSize minimumSizeHint() const override { return {200, 200}; }
+
+    // World point → eye coordinates of the camera; and eye → widget pixels.
+    cg::Vec3 toEye(const cg::Vec3& world) const;
+    QPointF toPixels(const cg::Vec3& eye) const;
+    double nearPlane() const { return 0.05 * radius_; }
 
 protected:
     void paintEvent(QPaintEvent*) override;
@@ -42,19 +51,17 @@ private:
     struct Drawing {
         cg::PointsRecord rec;
         QString label;
-        QColor colour;
+        Style style;
     };
-    // World point → eye coordinates of the camera; and eye → widget pixels.
-    cg::Vec3 toEye(const cg::Vec3& world) const;
-    QPointF toPixels(const cg::Vec3& eye) const;
     void drawGround(QPainter& p) const;
-    void drawRecord(QPainter& p, const Drawing& d) const;
-    void drawLine(QPainter& p, cg::Vec3 a, cg::Vec3 b) const; // world points, cut at the near plane
-
     void updateCamera();
+    void fitToView(const QList<LegendEntry>& entries);
+    QList<LegendEntry> legendEntries() const;
 
     std::vector<Drawing> drawings_;
-    QHash<QString, QColor> colours_;
+    std::vector<cg::Vec3> lessonPoints_; // every 3D point of the lesson, for a fit that holds still
+    Palette palette_;
+    LabelFor label_;
     cg::Mat4 camera_ = cg::Mat4::identity(); // eyeFromWorld of the camera, about the centre
     cg::Vec3 centre_{0, 0, 0};
     double radius_ = 5;
@@ -62,9 +69,13 @@ private:
     // line of sight and the object are seen apart.
     static constexpr double kTheta = -40, kPhi = 65;
     double theta_ = kTheta, phi_ = kPhi; // degrees
-    double zoom_ = 1;
+    double zoom_ = 1;  // the user's wheel, over the fit
+    double fit_ = 1;   // pixels per unit of d·X/Z that fit the scene beside the legend
+    QPointF offset_;   // where the scene's middle goes, from the widget's centre
+    double legendWidth_ = 0; // the width the legend may take in columns; 0 for one column
     bool dragging_ = false;
     QPointF last_;
+    QList<TextBox> texts_;
 };
 
 } // namespace cgstep

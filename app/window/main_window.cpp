@@ -10,6 +10,7 @@
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
 #include "views/space_view.hpp"
+#include "views/step_view.hpp"
 #include "window/export.hpp"
 
 #include <QAction>
@@ -113,9 +114,8 @@ void MainWindow::buildLayout()
     space_ = new SpaceView;
     plane_ = new PlaneView;
     chart_ = new ChartView;
-    views_->addWidget(space_);
-    views_->addWidget(plane_);
-    views_->addWidget(chart_);
+    stepViews_ = {space_, plane_, chart_};
+    for (StepView* v : stepViews_) views_->addWidget(v->widget());
     views_->setChildrenCollapsible(false);
     space_->hide();
     chart_->hide();
@@ -320,11 +320,8 @@ void MainWindow::onLessonChanged()
             const QSignalBlocker block(lessonList_);
             lessonList_->setCurrentRow(static_cast<int>(i));
         }
-    plane_->fit();
-    space_->resetCamera();
-    // The world view takes the larger share beside the screen view.
-    const int w = std::max(views_->width(), 600);
-    views_->setSizes({w * 3 / 5, w * 2 / 5, w});
+    for (StepView* v : stepViews_) v->resetView();
+    arrangeViews();
     const bool scene = l && l->program->takesScene();
     for (QAction* a : {openSceneAction_, saveSceneAction_, resetSceneAction_}) a->setEnabled(scene);
     retranslate();
@@ -332,9 +329,25 @@ void MainWindow::onLessonChanged()
 
 void MainWindow::onStepsChanged()
 {
-    plane_->setLessonSteps(session_->steps());
-    space_->setLessonSteps(session_->steps());
-    chart_->setLessonSteps(session_->steps());
+    auto label = [this](const cg::Step& s, const QString& name) { return session_->label(s, name); };
+    for (StepView* v : stepViews_) v->setLessonSteps(session_->steps(), label);
+}
+
+// The world view and the screen view side by side when the centre is wide, one above the other
+// when it is tall: each then gets a shape close to its drawing's.
+void MainWindow::arrangeViews()
+{
+    const QSize room = views_->size();
+    views_->setOrientation(room.width() > 1.25 * room.height() ? Qt::Horizontal : Qt::Vertical);
+    const int along = views_->orientation() == Qt::Horizontal ? room.width() : room.height();
+    const int n = std::max(along, 400);
+    views_->setSizes({n * 11 / 20, n * 9 / 20, n});
+}
+
+void MainWindow::resizeEvent(QResizeEvent* e)
+{
+    QMainWindow::resizeEvent(e);
+    arrangeViews();
 }
 
 void MainWindow::onStepChanged()
@@ -342,13 +355,12 @@ void MainWindow::onStepChanged()
     const int i = session_->stepIndex();
     auto label = [this](const QString& name) { return session_->label(name); };
     // A 3D step shows the world beside the screen; a chart step, the chart alone.
-    const cg::ViewKind view = session_->step() ? session_->step()->options.view : cg::ViewKind::Plane;
-    space_->setVisible(view == cg::ViewKind::Space);
-    plane_->setVisible(view != cg::ViewKind::Chart);
-    chart_->setVisible(view == cg::ViewKind::Chart);
-    if (view == cg::ViewKind::Space) space_->setStep(session_->step(), label);
-    if (view == cg::ViewKind::Chart) chart_->setStep(session_->step(), label);
-    plane_->setStep(session_->step(), label);
+    const cg::Step* step = session_->step();
+    for (StepView* v : stepViews_) {
+        const bool shown = step && v->shows(*step);
+        v->widget()->setVisible(shown);
+        if (shown || v == plane_) v->setStep(step, label);
+    }
     plane_->setHandles(session_->handles());
     matrices_->setStep(session_->step(), label);
     text_->setStepText(session_->stepTitle(i), session_->stepBody(i));
@@ -391,7 +403,8 @@ void MainWindow::showProblems(const QList<LessonProblem>& problems)
 
 QImage MainWindow::grabImage(qreal scale) const
 {
-    if (chart_->isVisible()) chart_->prepareGrab(scale);
+    for (StepView* v : stepViews_)
+        if (v->widget()->isVisible()) v->prepareGrab(scale);
     QImage img((QSizeF(size()) * scale).toSize(), QImage::Format_ARGB32_Premultiplied);
     img.setDevicePixelRatio(scale);
     img.fill(palette().window().color());

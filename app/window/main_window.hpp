@@ -17,6 +17,7 @@ namespace cgstep {
 
 class ChartView;
 class LessonSession;
+class StepView;
 class MatrixPanel;
 class ParamPanel;
 class PlaneView;
@@ -72,6 +73,12 @@ private:
     void changeTextSize(int delta);
     void remember();
     QLabel* heading(QWidget* parent);
+    void arrangeViews();
+
+protected:
+    void resizeEvent(QResizeEvent*) override;
+
+private:
 
     const LessonCatalog* catalog_;
     QSettings* settings_;
@@ -83,6 +90,7 @@ private:
     SpaceView* space_ = nullptr;
     ChartView* chart_ = nullptr;
     QSplitter* views_ = nullptr; // the world view, the plane (or screen) and the chart, as a step needs
+    std::vector<StepView*> stepViews_; // every view of a step, in the splitter's order
     MatrixPanel* matrices_ = nullptr;
     ParamPanel* params_ = nullptr;
     StepBar* stepBar_ = nullptr;

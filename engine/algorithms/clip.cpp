@@ -24,9 +24,9 @@ std::string outcodeBits(std::uint8_t c)
     return {c & kTop ? '1' : '0', c & kBottom ? '1' : '0', c & kRight ? '1' : '0', c & kLeft ? '1' : '0'};
 }
 
-void recordWindowRegions(Recorder& rec, const Rect& w)
+void recordWindowRegions(Recorder& rec, const Rect& w, Role codesRole)
 {
-    rec.points("window", corners(w), Shape::Polygon, Emphasis::Reference);
+    rec.points("window", corners(w), Shape::Polygon, Role::Reference);
     // The edges' lines reach a little past the window: enough to show the nine regions.
     const double reach = 0.6 * std::max(w.width(), w.height()), ex = reach, ey = reach;
     const std::array<Vec2, 8> lines = {{{w.xmin, w.ymin - ey},
@@ -37,8 +37,8 @@ void recordWindowRegions(Recorder& rec, const Rect& w)
                                         {w.xmax + ex, w.ymin},
                                         {w.xmin - ex, w.ymax},
                                         {w.xmax + ex, w.ymax}}};
-    rec.points("regions", lines, Shape::Segments, Emphasis::Reference);
-    PointsRecord codes{"region_codes", 2, {}, Shape::Labels, Emphasis::Reference};
+    rec.points("regions", lines, Shape::Segments, Role::Reference);
+    PointsRecord codes{"region_codes", 2, {}, Shape::Labels, codesRole};
     const double xs[3] = {w.xmin - 0.5 * ex, (w.xmin + w.xmax) / 2, w.xmax + 0.5 * ex};
     const double ys[3] = {w.ymin - 0.5 * ey, (w.ymin + w.ymax) / 2, w.ymax + 0.5 * ey};
     for (double y : ys)
@@ -53,18 +53,19 @@ void recordWindowRegions(Recorder& rec, const Rect& w)
 
 namespace {
 
-// The drawings every step of a segment shares: the window, its nine regions, the segment.
-void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2)
+// The drawings every step of a segment shares: the window, its nine regions, the segment (the
+// subject while it is being tested, a ghost once it has been cut).
+void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2, Role segment)
 {
-    recordWindowRegions(rec, w);
+    recordWindowRegions(rec, w, Role::Reference);
     const std::array<Vec2, 2> seg = {p1, p2};
-    rec.points("segment", seg, Shape::Polyline, Emphasis::Reference);
+    rec.points("segment", seg, Shape::Polyline, segment);
 }
 
 void endpointMarkers(Recorder& rec, const char* name, Vec2 p1, std::uint8_t c1, Vec2 p2, std::uint8_t c2,
                      const char* prime)
 {
-    PointsRecord m{name, 2, {}, Shape::Markers, Emphasis::Highlight};
+    PointsRecord m{name, 2, {}, Shape::Markers, Role::Subject};
     m.points = {Vec3{p1.x, p1.y, 0}, Vec3{p2.x, p2.y, 0}};
     m.texts = {std::string("P1") + prime + "  " + outcodeBits(c1), std::string("P2") + prime + "  " + outcodeBits(c2)};
     rec.points(std::move(m));
@@ -82,7 +83,7 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
     const Value seg = static_cast<std::int64_t>(segment);
     if (splitSteps) {
         rec->beginStep(id + ".or", "clip_or", {{"segment", std::to_string(segment + 1)}});
-        drawScene(*rec, w, p1, p2);
+        drawScene(*rec, w, p1, p2, Role::Subject);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
     }
     rec->decision(
@@ -92,7 +93,7 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
     if (orCode == 0) return v;
     if (splitSteps) {
         rec->beginStep(id + ".and", "clip_and", {{"segment", std::to_string(segment + 1)}});
-        drawScene(*rec, w, p1, p2);
+        drawScene(*rec, w, p1, p2, Role::Subject);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
     }
     rec->decision(
@@ -136,7 +137,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     if (rec) {
         rec->beginGroup(id);
         rec->beginStep(id + ".outcodes", "clip_outcodes", {{"segment", segNo}});
-        drawScene(*rec, w, p1, p2);
+        drawScene(*rec, w, p1, p2, Role::Subject);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
         for (int e = 1; e <= 2; ++e) {
             const Vec2 p = e == 1 ? p1 : p2;
@@ -198,9 +199,9 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             const std::string k = std::to_string(r.intersections);
             rec->beginStep(id + ".clip" + k, "clip_edge",
                            {{"segment", segNo}, {"edge", edge}, {"endpoint", first ? "1" : "2"}, {"k", k}});
-            drawScene(*rec, w, given1, given2);
+            drawScene(*rec, w, given1, given2, Role::Ghost);
             const std::array<Vec2, 2> kept = {p1, p2};
-            rec->points("kept", kept, Shape::Polyline, Emphasis::Intermediate);
+            rec->points("kept", kept, Shape::Polyline, Role::Result);
             endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "\u2032");
             rec->scalar(edge[0] == 'T' || edge[0] == 'B' ? "x_new" : "y_new",
                         edge[0] == 'T' || edge[0] == 'B' ? q.x : q.y, formula);
@@ -223,16 +224,16 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     }
     if (rec) {
         rec->beginStep(id + ".result", "clip_result", {{"segment", segNo}});
-        drawScene(*rec, w, given1, given2);
+        drawScene(*rec, w, given1, given2, Role::Ghost);
         if (r.visible) {
             // What the cuts took away, on either side of the visible part.
             std::vector<Vec2> away;
             if (given1 != r.a) away.insert(away.end(), {given1, r.a});
             if (given2 != r.b) away.insert(away.end(), {r.b, given2});
-            if (!away.empty()) rec->points("cut_away", away, Shape::Segments, Emphasis::Intermediate);
+            if (!away.empty()) rec->points("cut_away", away, Shape::Segments, Role::Discarded);
         } else {
             const std::array<Vec2, 2> all = {given1, given2};
-            rec->points("discarded", all, Shape::Polyline, Emphasis::Highlight);
+            rec->points("discarded", all, Shape::Polyline, Role::Discarded);
         }
         rec->segment(SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(segment)}}, r.visible, r.a, r.b});
         rec->endGroup();

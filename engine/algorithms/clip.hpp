@@ -21,8 +21,8 @@ std::uint8_t outcode(Vec2 p, const Rect& window);
 std::string outcodeBits(std::uint8_t code);
 
 // The window, the four lines through its edges that cut the plane into nine regions (fig 2.5),
-// and each region's code.
-void recordWindowRegions(Recorder& rec, const Rect& window);
+// and each region's code (with the role `codes`: the subject on the step that explains them).
+void recordWindowRegions(Recorder& rec, const Rect& window, Role codes);
 
 // What the outcode tests say before any intersection: line 1, lines 2–3, lines 4–6 of fig 2.6.
 enum class OutcodeVerdict { Inside, Outside, Partial };

@@ -9,10 +9,10 @@ void Recorder::beginStep(std::string id, std::string kind, std::vector<std::pair
     steps_.push_back(Step{std::move(id), std::move(kind), group_, std::move(vars), {}, defaults_});
 }
 
-void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis, int group)
+void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, Role role, int group)
 {
     if (!tracing_) return;
-    PointsRecord r{std::move(name), 2, {}, shape, emphasis, group};
+    PointsRecord r{std::move(name), 2, {}, shape, role, group};
     r.points.reserve(pts.size());
     for (Vec2 p : pts) r.points.emplace_back(Vec3{p.x, p.y, 0});
     add(std::move(r));

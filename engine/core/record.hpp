@@ -36,12 +36,13 @@ enum class Shape {
     Labels,   // `texts` written at the points
 };
 
-// What role a drawing plays on its step, from background to the point of the step.
-enum class Emphasis {
-    Reference,    // what the step starts from
-    Intermediate, // a stage on the way
-    Result,       // what the step produces
-    Highlight,    // the one thing to look at (a fixed point, a crossing)
+// The part a drawing plays on its step; the views give each role one look in every lesson.
+enum class Role {
+    Subject,   // what the step is about: the fixed point, the cut, the window tested (boldest)
+    Result,    // what the step produces: the moved figure, the visible part
+    Reference, // what it starts from or measures by: the original, the axes, the window (grey)
+    Ghost,     // a previous stage, or an alternative to compare with (light, dashed)
+    Discarded, // what is thrown away: the parts cut off, a rejected segment (faint)
 };
 
 // 2D or 3D points; a point with no value (nullopt) keeps its place in the list.
@@ -50,7 +51,7 @@ struct PointsRecord {
     int dim = 2;
     std::vector<std::optional<Vec3>> points;
     Shape shape = Shape::Polygon;
-    Emphasis emphasis = Emphasis::Result;
+    Role role = Role::Result;
     int group = 0;                       // vertices per outline for Shape::Polygons
     std::vector<std::string> texts = {}; // one per point, for Markers and Labels
     bool table = false;                  // also listed as a table of coordinates beside the matrices
@@ -93,9 +94,11 @@ enum class ViewKind {
 // How the canvas shows a step and what the user may do on it.
 struct StepOptions {
     ViewKind view = ViewKind::Plane;
-    std::string frame;        // steps of one frame share the canvas's fit region (world, device, …)
-    std::string xAxis, yAxis; // a chart's axis titles, as label ids
-    std::string fitRecord;    // when set, the plane fits this record (the screen's edge), not all
+    // Steps of one named frame share the canvas's region, so that a comparison across them holds
+    // still (the world, the device); a step with none is fitted alone.
+    std::string frame;
+    std::string xAxis, yAxis;     // a chart's axis titles, as label ids
+    std::vector<std::string> fit; // the records the canvas fits (the screen's edge); none: all
     bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
     bool dragHandles = false; // the scene's points can be dragged
     bool rubberBand = false;  // a rectangle dragged on the canvas is handed to the program
@@ -156,7 +159,7 @@ public:
     {
         add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
     }
-    void points(std::string name, std::span<const Vec2> pts, Shape shape, Emphasis emphasis, int group = 0);
+    void points(std::string name, std::span<const Vec2> pts, Shape shape, Role role, int group = 0);
     void points(PointsRecord rec) { add(std::move(rec)); }
     void scalar(std::string name, double value, std::string formula = {});
     void decision(std::string test, Inputs inputs, std::string outcome);

@@ -48,13 +48,13 @@ struct Run {
           T12(T1 * T2), T(T12 * T3)
     {}
 
-    void figure(Emphasis e) { rec.points("figure", F, Shape::Polygon, e); }
+    void figure(Role e) { rec.points("figure", F, Shape::Polygon, e); }
 };
 
 void figureStep(Run& r)
 {
     r.rec.beginStep("figure");
-    r.figure(Emphasis::Result);
+    r.figure(Role::Subject);
 }
 
 // §2.1.1: one 2×2 form applied to every vertex of the figure.
@@ -62,8 +62,8 @@ void twoByTwoStep(Run& r, const char* step, const char* name, const Mat2& m, Sym
 {
     r.rec.beginStep(step);
     r.rec.matrix(name, m, std::move(sym));
-    r.figure(Emphasis::Reference);
-    r.rec.points(result, applyAll(r.F, m), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points(result, applyAll(r.F, m), Shape::Polygon, Role::Result);
 }
 
 // §2.1.1.4: translation is an addition, (x + L, y + M); no 2×2 product gives it.
@@ -71,10 +71,10 @@ void translateAddStep(Run& r)
 {
     const auto moved = translateByAddition(r.F, {r.L, r.M});
     r.rec.beginStep("translate_add");
-    r.figure(Emphasis::Reference);
-    r.rec.points("translated", moved, Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("translated", moved, Shape::Polygon, Role::Result);
     const std::array<Vec2, 2> offset = {r.F[0], moved[0]};
-    r.rec.points("offset", offset, Shape::Arrows, Emphasis::Highlight);
+    r.rec.points("offset", offset, Shape::Arrows, Role::Subject);
 }
 
 // §2.1.2: with (x, y, 1) the same move is a product.
@@ -83,8 +83,8 @@ void homogeneousStep(Run& r)
     const Mat3 Tt = translate(r.L, r.M);
     r.rec.beginStep("homogeneous");
     r.rec.matrix("Tt", Tt, translateSymbolic("L", "M"));
-    r.figure(Emphasis::Reference);
-    r.rec.points("translated", applyAll(r.F, Tt), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("translated", applyAll(r.F, Tt), Shape::Polygon, Role::Result);
 }
 
 void forms3x3Step(Run& r)
@@ -94,10 +94,10 @@ void forms3x3Step(Run& r)
     r.rec.matrix("Tt", Tt, translateSymbolic("L", "M"));
     r.rec.matrix("Ts", Ts, scaleSymbolic("sx", "sy"));
     r.rec.matrix("Tr", Tr, rotateSymbolic("\u03b8"));
-    r.figure(Emphasis::Reference);
-    r.rec.points("translated", applyAll(r.F, Tt), Shape::Polygon, Emphasis::Result);
-    r.rec.points("scaled", applyAll(r.F, Ts), Shape::Polygon, Emphasis::Result);
-    r.rec.points("rotated", applyAll(r.F, Tr), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("translated", applyAll(r.F, Tt), Shape::Polygon, Role::Result);
+    r.rec.points("scaled", applyAll(r.F, Ts), Shape::Polygon, Role::Result);
+    r.rec.points("rotated", applyAll(r.F, Tr), Shape::Polygon, Role::Result);
 }
 
 // §2.1.3: T = T1 · T2 · T3 as printed, T1 = translate(L, M) applied first; one factor a step.
@@ -105,6 +105,7 @@ void compositeStep(Run& r, int factors)
 {
     const std::string c = "cos \u03b8", s = "sin \u03b8";
     r.rec.beginStep("composite_t" + std::to_string(factors));
+    r.rec.options().frame = "composite"; // the stages stay where they were from step to step
     if (factors >= 1) r.rec.matrix("T1", r.T1, r.symT1);
     if (factors >= 2) r.rec.matrix("T2", r.T2, r.symT2);
     if (factors == 2)
@@ -114,13 +115,13 @@ void compositeStep(Run& r, int factors)
         r.rec.product("T", r.T, {"T1", "T2", "T3"}, rotateAboutMinusSymbolic("L", "M", "\u03b8"));
         r.rec.answer("T", r.T);
     }
-    r.figure(Emphasis::Reference);
-    const Emphasis t1 = factors == 1 ? Emphasis::Result : Emphasis::Intermediate;
+    r.figure(Role::Reference);
+    const Role t1 = factors == 1 ? Role::Result : Role::Ghost;
     r.rec.points("after_t1", applyAll(r.F, r.T1), Shape::Polygon, t1);
     if (factors >= 2)
         r.rec.points("after_t2", applyAll(r.F, r.T12), Shape::Polygon,
-                     factors == 2 ? Emphasis::Result : Emphasis::Intermediate);
-    if (factors >= 3) r.rec.points("after_t3", applyAll(r.F, r.T), Shape::Polygon, Emphasis::Result);
+                     factors == 2 ? Role::Result : Role::Ghost);
+    if (factors >= 3) r.rec.points("after_t3", applyAll(r.F, r.T), Shape::Polygon, Role::Result);
 }
 
 // Does M leave p where it is? A decision the student can read: fixed or moved.
@@ -133,10 +134,10 @@ void fixedPointCheck(Recorder& rec, const char* which, Vec2 p, const Mat3& M)
         f.fixed ? "fixed" : "moved");
     const std::array<Vec2, 1> one = {p};
     rec.points(std::string("point_") + which, one, Shape::Markers,
-               f.fixed ? Emphasis::Highlight : Emphasis::Intermediate);
+               f.fixed ? Role::Subject : Role::Result);
     if (!f.fixed) {
         const std::array<Vec2, 2> path = {p, f.image};
-        rec.points(std::string("move_") + which, path, Shape::Arrows, Emphasis::Intermediate);
+        rec.points(std::string("move_") + which, path, Shape::Arrows, Role::Result);
     }
 }
 
@@ -144,9 +145,10 @@ void fixedPointCheck(Recorder& rec, const char* which, Vec2 p, const Mat3& M)
 void fixedPointStep(Run& r)
 {
     r.rec.beginStep("fixed_point");
+    r.rec.options().frame = "composite";
     r.rec.product("T", r.T, {"T1", "T2", "T3"}, rotateAboutMinusSymbolic("L", "M", "\u03b8"));
-    r.figure(Emphasis::Reference);
-    r.rec.points("after_t3", applyAll(r.F, r.T), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("after_t3", applyAll(r.F, r.T), Shape::Polygon, Role::Result);
     fixedPointCheck(r.rec, "minus_lm", {-r.L, -r.M}, r.T);
     fixedPointCheck(r.rec, "plus_lm", {r.L, r.M}, r.T);
 }
@@ -162,8 +164,8 @@ void aboutLmStep(Run& r)
     r.rec.matrix("A3", A3, translateSymbolic("L", "M"));
     r.rec.product("A", A, {"A1", "A2", "A3"}, rotateAboutSymbolic("L", "M", "\u03b8"));
     r.rec.answer("A", A);
-    r.figure(Emphasis::Reference);
-    r.rec.points("about_result", applyAll(r.F, A), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("about_result", applyAll(r.F, A), Shape::Polygon, Role::Result);
     fixedPointCheck(r.rec, "plus_lm", {r.L, r.M}, A);
 }
 
@@ -177,8 +179,8 @@ void scaleAboutStep(Run& r)
     r.rec.matrix("T2", S, scaleSymbolic("sx", "sy"));
     r.rec.matrix("T3", r.T3, r.symT3);
     r.rec.product("T", TS, {"T1", "T2", "T3"}, scaleAboutMinusSymbolic("L", "M", "sx", "sy"));
-    r.figure(Emphasis::Reference);
-    r.rec.points("scaled_about", applyAll(r.F, TS), Shape::Polygon, Emphasis::Result);
+    r.figure(Role::Reference);
+    r.rec.points("scaled_about", applyAll(r.F, TS), Shape::Polygon, Role::Result);
     fixedPointCheck(r.rec, "minus_lm", {-r.L, -r.M}, TS);
 }
 
@@ -189,15 +191,15 @@ void nestSteps(Run& r)
     const Mat3 N = nestMatrix(kNestCentre, r.mu, r.rec.tracer());
     r.rec.answer("N", N);
     const auto squares = nestSquares(kNestFirst, N, r.count);
-    r.rec.points("square0", kNestFirst, Shape::Polygon, Emphasis::Reference);
-    r.rec.points("at_mu", pointsAlongEdges(kNestFirst, r.mu), Shape::Markers, Emphasis::Highlight);
-    r.rec.points("square1", squares[1], Shape::Polygon, Emphasis::Result);
+    r.rec.points("square0", kNestFirst, Shape::Polygon, Role::Reference);
+    r.rec.points("at_mu", pointsAlongEdges(kNestFirst, r.mu), Shape::Markers, Role::Subject);
+    r.rec.points("square1", squares[1], Shape::Polygon, Role::Result);
 
     r.rec.beginStep("nest_many");
     r.rec.product("N", N, {"T1", "T2", "T3", "T4"}, nestMatrixSymbolic());
     std::vector<Vec2> all;
     for (const Square& sq : squares) all.insert(all.end(), sq.begin(), sq.end());
-    r.rec.points("squares", all, Shape::Polygons, Emphasis::Result, 4);
+    r.rec.points("squares", all, Shape::Polygons, Role::Result, 4);
 }
 
 class Transforms2dLesson final : public LessonProgram {

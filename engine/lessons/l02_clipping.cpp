@@ -34,7 +34,7 @@ ClipScene figure26()
 // What the overview steps draw: every segment's ends, and its number at its middle.
 struct Drawing {
     std::vector<Vec2> ends;
-    PointsRecord numbers{"numbers", 2, {}, Shape::Labels, Emphasis::Result};
+    PointsRecord numbers{"numbers", 2, {}, Shape::Labels, Role::Result};
 };
 
 Drawing drawing(const ClipScene& sc)
@@ -53,8 +53,8 @@ Drawing drawing(const ClipScene& sc)
 void windowStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 {
     rec.beginStep("window");
-    rec.points("window", corners(sc.window), Shape::Polygon, Emphasis::Reference);
-    rec.points("segments", d.ends, Shape::Segments, Emphasis::Result);
+    rec.points("window", corners(sc.window), Shape::Polygon, Role::Reference);
+    rec.points("segments", d.ends, Shape::Segments, Role::Result);
     rec.points(d.numbers);
 }
 
@@ -62,8 +62,8 @@ void windowStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 void regionsStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 {
     rec.beginStep("regions");
-    rec.points("segments", d.ends, Shape::Segments, Emphasis::Intermediate);
-    if (rec.tracing()) recordWindowRegions(rec, sc.window);
+    rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
+    if (rec.tracing()) recordWindowRegions(rec, sc.window, Role::Subject);
 }
 
 // Each segment through the outcode tests and its cuts (the steps are clipSegment's own).
@@ -82,9 +82,9 @@ std::vector<Vec2> segmentSteps(Recorder& rec, const ClipScene& sc)
 void summaryStep(Recorder& rec, const ClipScene& sc, const Drawing& d, const std::vector<Vec2>& visible)
 {
     rec.beginStep("summary");
-    rec.points("window", corners(sc.window), Shape::Polygon, Emphasis::Reference);
-    rec.points("segments", d.ends, Shape::Segments, Emphasis::Reference);
-    rec.points("visible_parts", visible, Shape::Segments, Emphasis::Result);
+    rec.points("window", corners(sc.window), Shape::Polygon, Role::Reference);
+    rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
+    rec.points("visible_parts", visible, Shape::Segments, Role::Result);
     rec.points(d.numbers);
 }
 
@@ -112,6 +112,7 @@ public:
         const ClipScene& sc = given ? *given : fallback;
         StepOptions editable;
         editable.dragHandles = true;
+        editable.frame = "scene"; // one view of the window and the segments: nothing moves but what is dragged
         rec.setStepDefaults(editable);
         const Drawing d = drawing(sc);
         windowStep(rec, sc, d);

@@ -57,8 +57,8 @@ void pictureStep(Run& r)
     r.rec.beginStep("picture");
     r.rec.options().frame = "world";
     r.rec.options().rubberBand = true;
-    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Result);
-    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("picture", r.picture(), Shape::Segments, Role::Result);
+    r.rec.points("window", corners(r.window), Shape::Polygon, Role::Subject);
 }
 
 // A window or viewport with no width or height: S1 or S2 is 0 or a division by 0.
@@ -66,7 +66,7 @@ void degenerateStep(Run& r)
 {
     r.rec.beginStep("degenerate");
     r.rec.options().frame = "world";
-    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("window", corners(r.window), Shape::Polygon, Role::Subject);
     r.rec.decision("window_extent",
                    {{"width", r.window.width()},
                     {"height", r.window.height()},
@@ -82,10 +82,10 @@ void toOriginStep(Run& r, const ViewportFromWindow& m)
     r.rec.beginStep("to_origin");
     r.rec.options().frame = "world";
     r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
-    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Reference);
-    r.rec.points("moved", applyAll(r.picture(), m.Tw), Shape::Segments, Emphasis::Result);
+    r.rec.points("picture", r.picture(), Shape::Segments, Role::Ghost);
+    r.rec.points("moved", applyAll(r.picture(), m.Tw), Shape::Segments, Role::Result);
     r.rec.points("window_moved", applyAll(std::span<const Vec2>(corners(r.window)), m.Tw), Shape::Polygon,
-                 Emphasis::Highlight);
+                 Role::Subject);
 }
 
 void scaleStep(Run& r, const ViewportFromWindow& m)
@@ -96,9 +96,9 @@ void scaleStep(Run& r, const ViewportFromWindow& m)
     scalars(r.rec, m);
     r.rec.matrix("Tw", m.Tw, translateSymbolic(kMinus + "Xwmin", kMinus + "Ywmin"));
     r.rec.matrix("S", m.S, scaleSymbolic("S1", "S2"));
-    r.rec.points("scaled", applyAll(r.picture(), TwS), Shape::Segments, Emphasis::Result);
+    r.rec.points("scaled", applyAll(r.picture(), TwS), Shape::Segments, Role::Result);
     r.rec.points("window_scaled", applyAll(std::span<const Vec2>(corners(r.window)), TwS), Shape::Polygon,
-                 Emphasis::Highlight);
+                 Role::Subject);
 }
 
 void toViewportStep(Run& r, const ViewportFromWindow& m)
@@ -108,8 +108,8 @@ void toViewportStep(Run& r, const ViewportFromWindow& m)
     scalars(r.rec, m);
     chain(r.rec, m);
     r.rec.answer("W", m.W);
-    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Emphasis::Highlight);
-    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Emphasis::Result);
+    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Role::Subject);
+    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Role::Result);
     r.rec.decision("aspect", {{"S1", m.S1}, {"S2", m.S2}}, undistorted(m) ? "undistorted" : "distorted");
 }
 
@@ -126,10 +126,10 @@ void distortionStep(Run& r, const ViewportFromWindow& m)
     r.rec.scalar("s", std::min(m.S1, m.S2), "s = min(S1, S2)");
     r.rec.product("W", m.W, {"Tw", "S", "Tv"});
     r.rec.product("Wu", Wu, {"Tw", "Su", "Tvu"});
-    r.rec.points("viewport", corners(v), Shape::Polygon, Emphasis::Reference);
-    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Emphasis::Result);
-    r.rec.points("viewport_beside", corners(beside), Shape::Polygon, Emphasis::Reference);
-    r.rec.points("mapped_uniform", applyAll(r.picture(), Wu), Shape::Segments, Emphasis::Result);
+    r.rec.points("viewport", corners(v), Shape::Polygon, Role::Reference);
+    r.rec.points("mapped", applyAll(r.picture(), m.W), Shape::Segments, Role::Result);
+    r.rec.points("viewport_beside", corners(beside), Shape::Polygon, Role::Reference);
+    r.rec.points("mapped_uniform", applyAll(r.picture(), Wu), Shape::Segments, Role::Result);
     r.rec.decision("aspect", {{"S1", m.S1}, {"S2", m.S2}}, undistorted(m) ? "undistorted" : "distorted");
 }
 
@@ -145,12 +145,12 @@ void flipStep(Run& r, const ViewportFromWindow& m)
     r.rec.matrix("O", O, translateSymbolic("L", "M"));
     r.rec.product("Ws", WFO, {"W", "F", "O"});
     r.rec.answer("Ws", WFO);
-    r.rec.points("screen", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("screen", corners({0, 0, 640, 480}), Shape::Polygon, Role::Reference);
     r.rec.points("viewport_on_screen", applyAll(std::span<const Vec2>(corners(r.viewport)), F * O), Shape::Polygon,
-                 Emphasis::Highlight);
-    r.rec.points("on_screen", applyAll(r.picture(), WFO), Shape::Segments, Emphasis::Result);
+                 Role::Subject);
+    r.rec.points("on_screen", applyAll(r.picture(), WFO), Shape::Segments, Role::Result);
     const std::array<Vec2, 1> origin = {{{L, M}}};
-    r.rec.points("viewport_origin", origin, Shape::Markers, Emphasis::Highlight);
+    r.rec.points("viewport_origin", origin, Shape::Markers, Role::Subject);
 }
 
 // Dots that are not square: the factor SCF on x makes a circle come out round.
@@ -163,9 +163,9 @@ void aspectStep(Run& r)
     r.rec.scalar("dot_width", d.width / d.dotsAcross, "H / Nh");
     r.rec.scalar("dot_height", d.height / d.dotsDown, "V / Nv");
     r.rec.scalar("SCF", scf, "SCF = (V / Nv) / (H / Nh)");
-    r.rec.points("screen", corners({0, 0, d.width * unit, d.height * unit}), Shape::Polygon, Emphasis::Reference);
-    r.rec.points("circle_plain", circleOnDisplay(d, 1, {0, 0}, unit), Shape::Polygon, Emphasis::Intermediate);
-    r.rec.points("circle_scf", circleOnDisplay(d, scf, {0, 0}, unit), Shape::Polygon, Emphasis::Result);
+    r.rec.points("screen", corners({0, 0, d.width * unit, d.height * unit}), Shape::Polygon, Role::Reference);
+    r.rec.points("circle_plain", circleOnDisplay(d, 1, {0, 0}, unit), Shape::Polygon, Role::Ghost);
+    r.rec.points("circle_scf", circleOnDisplay(d, scf, {0, 0}, unit), Shape::Polygon, Role::Result);
     r.rec.decision("square_dots", {{"display", d.id}, {"SCF", scf}},
                    std::abs(scf - 1) < 1e-12 ? "square"
                    : scf > 1                 ? "tall"
@@ -178,7 +178,7 @@ void aspectAllStep(Run& r)
     r.rec.beginStep("aspect_all");
     r.rec.options().frame = "physical_all";
     std::vector<Vec2> plain, fixed, screens;
-    PointsRecord names{"display_names", 2, {}, Shape::Labels, Emphasis::Reference};
+    PointsRecord names{"display_names", 2, {}, Shape::Labels, Role::Reference};
     for (std::size_t i = 0; i < displays().size(); ++i) {
         const Display& e = displays()[i];
         const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1150.0 : 0.0};
@@ -192,9 +192,9 @@ void aspectAllStep(Run& r)
         names.texts.push_back(e.id + "  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
                               "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
     }
-    r.rec.points("screens", screens, Shape::Polygons, Emphasis::Reference, 4);
-    r.rec.points("circle_plain", plain, Shape::Segments, Emphasis::Intermediate);
-    r.rec.points("circle_scf", fixed, Shape::Segments, Emphasis::Result);
+    r.rec.points("screens", screens, Shape::Polygons, Role::Reference, 4);
+    r.rec.points("circle_plain", plain, Shape::Segments, Role::Ghost);
+    r.rec.points("circle_scf", fixed, Shape::Segments, Role::Result);
     r.rec.points(std::move(names));
 }
 
@@ -204,12 +204,12 @@ void zoomSelectStep(Run& r, const std::vector<Rect>& zooms)
     r.rec.beginStep("zoom_select");
     r.rec.options().frame = "world";
     r.rec.options().rubberBand = true;
-    r.rec.points("picture", r.picture(), Shape::Segments, Emphasis::Result);
-    r.rec.points("window", corners(r.window), Shape::Polygon, Emphasis::Highlight);
+    r.rec.points("picture", r.picture(), Shape::Segments, Role::Result);
+    r.rec.points("window", corners(r.window), Shape::Polygon, Role::Reference);
     std::vector<Vec2> zoomCorners;
     for (const Rect& z : zooms)
         for (Vec2 c : corners(z)) zoomCorners.push_back(c);
-    r.rec.points("zoom_windows", zoomCorners, Shape::Polygons, Emphasis::Intermediate, 4);
+    r.rec.points("zoom_windows", zoomCorners, Shape::Polygons, Role::Subject, 4);
 }
 
 // Zoom k: the zoom window to the viewport, and what falls outside clipped away (L02's code).
@@ -223,8 +223,8 @@ void zoomStep(Run& r, std::size_t k, const Rect& zoom)
     scalars(r.rec, *z, true);
     chain(r.rec, *z, true);
     r.rec.answer("W", z->W);
-    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Emphasis::Highlight);
-    r.rec.points("zoomed", clipSegments(applyAll(r.picture(), z->W), r.viewport), Shape::Segments, Emphasis::Result);
+    r.rec.points("viewport", corners(r.viewport), Shape::Polygon, Role::Reference);
+    r.rec.points("zoomed", clipSegments(applyAll(r.picture(), z->W), r.viewport), Shape::Segments, Role::Result);
 }
 
 class ScreenLesson final : public LessonProgram {

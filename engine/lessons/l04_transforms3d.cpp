@@ -30,7 +30,7 @@ struct Run {
         recordWorldAxes(rec, 5);
         recordScreenEdge(rec, viewer.S);
     }
-    void drawHouse(const char* name, const Mat4& m, Emphasis e) const
+    void drawHouse(const char* name, const Mat4& m, Role e) const
     {
         recordWireframe(rec, name, h, applyAll(h.vertices, m), e, &viewer);
     }
@@ -56,11 +56,11 @@ void coordsStep(Run& r)
                    !back.phiDefined     ? "origin"
                    : !back.thetaDefined ? "pole"
                                         : "defined");
-    record3(r.rec, "P", {P}, Shape::Markers, Emphasis::Highlight, {"P"});
+    record3(r.rec, "P", {P}, Shape::Markers, Role::Subject, {"P"});
     r.rec.answer("P", {P.x, P.y, P.z});
     const Vec3 foot{P.x, P.y, 0};
-    record3(r.rec, "radius", {{0, 0, 0}, P}, Shape::Segments, Emphasis::Result);
-    record3(r.rec, "construction", {{0, 0, 0}, foot, foot, P}, Shape::Segments, Emphasis::Intermediate);
+    record3(r.rec, "radius", {{0, 0, 0}, P}, Shape::Segments, Role::Result);
+    record3(r.rec, "construction", {{0, 0, 0}, foot, foot, P}, Shape::Segments, Role::Reference);
 }
 
 // §2.2.1: the three parts of a 4×4 matrix, shown on the sequence's composite.
@@ -71,8 +71,8 @@ void matrixPartsStep(Run& r)
     r.rec.product("M", seq, {"Rz", "Rx", "Tt"},
                   {"A", "B", "C", "0", "D", "E", "F", "0", "G", "H", "I", "0", "L", "M", "N", "1"});
     r.frame();
-    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
-    r.drawHouse("transformed", seq, Emphasis::Result);
+    r.drawHouse("house", Mat4::identity(), Role::Reference);
+    r.drawHouse("transformed", seq, Role::Result);
 }
 
 // One basic transform on its own, applied to every vertex of the house.
@@ -81,8 +81,8 @@ void singleStep(Run& r, const char* step, const char* name, const Mat4& m, Symbo
     r.rec.beginStep(step);
     r.rec.matrix(name, m, std::move(sym));
     r.frame();
-    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
-    r.drawHouse("transformed", m, Emphasis::Result);
+    r.drawHouse("house", Mat4::identity(), Role::Reference);
+    r.drawHouse("transformed", m, Role::Result);
 }
 
 // A sequence, left factor first: turn about Z, then about X, then move.
@@ -96,10 +96,10 @@ void sequenceStep(Run& r)
     r.rec.product("M", seq, {"Rz", "Rx", "Tt"});
     r.rec.answer("M", seq);
     r.frame();
-    r.drawHouse("house", Mat4::identity(), Emphasis::Reference);
-    r.drawHouse("after_rz", r.Rz, Emphasis::Intermediate);
-    r.drawHouse("after_rzrx", r.Rz * r.Rx, Emphasis::Intermediate);
-    r.drawHouse("transformed", seq, Emphasis::Result);
+    r.drawHouse("house", Mat4::identity(), Role::Reference);
+    r.drawHouse("after_rz", r.Rz, Role::Ghost);
+    r.drawHouse("after_rzrx", r.Rz * r.Rx, Role::Ghost);
+    r.drawHouse("transformed", seq, Role::Result);
 }
 
 class Transforms3dLesson final : public LessonProgram {

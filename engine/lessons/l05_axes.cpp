@@ -24,7 +24,7 @@ struct Run {
     }
     void movedAxes(Vec3 at, const Mat4& turn, double length) const
     {
-        recordAxes(rec, "new_axes", at, turnedAxes(turn), length, 1.1 * length, Emphasis::Result,
+        recordAxes(rec, "new_axes", at, turnedAxes(turn), length, 1.1 * length, Role::Subject,
                    {"X\u2032", "Y\u2032", "Z\u2032"});
     }
 };
@@ -50,8 +50,8 @@ void moveAxesStep(Run& r)
                    Pp.x == Pa.x ? "agrees" : "loses_x");
     r.frame();
     r.movedAxes(r.origin, Mat4::identity(), 3);
-    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Highlight, {"P"});
-    record3(r.rec, "to_new_origin", {r.origin, r.P}, Shape::Segments, Emphasis::Intermediate);
+    record3(r.rec, "P", {r.P}, Shape::Markers, Role::Result, {"P"});
+    record3(r.rec, "to_new_origin", {r.origin, r.P}, Shape::Segments, Role::Reference);
 }
 
 // Fig 2.10: axes turned by −α about Z; P, held still, is then at P · Rz(+α).
@@ -66,8 +66,8 @@ void turnAxesStep(Run& r)
                    "by_inverse");
     r.frame();
     r.movedAxes({0, 0, 0}, rotateZ(-r.a), 5);
-    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Highlight, {"P"});
-    recordWireframe(r.rec, "house", house(), house().vertices, Emphasis::Reference, &r.viewer);
+    record3(r.rec, "P", {r.P}, Shape::Markers, Role::Result, {"P"});
+    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
 }
 
 // The same numbers the other way: axes still, P turned by +α. P's coordinates along the
@@ -83,11 +83,11 @@ void turnPointsStep(Run& r)
     r.rec.decision("same_numbers", {{"x_axes", read.x}, {"y_axes", read.y}, {"x_new", Pt.x}, {"y_new", Pt.y}},
                    same ? "equal" : "differ");
     r.frame();
-    record3(r.rec, "P", {r.P}, Shape::Markers, Emphasis::Reference, {"P"});
-    record3(r.rec, "P_turned", {Pt}, Shape::Markers, Emphasis::Highlight, {"P\u2032"});
+    record3(r.rec, "P", {r.P}, Shape::Markers, Role::Ghost, {"P"});
+    record3(r.rec, "P_turned", {Pt}, Shape::Markers, Role::Subject, {"P\u2032"});
     r.rec.answer("P_turned", {Pt.x, Pt.y, Pt.z});
-    recordWireframe(r.rec, "house", house(), house().vertices, Emphasis::Reference, &r.viewer);
-    recordWireframe(r.rec, "house_turned", house(), applyAll(house().vertices, Rp), Emphasis::Result, &r.viewer);
+    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
+    recordWireframe(r.rec, "house_turned", house(), applyAll(house().vertices, Rp), Role::Result, &r.viewer);
 }
 
 class AxesLesson final : public LessonProgram {

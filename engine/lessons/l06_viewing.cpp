@@ -48,14 +48,14 @@ struct Run {
     {
         recordWorldAxes(rec, 5);
         recordScreenEdge(rec, S);
-        recordWireframe(rec, "house", h, h.vertices, Emphasis::Result, &eye);
-        record3(rec, "eye_position", {f.at}, Shape::Markers, Emphasis::Highlight, {"E"});
-        record3(rec, "line_of_sight", {f.at, {0, 0, 0}}, Shape::Segments, Emphasis::Reference);
+        recordWireframe(rec, "house", h, h.vertices, Role::Result, &eye);
+        record3(rec, "eye_position", {f.at}, Shape::Markers, Role::Reference, {"E"});
+        record3(rec, "line_of_sight", {f.at, {0, 0, 0}}, Shape::Segments, Role::Reference);
     }
     // The axes a point has reached after C = T1·…·Tk, drawn at the eye.
     void eyeAxes(const Mat4& C) const
     {
-        recordAxes(rec, "eye_axes", f.at, frameAxes(C), axisLength, 1.15 * axisLength, Emphasis::Result,
+        recordAxes(rec, "eye_axes", f.at, frameAxes(C), axisLength, 1.15 * axisLength, Role::Subject,
                    {"Xe", "Ye", "Ze"});
     }
     // The house's edges as the eye sees them, cut at the near plane, at screen distance d.
@@ -81,15 +81,15 @@ void centralStep(Run& r)
     eyeDecision(r.rec, Pe, 9);
     recordWorldAxes(r.rec, 5);
     recordScreenEdge(r.rec, r.S);
-    recordWireframe(r.rec, "house", r.h, r.h.vertices, Emphasis::Result, &c);
-    record3(r.rec, "eye_position", {f.at}, Shape::Markers, Emphasis::Highlight, {"E"});
-    record3(r.rec, "screen_plane", screenCorners(f, r.d, r.S), Shape::Polygon, Emphasis::Intermediate);
-    record3(r.rec, "ray", {f.at, P}, Shape::Segments, Emphasis::Highlight);
+    recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Result, &c);
+    record3(r.rec, "eye_position", {f.at}, Shape::Markers, Role::Reference, {"E"});
+    record3(r.rec, "screen_plane", screenCorners(f, r.d, r.S), Shape::Polygon, Role::Reference);
+    record3(r.rec, "ray", {f.at, P}, Shape::Segments, Role::Subject);
     if (s) {
-        record3(r.rec, "ray_point", {P, worldOfScreenPoint(f, r.d, *s)}, Shape::Markers, Emphasis::Highlight,
+        record3(r.rec, "ray_point", {P, worldOfScreenPoint(f, r.d, *s)}, Shape::Markers, Role::Subject,
                 {"P", "P\u2032"});
         const std::array<Vec2, 1> pt = {*s};
-        r.rec.points("ray_point", pt, Shape::Markers, Emphasis::Highlight);
+        r.rec.points("ray_point", pt, Shape::Markers, Role::Subject);
     }
 }
 
@@ -138,7 +138,7 @@ void t4Step(Run& r)
     r.rec.decision("printed_bottom_row", {{"Ze", 0.0}, {"D", D}}, "misses_D");
     r.scene();
     r.eyeAxes(r.v.T);
-    record3(r.rec, "screen_plane", screenCorners(r.f, r.d, r.S), Shape::Polygon, Emphasis::Intermediate);
+    record3(r.rec, "screen_plane", screenCorners(r.f, r.d, r.S), Shape::Polygon, Role::Reference);
 }
 
 // Xe, Ye, Ze of every vertex; a vertex at or behind the eye is reported, not divided.
@@ -146,7 +146,7 @@ void eyeCoordsStep(Run& r)
 {
     r.rec.beginStep("eye_coords");
     r.rec.product("T", r.v.T, {"T1", "T2", "T3", "T4"}, viewTSymbolic());
-    PointsRecord eye{"eye", 3, {}, Shape::Markers, Emphasis::Result};
+    PointsRecord eye{"eye", 3, {}, Shape::Markers, Role::Result};
     eye.table = true;
     for (const Vec3& e : r.E) eye.points.emplace_back(e);
     r.rec.points(eye);
@@ -159,7 +159,7 @@ void eyeCoordsStep(Run& r)
 void screenPointStep(Run& r)
 {
     r.rec.beginStep("screen_point");
-    PointsRecord screen{"screen", 2, {}, Shape::Markers, Emphasis::Highlight};
+    PointsRecord screen{"screen", 2, {}, Shape::Markers, Role::Subject};
     screen.table = true;
     std::vector<double> answer;
     for (std::size_t i = 0; i < r.E.size(); ++i) {
@@ -172,7 +172,7 @@ void screenPointStep(Run& r)
     r.rec.answer("screen", answer);
     for (std::size_t i = 0; i < r.E.size(); ++i) eyeDecision(r.rec, r.E[i], static_cast<int>(i), false);
     r.scene();
-    record3(r.rec, "screen_plane", screenCorners(r.f, r.d, r.S), Shape::Polygon, Emphasis::Intermediate);
+    record3(r.rec, "screen_plane", screenCorners(r.f, r.d, r.S), Shape::Polygon, Role::Reference);
 }
 
 // §2.2.3.3, fig 2.14: size by d/S, like a lens's focal length; the screen's edge is ±1.
@@ -182,13 +182,13 @@ void lensStep(Run& r)
     r.rec.options().frame = "unit";
     r.rec.scalar("d_over_S", r.d / r.S, "d / S = " + formulaNumber(r.d) + " / " + formulaNumber(r.S));
     recordWorldAxes(r.rec, 5);
-    recordWireframe(r.rec, "house", r.h, r.h.vertices, Emphasis::Reference, nullptr);
-    record3(r.rec, "eye_position", {r.f.at}, Shape::Markers, Emphasis::Highlight, {"E"});
+    recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Reference, nullptr);
+    record3(r.rec, "eye_position", {r.f.at}, Shape::Markers, Role::Reference, {"E"});
     recordScreenEdge(r.rec, 1);
     const auto edges = r.screenEdges();
     for (auto [name, k] : {std::pair{"lens_wide", 0.5}, std::pair{"lens_normal", 1.0}, std::pair{"lens_tele", 2.0}})
         r.rec.points(name, applyAll(std::span<const Vec2>(edges), scale(k / r.S, k / r.S)), Shape::Segments,
-                     k == 1.0 ? Emphasis::Result : Emphasis::Intermediate);
+                     k == 1.0 ? Role::Result : Role::Ghost);
 }
 
 // To pixels: centre (L, M) = (320, 240) on a 640 × 480 screen, y down.
@@ -198,17 +198,17 @@ void pixelsStep(Run& r)
     r.rec.beginStep("pixels");
     r.rec.options().frame = "pixels";
     r.rec.options().yDown = true;
-    r.rec.options().fitRecord = "screen_640";
+    r.rec.options().fit = {"screen_640"};
     r.rec.scalar("L", L, "L = 640 / 2");
     r.rec.scalar("M", M, "M = 480 / 2");
-    r.rec.points("screen_640", corners({0, 0, 640, 480}), Shape::Polygon, Emphasis::Reference);
+    r.rec.points("screen_640", corners({0, 0, 640, 480}), Shape::Polygon, Role::Reference);
     const auto edges = r.screenEdges();
     std::vector<Vec2> px;
     for (Vec2 q : applyAll(std::span<const Vec2>(edges), scale(1 / r.S, 1 / r.S)))
         px.push_back(pixelFromUnitScreen(q, L, M));
-    r.rec.points("house_pixels", px, Shape::Segments, Emphasis::Result);
+    r.rec.points("house_pixels", px, Shape::Segments, Role::Result);
     recordWorldAxes(r.rec, 5);
-    recordWireframe(r.rec, "house", r.h, r.h.vertices, Emphasis::Reference, nullptr);
+    recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Reference, nullptr);
 }
 
 // The parallel projection as the limit: D and d grow together, the picture stops changing size with depth.
@@ -217,15 +217,15 @@ void parallelStep(Run& r)
     r.rec.beginStep("parallel");
     recordWorldAxes(r.rec, 5);
     recordScreenEdge(r.rec, r.S);
-    recordWireframe(r.rec, "house", r.h, r.h.vertices, Emphasis::Reference, nullptr);
+    recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Reference, nullptr);
     for (auto [name, k] : {std::pair{"perspective", 1.0}, std::pair{"farther", 4.0}}) {
         const Viewer far{r.theta, r.phi, k * r.D, k * r.d, r.S, 0.1 * k * r.d};
         r.rec.points(name, projectSegments(r.h.edgePoints(applyAll(r.h.vertices, far.v().T)), k * r.d, 0.1 * k * r.d),
-                     Shape::Segments, Emphasis::Intermediate);
+                     Shape::Segments, Role::Ghost);
     }
     std::vector<Vec2> par;
     for (const Vec3& q : r.h.edgePoints(r.E)) par.push_back(parallelProject(q, r.d / r.D));
-    r.rec.points("parallel", par, Shape::Segments, Emphasis::Result);
+    r.rec.points("parallel", par, Shape::Segments, Role::Result);
 }
 
 class ViewingLesson final : public LessonProgram {

@@ -51,8 +51,8 @@ void sizeWithDepthStep(Recorder& rec)
         persp.push_back({ze, 1 / ze});
         par.push_back({ze, 1.0 / 10});
     }
-    rec.points("perspective_size", persp, Shape::Polyline, Emphasis::Result);
-    rec.points("parallel_size", par, Shape::Polyline, Emphasis::Intermediate);
+    rec.points("perspective_size", persp, Shape::Polyline, Role::Result);
+    rec.points("parallel_size", par, Shape::Polyline, Role::Ghost);
 }
 
 void degenerateStep(Recorder& rec, const DepthMap& m)
@@ -67,9 +67,9 @@ void normaliseStep(Recorder& rec, const DepthMap& m)
 {
     chartStep(rec, "normalise", "axis.ze", "axis.zprime");
     constants(rec, m);
-    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Emphasis::Result);
+    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Role::Result);
     const std::array<Vec2, 2> ends = {{{m.K1, m.normalised(m.K1)}, {m.K2, m.normalised(m.K2)}}};
-    rec.points("ends", ends, Shape::Markers, Emphasis::Highlight);
+    rec.points("ends", ends, Shape::Markers, Role::Subject);
     rec.decision("ends", {{"at_K1", ends[0].y}, {"at_K2", ends[1].y}},
                  std::abs(ends[0].y) < 1e-12 && std::abs(ends[1].y - 1) < 1e-12 ? "zero_and_one" : "off");
 }
@@ -79,15 +79,15 @@ void precisionStep(Recorder& rec, const DepthMap& m, int levels)
 {
     chartStep(rec, "precision", "axis.ze", "axis.zprime");
     constants(rec, m);
-    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Emphasis::Reference);
+    rec.points("zprime", zPrimeCurve(m), Shape::Polyline, Role::Reference);
     std::vector<Vec2> steps, ticks;
     for (int k = 0; k <= levels; ++k) {
         const double zp = double(k) / levels, ze = m.depthAt(zp);
         steps.push_back({ze, zp});
         ticks.push_back({ze, 0});
     }
-    rec.points("levels", steps, Shape::Markers, Emphasis::Highlight);
-    rec.points("level_depths", ticks, Shape::Markers, Emphasis::Result);
+    rec.points("levels", steps, Shape::Markers, Role::Subject);
+    rec.points("level_depths", ticks, Shape::Markers, Role::Result);
     const double half = m.depthAt(0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
     rec.scalar("ze_half", half, "Ze(Z\u2032 = \u00bd) = 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
     rec.scalar("share_half", (half - m.K1) / (m.K2 - m.K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
@@ -106,7 +106,7 @@ void reciprocalStep(Recorder& rec, const DepthMap& m)
     constants(rec, m);
     std::vector<Vec2> line;
     for (const Vec2& q : zPrimeCurve(m)) line.push_back({1 / q.x, q.y});
-    rec.points("zprime_of_inverse", line, Shape::Polyline, Emphasis::Result);
+    rec.points("zprime_of_inverse", line, Shape::Polyline, Role::Result);
 }
 
 class DepthLesson final : public LessonProgram {

@@ -28,12 +28,12 @@ void recordWorldAxes(Recorder& rec, double length);
 
 // `points` as a 3D record, and, with a viewer, as its 2D screen picture under the same name:
 // each edge through T, cut at the near plane, then (d·Xe/Ze, d·Ye/Ze).
-void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Emphasis emphasis,
+void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Role role,
                  const Viewer* viewer);
 
 // The same for a wireframe whose vertices are at `at` (the house moved by some matrix).
 void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w, const std::vector<Vec3>& at,
-                     Emphasis emphasis, const Viewer* viewer);
+                     Role role, const Viewer* viewer);
 
 // The screen's edge, ±S about the centre in screen units: what the screen view fits.
 void recordScreenEdge(Recorder& rec, double S);
@@ -41,10 +41,10 @@ void recordScreenEdge(Recorder& rec, double S);
 // Three arrows from `at` along `axes`, `length` long, named at their tips by `names`
 // (`tip` lengths out): the moved axes of L05, the eye's axes of L06.
 void recordAxes(Recorder& rec, const std::string& name, Vec3 at, const std::array<Vec3, 3>& axes, double length,
-                double tip, Emphasis e, std::vector<std::string> names);
+                double tip, Role e, std::vector<std::string> names);
 
 // A 3D point record (markers, arrows, a polygon) with `texts` when given.
-void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Emphasis emphasis,
+void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Role role,
              std::vector<std::string> texts = {});
 
 } // namespace cg

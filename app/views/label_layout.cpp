@@ -1,0 +1,111 @@
+#include "views/label_layout.hpp"
+
+#include <QFontMetricsF>
+#include <QPainter>
+
+#include <cmath>
+
+namespace cgstep {
+
+namespace {
+
+constexpr double kPad = 2; // white space kept around a text
+
+// The candidate boxes for a text of size `s` about `a`: on it (when centred), then the eight
+// places around it at distance r, then farther rings (reached with a leader line).
+QList<QRectF> candidates(QPointF a, QSizeF s, double r, bool centred)
+{
+    QList<QRectF> out;
+    const double w = s.width(), h = s.height();
+    if (centred) out << QRectF(a.x() - w / 2, a.y() - h / 2, w, h);
+    for (double k : {1.0, 2.2, 3.6, 5.2, 7.0}) {
+        const double d = r * k + 2;
+        // Up-right first, as a hand labels a point; then right, down-right, up-left, left, …
+        const QPointF tl[] = {{a.x() + d * 0.7, a.y() - d * 0.7 - h}, {a.x() + d, a.y() - h / 2},
+                              {a.x() + d * 0.7, a.y() + d * 0.7},     {a.x() - d * 0.7 - w, a.y() - d * 0.7 - h},
+                              {a.x() - d - w, a.y() - h / 2},         {a.x() - d * 0.7 - w, a.y() + d * 0.7},
+                              {a.x() - w / 2, a.y() - d - h},         {a.x() - w / 2, a.y() + d}};
+        for (QPointF p : tl) out << QRectF(p, s);
+    }
+    return out;
+}
+
+double overlap(const QRectF& a, const QRectF& b)
+{
+    const QRectF i = a.intersected(b);
+    return i.isEmpty() ? 0 : i.width() * i.height();
+}
+
+} // namespace
+
+bool LabelLayout::isFree(const QRectF& r) const
+{
+    const QRectF padded = r.adjusted(-kPad, -kPad, kPad, kPad);
+    if (!bounds_.contains(r)) return false;
+    for (const QRectF& b : blocks_)
+        if (padded.intersects(b)) return false;
+    for (const TextBox& f : fixed_)
+        if (padded.intersects(f.rect)) return false;
+    for (const Placed& p : placed_)
+        if (padded.intersects(p.box)) return false;
+    return true;
+}
+
+void LabelLayout::place()
+{
+    placed_.clear();
+    for (const Label& l : requests_) {
+        const QFontMetricsF fm(l.font);
+        const QSizeF size(fm.horizontalAdvance(l.text) + 2 * kPad, fm.height());
+        const QList<QRectF> options = candidates(l.anchor, size, l.clearance, l.centred);
+        int chosen = -1;
+        for (int i = 0; i < options.size() && chosen < 0; ++i)
+            if (isFree(options[i])) chosen = i;
+        if (chosen < 0) {
+            // Nowhere free: the place that covers least of the others (a crowded drawing).
+            double best = 1e300;
+            for (int i = 0; i < options.size(); ++i) {
+                double cover = bounds_.contains(options[i]) ? 0 : 1e6;
+                for (const TextBox& f : fixed_) cover += overlap(options[i], f.rect);
+                for (const Placed& p : placed_) cover += overlap(options[i], p.box);
+                if (cover < best) best = cover, chosen = i;
+            }
+        }
+        const int firstRing = l.centred ? 9 : 8;
+        placed_.append({l, options[chosen], chosen >= firstRing});
+    }
+}
+
+void LabelLayout::paint(QPainter& p) const
+{
+    p.save();
+    for (const Placed& d : placed_) {
+        if (d.leader) {
+            // From the mark's edge to the nearest point of the label's box.
+            const QPointF a = d.label.anchor;
+            const QPointF to(std::clamp(a.x(), d.box.left(), d.box.right()), std::clamp(a.y(), d.box.top(), d.box.bottom()));
+            const QPointF dir = to - a;
+            const double len = std::hypot(dir.x(), dir.y());
+            if (len > d.label.clearance) {
+                p.setPen(QPen(d.label.colour.lighter(130), 1));
+                p.drawLine(a + dir * (d.label.clearance / len), to);
+            }
+        }
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 255, 255, 215));
+        p.drawRoundedRect(d.box, 3, 3);
+        p.setFont(d.label.font);
+        p.setPen(d.label.colour);
+        p.drawText(d.box, Qt::AlignCenter, d.label.text);
+    }
+    p.restore();
+}
+
+QList<TextBox> LabelLayout::boxes() const
+{
+    QList<TextBox> out = fixed_;
+    for (const Placed& d : placed_) out.append({d.box, d.label.text});
+    return out;
+}
+
+} // namespace cgstep

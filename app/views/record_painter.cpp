@@ -1,0 +1,255 @@
+#include "views/record_painter.hpp"
+
+#include "session/number_format.hpp"
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QPainterPath>
+
+#include <cmath>
+
+namespace cgstep {
+
+namespace {
+constexpr double kFirstVertex = 3.8; // the dot on an outline's first vertex
+
+std::vector<cg::Vec3> present(const cg::PointsRecord& r)
+{
+    std::vector<cg::Vec3> out;
+    for (const auto& q : r.points)
+        if (q) out.push_back(*q);
+    return out;
+}
+} // namespace
+
+void RecordPainter::arrowHead(QPainter& p, QPointF from, QPointF to)
+{
+    const QPointF dir = to - from;
+    const double len = std::hypot(dir.x(), dir.y());
+    if (len < 4) return;
+    const QPointF u = dir / len, n(-u.y(), u.x());
+    const double w = std::max(4.5, p.pen().widthF() * 1.8), l = std::max(11.0, p.pen().widthF() * 4);
+    p.save();
+    p.setPen(Qt::NoPen);
+    p.setBrush(p.pen().color());
+    p.drawPolygon(QPolygonF{to, to - l * u + w * n, to - l * u - w * n});
+    p.restore();
+}
+
+void RecordPainter::marker(QPainter& p, QPointF at, const Style& s)
+{
+    p.save();
+    p.setPen(QPen(Qt::white, 1.5));
+    p.setBrush(s.colour);
+    const double r = s.marker;
+    switch (s.glyph) {
+    case 1: p.drawRect(QRectF(at.x() - r * 0.9, at.y() - r * 0.9, 1.8 * r, 1.8 * r)); break;
+    case 2: p.drawPolygon(QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.2, 0), at + QPointF(0, r * 1.2), at + QPointF(-r * 1.2, 0)}); break;
+    case 3: p.drawPolygon(QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.1, r * 0.8), at + QPointF(-r * 1.1, r * 0.8)}); break;
+    default: p.drawEllipse(at, r, r); break;
+    }
+    p.restore();
+}
+
+void RecordPainter::outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst)
+{
+    if (pts.size() < 2) return;
+    // A filled region when every vertex is on screen (2D); else its edges one by one.
+    QPolygonF poly;
+    bool whole = proj_.fills();
+    for (const auto& q : pts)
+        if (auto a = proj_.point(q)) poly << *a;
+        else whole = false;
+    p_.setPen(s.pen());
+    if (whole) {
+        p_.setBrush(s.fill);
+        p_.drawPolygon(poly);
+    } else {
+        for (std::size_t i = 0; i < pts.size(); ++i)
+            if (auto l = proj_.line(pts[i], pts[(i + 1) % pts.size()])) p_.drawLine(*l);
+    }
+    if (markFirst)
+        if (auto a = proj_.point(pts.front())) {
+            p_.setPen(Qt::NoPen);
+            p_.setBrush(s.colour);
+            p_.drawEllipse(*a, kFirstVertex, kFirstVertex);
+        }
+}
+
+void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
+{
+    const std::vector<cg::Vec3> pts = present(r);
+    if (pts.empty()) return;
+    p_.save();
+    p_.setBrush(Qt::NoBrush);
+    switch (r.shape) {
+    case cg::Shape::Polygon: outline(pts, s, true); break;
+    case cg::Shape::Polygons: {
+        const std::size_t g = r.group > 0 ? static_cast<std::size_t>(r.group) : pts.size();
+        Style thin = s;
+        thin.fill = Qt::transparent;
+        thin.width = std::min(s.width, 1.8);
+        for (std::size_t i = 0; i + g <= pts.size(); i += g)
+            outline(std::vector<cg::Vec3>(pts.begin() + static_cast<long>(i), pts.begin() + static_cast<long>(i + g)), thin, false);
+        break;
+    }
+    case cg::Shape::Polyline:
+        p_.setPen(s.pen());
+        for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+            if (auto l = proj_.line(pts[i], pts[i + 1])) p_.drawLine(*l);
+        break;
+    case cg::Shape::Segments:
+    case cg::Shape::Arrows: {
+        QPen pen = s.pen();
+        if (r.shape == cg::Shape::Arrows) pen.setStyle(Qt::SolidLine);
+        p_.setPen(pen);
+        for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
+            const auto l = proj_.line(pts[i], pts[i + 1]);
+            if (!l) continue;
+            p_.drawLine(*l);
+            // The head only where the arrow's tip itself is seen.
+            if (r.shape == cg::Shape::Arrows && proj_.point(pts[i + 1])) arrowHead(p_, l->p1(), l->p2());
+        }
+        break;
+    }
+    case cg::Shape::Markers: markers(r, s); break;
+    case cg::Shape::Labels: labels(r, s); break;
+    }
+    p_.restore();
+}
+
+void RecordPainter::markers(const cg::PointsRecord& r, const Style& s)
+{
+    QFont f = font_;
+    f.setBold(s.bold);
+    for (std::size_t i = 0; i < r.points.size(); ++i) {
+        if (!r.points[i]) continue;
+        const auto at = proj_.point(*r.points[i]);
+        if (!at) continue;
+        marker(p_, *at, s);
+        const double reach = s.marker * 1.25 + 1;
+        labels_.block(QRectF(at->x() - reach, at->y() - reach, 2 * reach, 2 * reach));
+        const auto& q = *r.points[i];
+        const QString t = i < r.texts.size() ? text_(r.texts[i])
+                          : r.dim == 2       ? QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3))
+                                             : QString();
+        if (!t.isEmpty()) labels_.request({*at, t, f, s.colour.darker(125), reach, false});
+    }
+}
+
+void RecordPainter::labels(const cg::PointsRecord& r, const Style& s)
+{
+    QFont f = font_;
+    f.setBold(s.bold);
+    const QColor c = r.role == cg::Role::Reference ? QColor(0x60, 0x60, 0x60) : s.colour.darker(115);
+    for (std::size_t i = 0; i < r.points.size() && i < r.texts.size(); ++i) {
+        if (!r.points[i]) continue;
+        if (const auto at = proj_.point(*r.points[i])) labels_.request({*at, text_(r.texts[i]), f, c, 8, true});
+    }
+}
+
+void RecordPainter::swatch(QPainter& p, cg::Shape shape, const Style& s, const QRectF& box)
+{
+    p.save();
+    const double y = box.center().y();
+    const QPointF a(box.left() + 2, y), b(box.right() - 2, y);
+    switch (shape) {
+    case cg::Shape::Markers: {
+        Style small = s;
+        small.marker = std::min(s.marker, box.height() / 2 - 1);
+        marker(p, box.center(), small);
+        break;
+    }
+    case cg::Shape::Arrows: {
+        QPen pen = s.pen();
+        pen.setStyle(Qt::SolidLine);
+        p.setPen(pen);
+        p.drawLine(a, b);
+        arrowHead(p, a, b);
+        break;
+    }
+    case cg::Shape::Polygon:
+        p.setPen(s.pen());
+        p.setBrush(s.fill);
+        p.drawRect(QRectF(a.x() + 3, box.top() + 2, b.x() - a.x() - 3, box.height() - 4));
+        p.setPen(Qt::NoPen);
+        p.setBrush(s.colour);
+        p.drawEllipse(QPointF(a.x() + 3, box.bottom() - 2), kFirstVertex * 0.8, kFirstVertex * 0.8);
+        break;
+    default:
+        p.setPen(s.pen());
+        p.drawLine(a, b);
+        break;
+    }
+    p.restore();
+}
+
+QFont legendFont(const QFont& viewFont)
+{
+    QFont f = viewFont;
+    f.setPointSizeF(viewFont.pointSizeF() * 0.92);
+    return f;
+}
+
+namespace {
+constexpr double kSwatch = 30, kSwatchGap = 8, kInset = 8, kColumnGap = 18;
+
+struct LegendGrid {
+    double entryWidth = 0, line = 0;
+    int columns = 1, rows = 0;
+    QSizeF size;
+};
+
+LegendGrid legendGrid(const QList<LegendEntry>& entries, const QFont& f, double maxWidth)
+{
+    LegendGrid g;
+    if (entries.isEmpty()) return g;
+    const QFontMetricsF fm(f);
+    double text = 0;
+    for (const LegendEntry& e : entries) text = std::max(text, fm.horizontalAdvance(e.label));
+    g.entryWidth = kSwatch + kSwatchGap + text + 2;
+    g.line = std::max(fm.height() + 3, 18.0);
+    const int n = static_cast<int>(entries.size());
+    if (maxWidth > 0)
+        g.columns = std::clamp(static_cast<int>((maxWidth - 2 * kInset + kColumnGap) / (g.entryWidth + kColumnGap)), 1, n);
+    g.rows = (n + g.columns - 1) / g.columns;
+    g.columns = (n + g.rows - 1) / g.rows; // as few columns as that many rows need
+    g.size = {2 * kInset + g.columns * g.entryWidth + (g.columns - 1) * kColumnGap, g.line * g.rows + 8};
+    return g;
+}
+} // namespace
+
+QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, double maxWidth)
+{
+    return legendGrid(entries, legendFont(viewFont), maxWidth).size;
+}
+
+QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at, LabelLayout* labels,
+                  double maxWidth)
+{
+    if (entries.isEmpty()) return {};
+    const QFont font = legendFont(viewFont);
+    const QFontMetricsF fm(font);
+    const LegendGrid g = legendGrid(entries, font, maxWidth);
+    const QRectF box(at, g.size);
+    p.save();
+    p.setPen(QPen(QColor(0, 0, 0, 50), 1));
+    p.setBrush(QColor(255, 255, 255, 235));
+    p.drawRoundedRect(box, 6, 6);
+    p.setFont(font);
+    for (int i = 0; i < entries.size(); ++i) {
+        const LegendEntry& e = entries[i];
+        const int col = i / g.rows, row = i % g.rows;
+        const double x = box.left() + kInset + col * (g.entryWidth + kColumnGap), y = box.top() + 4 + row * g.line;
+        RecordPainter::swatch(p, e.shape, e.style, QRectF(x, y + g.line / 2 - 8, kSwatch, 16));
+        const QRectF text(x + kSwatch + kSwatchGap, y + (g.line - fm.height()) / 2, fm.horizontalAdvance(e.label) + 2, fm.height());
+        p.setPen(QColor(0x20, 0x20, 0x20));
+        p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter, e.label);
+        if (labels) labels->fixed(text, e.label);
+    }
+    p.restore();
+    if (labels) labels->block(box);
+    return box;
+}
+
+} // namespace cgstep

@@ -1,0 +1,74 @@
+// One painter for the points records of a step, used by the 2D canvas and the 3D world view
+// alike: outlines, polylines, segments, arrows, markers and labels in their role's style, with
+// every text handed to the label layout. The legend's swatches are drawn by the same code.
+#pragma once
+
+#include "core/record.hpp"
+#include "views/drawing_style.hpp"
+#include "views/label_layout.hpp"
+
+#include <QLineF>
+#include <QList>
+#include <QPointF>
+
+#include <functional>
+#include <optional>
+
+class QPainter;
+
+namespace cgstep {
+
+// How a view puts record coordinates on screen: a point (or nothing, behind the eye), and a
+// segment cut to what can be seen.
+class Projection {
+public:
+    virtual ~Projection() = default;
+    virtual std::optional<QPointF> point(const cg::Vec3& p) const = 0;
+    virtual std::optional<QLineF> line(const cg::Vec3& a, const cg::Vec3& b) const = 0;
+    // Whether outlines may be filled (a 2D shape; a 3D outline seen at a slant is not a region).
+    virtual bool fills() const { return true; }
+};
+
+// The words of a record's texts: "{display.cga} 640×200" → "CGA 640×200".
+using TextFor = std::function<QString(const std::string& text)>;
+
+class RecordPainter {
+public:
+    RecordPainter(QPainter& p, const Projection& proj, LabelLayout& labels, const QFont& font, TextFor text)
+        : p_(p), proj_(proj), labels_(labels), font_(font), text_(std::move(text))
+    {
+    }
+    void draw(const cg::PointsRecord& r, const Style& s);
+
+    // A legend swatch for a drawing of `shape` in `s`, inside `box`.
+    static void swatch(QPainter& p, cg::Shape shape, const Style& s, const QRectF& box);
+    static void marker(QPainter& p, QPointF at, const Style& s);
+    static void arrowHead(QPainter& p, QPointF from, QPointF to);
+
+private:
+    void outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst);
+    void markers(const cg::PointsRecord& r, const Style& s);
+    void labels(const cg::PointsRecord& r, const Style& s);
+
+    QPainter& p_;
+    const Projection& proj_;
+    LabelLayout& labels_;
+    QFont font_;
+    TextFor text_;
+};
+
+// A legend: one entry per drawing that is not a label, in the same style as its mark.
+struct LegendEntry {
+    QString label;
+    cg::Shape shape;
+    Style style;
+};
+// The legend's font (a little smaller than the view's), the size it needs in as many columns as
+// fit in `maxWidth` (one when none is given), and the legend drawn with its top left at `at`.
+// Each entry's text box goes to `labels` as fixed, so that nothing is placed over it.
+QFont legendFont(const QFont& viewFont);
+QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, double maxWidth = 0);
+QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at, LabelLayout* labels,
+                  double maxWidth = 0);
+
+} // namespace cgstep
