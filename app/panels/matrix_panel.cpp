@@ -42,7 +42,20 @@ QFont MatrixView::symbolFont() const
     return f;
 }
 
-double MatrixView::captionHeight() const { return QFontMetricsF(font()).height() + 4; }
+QFont MatrixView::captionFont() const
+{
+    QFont f = font();
+    f.setPointSizeF(font().pointSizeF() * 0.9);
+    return f;
+}
+
+// The caption wraps to the panel's width rather than losing its end.
+double MatrixView::captionHeight() const
+{
+    const QRectF r = QFontMetricsF(captionFont()).boundingRect(QRectF(0, 0, std::max(40, captionWidth_), 1e5),
+                                                               Qt::TextWordWrap, caption_);
+    return r.height() + 4;
+}
 
 MatrixView::Grid MatrixView::measure(const QStringList& cells, const QFont& f) const
 {
@@ -113,6 +126,7 @@ int MatrixView::heightFor(bool wide) const
 
 void MatrixView::setAvailableWidth(int w)
 {
+    captionWidth_ = w;
     wide_ = wideWidth() + 8 <= w;
     const int need = static_cast<int>(std::ceil(wide_ ? wideWidth() : narrowWidth())) + 8;
     size_ = QSize(need, heightFor(wide_));
@@ -154,12 +168,10 @@ void MatrixView::paintEvent(QPaintEvent*)
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.setRenderHint(QPainter::TextAntialiasing);
-    QFont captionFont = font();
-    captionFont.setPointSizeF(font().pointSizeF() * 0.9);
-    p.setFont(captionFont);
+    p.setFont(captionFont());
     p.setPen(kCaption);
-    p.drawText(QRectF(0, 0, width(), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter,
-               QFontMetricsF(captionFont).elidedText(caption_, Qt::ElideRight, width()));
+    p.drawText(QRectF(0, 0, std::max(40, captionWidth_), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+               caption_);
 
     const Grid n = measure(numbers_, numberFont());
     const bool hasSym = !symbols_.isEmpty();
@@ -293,13 +305,13 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             }
         }
     }
-    layOutMatrices();
     scalars_->setText(scalars.join(QStringLiteral("<br/>")));
     scalars_->setVisible(!scalars.isEmpty());
     values_->setText(lines.join(QStringLiteral("<br/>")));
     values_->setVisible(!lines.isEmpty());
     hasContent_ = count > 0 || !lines.isEmpty() || !scalars.isEmpty();
     empty_->setVisible(!hasContent_);
+    refit();
 }
 
 QList<MatrixView*> MatrixPanel::matrixViews() const { return findChildren<MatrixView*>(); }
@@ -314,10 +326,49 @@ void MatrixPanel::layOutMatrices()
     for (MatrixView* v : matrixViews()) v->setAvailableWidth(w);
 }
 
+int MatrixPanel::contentHeight(int width) const
+{
+    int h = layout()->contentsMargins().top() + layout()->contentsMargins().bottom();
+    const int inner = width - layout()->contentsMargins().left() - layout()->contentsMargins().right();
+    int shown = 0;
+    for (QWidget* w : {static_cast<QWidget*>(scalars_), static_cast<QWidget*>(values_), static_cast<QWidget*>(empty_)})
+        if (!w->isHidden()) h += w->heightForWidth(inner), ++shown;
+    for (MatrixView* v : matrixViews()) {
+        h += v->sizeHint().height() + matrices_->spacing(), ++shown;
+        if (v->sizeHint().width() > inner) h += 100000; // too wide: it would need a scroll bar too
+    }
+    return h + layout()->spacing() * std::max(0, shown - 1);
+}
+
+// The largest text size, from the window's own down to two thirds of it, at which everything fits.
+void MatrixPanel::refit()
+{
+    if (fitting_) return;
+    fitting_ = true;
+    const QWidget* area = parentWidget() ? parentWidget() : this;
+    const QFont base = window() ? window()->font() : font();
+    for (double s : {1.0, 0.93, 0.86, 0.8, 0.74, 0.68}) {
+        scale_ = s;
+        QFont f = base;
+        f.setPointSizeF(base.pointSizeF() * s);
+        setFont(f);
+        layOutMatrices();
+        if (contentHeight(area->width()) <= area->height()) break;
+    }
+    fitting_ = false;
+}
+
 void MatrixPanel::resizeEvent(QResizeEvent* e)
 {
     QWidget::resizeEvent(e);
     layOutMatrices();
+}
+
+bool MatrixPanel::eventFilter(QObject* o, QEvent* e)
+{
+    // The room is the scroll area's viewport: refit when it changes size.
+    if (o == parentWidget() && e->type() == QEvent::Resize) refit();
+    return QWidget::eventFilter(o, e);
 }
 
 void MatrixPanel::changeEvent(QEvent* e)

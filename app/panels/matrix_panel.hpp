@@ -1,6 +1,8 @@
 // Every matrix of the step, painted as a matrix: its caption, its name, its symbolic form and
 // its numbers for the current parameters (a product names its factors); then the step's
-// scalars and decisions in words.
+// scalars and decisions in words. The panel fits its room: each matrix on one row or stacked,
+// and when even that is too tall, everything a little smaller, so that no result of the step
+// is ever scrolled out of sight at the window's usual sizes.
 #pragma once
 
 #include "core/record.hpp"
@@ -48,11 +50,13 @@ private:
     QFont numberFont() const;
     QFont symbolFont() const;
     double captionHeight() const;
+    QFont captionFont() const;
 
     cg::MatrixRecord m_;
     QString caption_;
     QStringList numbers_, symbols_;
     bool wide_ = true;
+    int captionWidth_ = 100000;
     QSize size_;
 };
 
@@ -65,19 +69,29 @@ public:
     void setStep(const cg::Step* step, const LabelFor& label);
     QList<MatrixView*> matrixViews() const;
     QString valuesText() const; // the scalars and decisions as shown
+    // The text size the panel settled on to fit its room, as a fraction of the window's.
+    double fitScale() const { return scale_; }
+    // Lays the content out again for the room the scroll area gives (after a text size change).
+    void refit();
+    // The height the content needs at `width` at the window's own text size.
+    int naturalHeight(int width) const { return contentHeight(width); }
 
 protected:
     void changeEvent(QEvent*) override;
     void resizeEvent(QResizeEvent*) override;
+    bool eventFilter(QObject* o, QEvent* e) override;
 
 private:
     void retranslate();
     void layOutMatrices();
+    int contentHeight(int width) const;
     QVBoxLayout* matrices_;
     QLabel* scalars_;
     QLabel* values_; // decisions
     QLabel* empty_;
     bool hasContent_ = false;
+    bool fitting_ = false;
+    double scale_ = 1;
 };
 
 } // namespace cgstep

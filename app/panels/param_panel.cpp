@@ -22,6 +22,10 @@ ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent
     outer->setContentsMargins(8, 4, 8, 8);
     form_ = new QFormLayout;
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // A label keeps to one line (a Thai label wrapped leaves orphans such as "x)"); when label
+    // and field do not fit side by side, the field goes under its label.
+    form_->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    form_->setVerticalSpacing(4);
     form_->setLabelAlignment(Qt::AlignLeft | Qt::AlignVCenter);
     outer->addLayout(form_);
     none_ = new QLabel(this);
@@ -70,7 +74,6 @@ void ParamPanel::rebuild(const QStringList& names)
     for (const QString& name : names) {
         const cg::ParamSpec* spec = lesson->program->param(name.toStdString());
         auto* label = new QLabel(labelFor(name), this);
-        label->setWordWrap(true);
         if (spec->kind == cg::ParamKind::Choice) {
             auto* combo = new QComboBox(this);
             combo->setObjectName(QStringLiteral("param_") + name);
@@ -86,7 +89,7 @@ void ParamPanel::rebuild(const QStringList& names)
         auto* slider = new QSlider(Qt::Horizontal, this);
         slider->setRange(static_cast<int>(std::lround(spec->min / spec->step)),
                          static_cast<int>(std::lround(spec->max / spec->step)));
-        slider->setMinimumWidth(110);
+        slider->setMinimumWidth(90);
         auto* spin = new QDoubleSpinBox(this);
         spin->setRange(spec->min, spec->max);
         spin->setSingleStep(spec->step);
@@ -94,7 +97,7 @@ void ParamPanel::rebuild(const QStringList& names)
         if (spec->kind == cg::ParamKind::Angle) spin->setSuffix(QStringLiteral("\u00b0"));
         spin->setKeyboardTracking(false);
         spin->setObjectName(QStringLiteral("param_") + name);
-        spin->setMinimumWidth(86);
+        spin->setMinimumWidth(80);
         auto* field = new QWidget(this);
         auto* h = new QHBoxLayout(field);
         h->setContentsMargins(0, 0, 0, 0);

@@ -25,6 +25,7 @@ public:
     void refresh();
     QDoubleSpinBox* spinBox(const QString& name) const;
     QComboBox* comboBox(const QString& name) const;
+    int rowCount() const { return static_cast<int>(rows_.size()); }
 
 protected:
     void changeEvent(QEvent*) override;

@@ -46,7 +46,7 @@ MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidge
 
     if (settings_) {
         restoreGeometry(settings_->value(QStringLiteral("window/geometry")).toByteArray());
-        columns_->restoreState(settings_->value(QStringLiteral("window/columns")).toByteArray());
+        if (settings_->value(QStringLiteral("window/presentation")).toBool()) setPresentation(true);
     }
     if (!settings_ || settings_->value(QStringLiteral("window/geometry")).isNull()) resize(1440, 900);
 
@@ -80,27 +80,61 @@ QLabel* MainWindow::heading(QWidget* parent)
     return l;
 }
 
+// Left: the lessons over the step's text. Centre: the views of the step over its parameters.
+// Right: the matrices and values. In the presentation layout the lessons fold away and the text
+// and the values share one narrower column at the right, in a larger font.
 void MainWindow::buildLayout()
 {
-    // Left: lessons over the lesson text. Centre: the canvas. Right: matrices over parameters.
-    auto* left = new QSplitter(Qt::Vertical);
-    auto* lessonsBox = new QWidget;
-    auto* lv = column(lessonsBox);
-    lessonsHeading_ = heading(lessonsBox);
+    columns_ = new QSplitter(Qt::Horizontal);
+    columns_->addWidget(buildLessonColumn());
+    columns_->addWidget(buildCentre());
+    columns_->addWidget(buildValuesColumn());
+    columns_->setStretchFactor(0, 0);
+    columns_->setStretchFactor(1, 1);
+    columns_->setStretchFactor(2, 0);
+    columns_->setChildrenCollapsible(false);
+
+    auto* body = new QWidget;
+    auto* bv = column(body);
+    bv->addWidget(columns_, 1);
+    auto* line = new QFrame;
+    line->setFrameShape(QFrame::HLine);
+    line->setStyleSheet(QStringLiteral("color: #ccc"));
+    bv->addWidget(line);
+    stepBar_ = new StepBar;
+    bv->addWidget(stepBar_);
+    setCentralWidget(body);
+    connectViews();
+}
+
+QWidget* MainWindow::buildLessonColumn()
+{
+    leftColumn_ = new QWidget;
+    auto* v = column(leftColumn_);
+    lessonsBox_ = new QWidget;
+    auto* lv = column(lessonsBox_);
+    lessonsHeading_ = heading(lessonsBox_);
     lv->addWidget(lessonsHeading_);
     lessonList_ = new QListWidget;
     lessonList_->setFocusPolicy(Qt::NoFocus);
     lessonList_->setFrameShape(QFrame::NoFrame);
     lessonList_->setWordWrap(true);
+    lessonList_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    lessonList_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     lv->addWidget(lessonList_);
-    left->addWidget(lessonsBox);
+    v->addWidget(lessonsBox_);
+    auto* rule = new QFrame;
+    rule->setFrameShape(QFrame::HLine);
+    rule->setStyleSheet(QStringLiteral("color: #d8d8d8"));
+    v->addWidget(rule);
     text_ = new TextPanel;
     text_->setFocusPolicy(Qt::NoFocus);
-    left->addWidget(text_);
-    left->setStretchFactor(0, 1);
-    left->setStretchFactor(1, 4);
-    left->setSizes({150, 650});
+    v->addWidget(text_, 1);
+    return leftColumn_;
+}
 
+QWidget* MainWindow::buildCentre()
+{
     auto* centre = new QWidget;
     auto* cv = column(centre);
     problems_ = new QLabel;
@@ -120,11 +154,28 @@ void MainWindow::buildLayout()
     space_->hide();
     chart_->hide();
     cv->addWidget(views_, 1);
+    // The parameters under the drawing they change, as many rows as they need.
+    paramsBox_ = new QWidget;
+    auto* pv = column(paramsBox_);
+    auto* rule = new QFrame;
+    rule->setFrameShape(QFrame::HLine);
+    rule->setStyleSheet(QStringLiteral("color: #d8d8d8"));
+    pv->addWidget(rule);
+    paramsHeading_ = heading(paramsBox_);
+    pv->addWidget(paramsHeading_);
+    params_ = new ParamPanel(session_);
+    pv->addWidget(params_);
+    cv->addWidget(paramsBox_, 0);
+    return centre;
+}
 
-    // The parameters take the room their rows need; the matrices take the rest.
-    auto* right = new QWidget;
-    auto* rv = column(right);
-    matricesHeading_ = heading(right);
+QWidget* MainWindow::buildValuesColumn()
+{
+    rightColumn_ = new QSplitter(Qt::Vertical);
+    rightColumn_->setChildrenCollapsible(false);
+    valuesBox_ = new QWidget;
+    auto* rv = column(valuesBox_);
+    matricesHeading_ = heading(valuesBox_);
     rv->addWidget(matricesHeading_);
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
@@ -132,37 +183,14 @@ void MainWindow::buildLayout()
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     matrices_ = new MatrixPanel;
     scroll->setWidget(matrices_);
+    scroll->viewport()->installEventFilter(matrices_);
     rv->addWidget(scroll, 1);
-    auto* rule = new QFrame;
-    rule->setFrameShape(QFrame::HLine);
-    rule->setStyleSheet(QStringLiteral("color: #d8d8d8"));
-    rv->addWidget(rule);
-    paramsHeading_ = heading(right);
-    rv->addWidget(paramsHeading_);
-    params_ = new ParamPanel(session_);
-    rv->addWidget(params_, 0);
+    rightColumn_->addWidget(valuesBox_);
+    return rightColumn_;
+}
 
-    columns_ = new QSplitter(Qt::Horizontal);
-    columns_->addWidget(left);
-    columns_->addWidget(centre);
-    columns_->addWidget(right);
-    columns_->setStretchFactor(0, 0);
-    columns_->setStretchFactor(1, 1);
-    columns_->setStretchFactor(2, 0);
-    columns_->setSizes({310, 670, 460});
-    columns_->setChildrenCollapsible(false);
-
-    auto* body = new QWidget;
-    auto* bv = column(body);
-    bv->addWidget(columns_, 1);
-    auto* line = new QFrame;
-    line->setFrameShape(QFrame::HLine);
-    line->setStyleSheet(QStringLiteral("color: #ccc"));
-    bv->addWidget(line);
-    stepBar_ = new StepBar;
-    bv->addWidget(stepBar_);
-    setCentralWidget(body);
-
+void MainWindow::connectViews()
+{
     connect(stepBar_, &StepBar::stepRequested, this, &MainWindow::goToStep);
     connect(plane_, &PlaneView::handleDragged, this, [this](const QString& id, QPointF at) {
         session_->moveHandle(id, {at.x(), at.y()});
@@ -212,6 +240,8 @@ void MainWindow::buildMenus()
         viewMenu_,
         {QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Minus), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Underscore)},
         [this] { changeTextSize(-1); });
+    presentationAction_ = action(viewMenu_, {QKeySequence(Qt::Key_F5)}, [this] { setPresentation(!presentation_); });
+    presentationAction_->setCheckable(true);
     fullScreenAction_ = action(viewMenu_, {QKeySequence(Qt::Key_F11)}, [this] {
         if (isFullScreen())
             showNormal();
@@ -274,6 +304,8 @@ void MainWindow::retranslate()
     largerTextAction_->setText(tr("&Larger text"));
     smallerTextAction_->setText(tr("&Smaller text"));
     fullScreenAction_->setText(tr("F&ull screen"));
+    //: View menu: the layout for a projector (F5): the drawing large, text and values beside it.
+    presentationAction_->setText(tr("&Presentation layout"));
     stepMenu_->setTitle(tr("&Step"));
     firstAction_->setText(tr("&First step"));
     previousAction_->setText(tr("&Previous step"));
@@ -302,6 +334,7 @@ void MainWindow::fillLessonList()
     const QString lang = Language::instance().current();
     for (const Lesson& l : catalog_->lessons) lessonList_->addItem(l.id + QStringLiteral(" · ") + l.title(lang));
     lessonList_->setCurrentRow(row);
+    fitLessonList();
 }
 
 bool MainWindow::openLesson(const QString& id)
@@ -347,7 +380,65 @@ void MainWindow::arrangeViews()
 void MainWindow::resizeEvent(QResizeEvent* e)
 {
     QMainWindow::resizeEvent(e);
+    arrangeColumns();
     arrangeViews();
+}
+
+// The columns' widths for the window's: the text and the values take what they need to be read
+// without a scroll (about a fifth and three tenths of the width), the drawing the rest.
+void MainWindow::arrangeColumns()
+{
+    const int w = std::max(width(), 800);
+    if (presentation_) {
+        columns_->setSizes({0, w * 7 / 10, w * 3 / 10});
+    } else {
+        const int left = std::clamp(w * 21 / 100, 280, 420), right = std::clamp(w * 37 / 100, 440, 700);
+        columns_->setSizes({left, w - left - right, right});
+    }
+    fitLessonList();
+}
+
+// The list exactly as tall as its rows, so that every lesson shows in either language.
+void MainWindow::fitLessonList()
+{
+    int h = 2 * lessonList_->frameWidth();
+    for (int i = 0; i < lessonList_->count(); ++i) h += lessonList_->sizeHintForRow(i);
+    lessonList_->setFixedHeight(std::max(h, 40));
+}
+
+// The presentation layout: the canvas takes most of the screen; the text and the values sit in
+// one column at the right, in a larger font, each with the share of its height that it fills.
+void MainWindow::setPresentation(bool on)
+{
+    if (presentation_ == on) return;
+    presentation_ = on;
+    presentationAction_->setChecked(on);
+    lessonsBox_->setVisible(!on);
+    if (on) {
+        rightColumn_->insertWidget(0, text_);
+    } else {
+        static_cast<QVBoxLayout*>(leftColumn_->layout())->addWidget(text_, 1);
+    }
+    leftColumn_->setVisible(!on);
+    QFont f = font();
+    f.setPointSizeF(font().pointSizeF() * (on ? 1.25 : 1.0));
+    text_->setBaseFont(on ? f : font());
+    valuesBox_->setFont(on ? f : font());
+    if (settings_) settings_->setValue(QStringLiteral("window/presentation"), on);
+    arrangeColumns();
+    shareSideColumn();
+    matrices_->refit();
+}
+
+// In the presentation column, text and values share its height by how much each holds.
+void MainWindow::shareSideColumn()
+{
+    if (!presentation_) return;
+    const int h = std::max(rightColumn_->height(), 300);
+    const int textNeeds = text_->contentHeight(rightColumn_->width());
+    const int valuesNeed = matrices_->naturalHeight(rightColumn_->width()) + 30;
+    const int textShare = std::clamp(h * textNeeds / std::max(1, textNeeds + valuesNeed), h / 4, h * 3 / 4);
+    rightColumn_->setSizes({textShare, h - textShare});
 }
 
 void MainWindow::onStepChanged()
@@ -365,6 +456,8 @@ void MainWindow::onStepChanged()
     matrices_->setStep(session_->step(), label);
     text_->setStepText(session_->stepTitle(i), session_->stepBody(i));
     params_->refresh();
+    paramsBox_->setVisible(params_->rowCount() > 0);
+    shareSideColumn();
     stepBar_->setPosition(i, session_->stepCount(), session_->stepTitle(i));
     remember();
 }
@@ -475,6 +568,11 @@ void MainWindow::changeTextSize(int delta)
     QFont f = font();
     f.setPointSizeF(std::clamp(f.pointSizeF() + delta, 7.0, 28.0));
     setFont(f);
+    QFont big = f;
+    big.setPointSizeF(f.pointSizeF() * 1.25);
+    text_->setBaseFont(presentation_ ? big : f);
+    if (presentation_) valuesBox_->setFont(big);
+    matrices_->refit();
 }
 
 void MainWindow::changeEvent(QEvent* e)
@@ -487,7 +585,7 @@ void MainWindow::closeEvent(QCloseEvent* e)
 {
     if (settings_) {
         settings_->setValue(QStringLiteral("window/geometry"), saveGeometry());
-        settings_->setValue(QStringLiteral("window/columns"), columns_->saveState());
+
     }
     QMainWindow::closeEvent(e);
 }

@@ -40,6 +40,9 @@ public:
     QImage grabImage(qreal scale = 1) const;
 
     LessonSession* session() const { return session_; }
+    // The presentation layout (F5): canvas first, text and values in one column, larger text.
+    void setPresentation(bool on);
+    bool presentation() const { return presentation_; }
     PlaneView* planeView() const { return plane_; }
     SpaceView* spaceView() const { return space_; }
     ChartView* chartView() const { return chart_; }
@@ -59,6 +62,13 @@ protected:
 private:
     void buildMenus();
     void buildLayout();
+    QWidget* buildLessonColumn();
+    QWidget* buildCentre();
+    QWidget* buildValuesColumn();
+    void connectViews();
+    void arrangeColumns();
+    void fitLessonList();
+    void shareSideColumn();
     void retranslate();
     void fillLessonList();
     void onLessonChanged();
@@ -97,6 +107,9 @@ private:
     QLabel* problems_ = nullptr;
     QLabel *lessonsHeading_ = nullptr, *matricesHeading_ = nullptr, *paramsHeading_ = nullptr;
     QSplitter* columns_ = nullptr;
+    QWidget *leftColumn_ = nullptr, *lessonsBox_ = nullptr, *paramsBox_ = nullptr, *valuesBox_ = nullptr;
+    QSplitter* rightColumn_ = nullptr; // the values; in the presentation layout the text above them
+    bool presentation_ = false;
 
     QMenu *fileMenu_ = nullptr, *viewMenu_ = nullptr, *stepMenu_ = nullptr, *languageMenu_ = nullptr,
           *helpMenu_ = nullptr;
@@ -105,7 +118,7 @@ private:
     QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr, *largerTextAction_ = nullptr,
             *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
-    QAction *switchLanguageAction_ = nullptr, *aboutAction_ = nullptr;
+    QAction *switchLanguageAction_ = nullptr, *aboutAction_ = nullptr, *presentationAction_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;
     QList<LessonProblem> problemList_;
 };
