@@ -5,10 +5,12 @@ add_library(cgstep_app STATIC
   cli/cli.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
+  panels/matrix_grid.cpp
   panels/matrix_panel.cpp
   panels/param_panel.cpp
   panels/step_bar.cpp
   panels/text_panel.cpp
+  panels/typeset.cpp
   session/json_locate.cpp
   session/language.cpp
   session/lesson_catalog.cpp

@@ -7,7 +7,8 @@
 
 namespace {
 
-int runExport(const QString& lang, const QString& out, const QStringList& extra = {})
+// Runs the export; stderr may hold warnings of what a screenshot cuts off, but no error.
+int runExport(const QString& lang, const QString& out, const QStringList& extra = {}, QString* warnings = nullptr)
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
@@ -18,7 +19,10 @@ int runExport(const QString& lang, const QString& out, const QStringList& extra 
                                                        QStringLiteral("--lang"), lang, QStringLiteral("--out"), out} +
                                                extra);
     EXPECT_TRUE(p.waitForFinished(120000));
-    EXPECT_TRUE(p.readAllStandardError().isEmpty());
+    const QString err = QString::fromUtf8(p.readAllStandardError());
+    for (const QString& line : err.split(u'\n', Qt::SkipEmptyParts))
+        EXPECT_TRUE(line.startsWith(QLatin1String("cgstep: warning: "))) << line.toStdString();
+    if (warnings) *warnings = err;
     return p.exitCode();
 }
 
@@ -37,7 +41,10 @@ TEST(Export, EveryStepInBothLanguages)
 {
     for (const QString& lang : {QStringLiteral("en"), QStringLiteral("th")}) {
         QTemporaryDir dir;
-        ASSERT_EQ(runExport(lang, dir.path(), {QStringLiteral("--size"), QStringLiteral("1280x800")}), 0);
+        QString warnings;
+        ASSERT_EQ(runExport(lang, dir.path(), {QStringLiteral("--size"), QStringLiteral("1440x900")}, &warnings), 0);
+        // At the size the lessons are written for, nothing is cut off.
+        EXPECT_EQ(warnings.toStdString(), "");
         const QStringList files = QDir(dir.path()).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
         ASSERT_EQ(files.size(), 16) << lang.toStdString();
         EXPECT_EQ(files.first(), QStringLiteral("L01-01-figure.png"));
@@ -46,7 +53,7 @@ TEST(Export, EveryStepInBothLanguages)
         for (const QString& f : files) {
             const QImage img(dir.filePath(f));
             ASSERT_FALSE(img.isNull()) << f.toStdString();
-            EXPECT_EQ(img.size(), QSize(1280, 800));
+            EXPECT_EQ(img.size(), QSize(1440, 900));
             EXPECT_GT(distinctColours(img), 20) << f.toStdString();
         }
     }
@@ -61,6 +68,15 @@ TEST(Export, ScaleTwoDoublesThePixels)
               0);
     const QImage img(dir.filePath(QStringLiteral("L01-05-rotate.png")));
     EXPECT_EQ(img.size(), QSize(1600, 1200));
+}
+
+TEST(Export, AWindowTooSmallSaysWhatItCutsOff)
+{
+    QTemporaryDir dir;
+    QString warnings;
+    ASSERT_EQ(runExport(QStringLiteral("th"), dir.path(), {QStringLiteral("--size"), QStringLiteral("640x480")}, &warnings), 0);
+    EXPECT_TRUE(warnings.contains(QLatin1String("L01 step 1 (figure): "))) << warnings.toStdString();
+    EXPECT_TRUE(warnings.contains(QLatin1String("needs a scroll"))) << warnings.toStdString();
 }
 
 TEST(Export, AllLessonsInOneFolderSortInLessonAndStepOrder)

@@ -280,7 +280,9 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
         if (scene) window.session()->setScene(*scene);
-        const QStringList files = exportLessonSteps(window, *l, opt, &error);
+        QStringList warnings;
+        const QStringList files = exportLessonSteps(window, *l, opt, &error, &warnings);
+        for (const QString& w : warnings) printErr(QStringLiteral("cgstep: warning: ") + w + u'\n');
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
         printOut(QStringLiteral("%1: %2 screenshots in %3\n")

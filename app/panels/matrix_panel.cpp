@@ -6,12 +6,15 @@
 #include <QEvent>
 #include <QLabel>
 #include <QPainter>
+#include <QTextDocument>
 #include <QVBoxLayout>
 
 namespace cgstep {
 
+QString headText(const cg::MatrixRecord& m);
+
 namespace {
-constexpr double kCellPadX = 9, kCellPadY = 3, kBracket = 7, kGap = 12, kIndent = 22;
+constexpr double kGap = 12, kIndent = 22;
 const QColor kCaption(0x55, 0x55, 0x55);
 const QColor kSymbol(0x1f, 0x4e, 0x79);
 } // namespace
@@ -26,6 +29,8 @@ MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidge
 }
 
 QStringList MatrixView::shownNumbers() const { return numbers_; }
+
+QString MatrixView::shownText() const { return caption_ + u'\n' + headText(m_) + u'\n' + symbols_.join(u' '); }
 
 QFont MatrixView::numberFont() const
 {
@@ -57,24 +62,18 @@ double MatrixView::captionHeight() const
     return r.height() + 4;
 }
 
-MatrixView::Grid MatrixView::measure(const QStringList& cells, const QFont& f) const
+MatrixGrid MatrixView::numberGrid() const
 {
-    Grid g;
-    g.cells = cells;
-    const QFontMetricsF fm(f);
-    for (int c = 0; c < m_.cols; ++c) {
-        double w = 0;
-        for (int r = 0; r < m_.rows; ++r) w = std::max(w, fm.horizontalAdvance(cells.value(r * m_.cols + c)));
-        g.colWidths << w + 2 * kCellPadX;
-        g.width += w + 2 * kCellPadX;
-    }
-    g.width += 2 * kBracket;
-    g.height = m_.rows * (fm.height() + 2 * kCellPadY);
-    return g;
+    return MatrixGrid(numbers_, m_.rows, m_.cols, numberFont(), true, QColor(0x10, 0x10, 0x10));
+}
+
+MatrixGrid MatrixView::symbolGrid() const
+{
+    return MatrixGrid(symbols_, m_.rows, m_.cols, symbolFont(), false, kSymbol);
 }
 
 // "T1" or, for a product, "T = T1 · T2 · T3".
-static QString headText(const cg::MatrixRecord& m)
+QString headText(const cg::MatrixRecord& m)
 {
     QString left = QString::fromStdString(m.name);
     if (m.isProduct()) {
@@ -99,28 +98,28 @@ double MatrixView::leftWidth() const
 
 double MatrixView::wideWidth() const
 {
-    const Grid n = measure(numbers_, numberFont());
-    if (symbols_.isEmpty()) return leftWidth() + n.width;
-    return leftWidth() + measure(symbols_, symbolFont()).width + 3 * kGap + n.width;
+    const MatrixGrid n = numberGrid();
+    if (symbols_.isEmpty()) return leftWidth() + n.width();
+    return leftWidth() + symbolGrid().width() + 3 * kGap + n.width();
 }
 
 double MatrixView::narrowWidth() const
 {
     // Name on its own line; below it "= symbols" and "= numbers", indented by the "= ".
-    double w = measure(numbers_, numberFont()).width;
-    if (!symbols_.isEmpty()) w = std::max(w, measure(symbols_, symbolFont()).width);
+    double w = numberGrid().width();
+    if (!symbols_.isEmpty()) w = std::max(w, symbolGrid().width());
     return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_)));
 }
 
 int MatrixView::heightFor(bool wide) const
 {
-    const Grid n = measure(numbers_, numberFont());
-    const double s = symbols_.isEmpty() ? 0 : measure(symbols_, symbolFont()).height;
+    const MatrixGrid n = numberGrid();
+    const double s = symbols_.isEmpty() ? 0 : symbolGrid().height();
     double h = captionHeight();
     if (wide)
-        h += std::max(s, n.height);
+        h += std::max(s, n.height());
     else
-        h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height;
+        h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height();
     return static_cast<int>(std::ceil(h + 12));
 }
 
@@ -136,33 +135,6 @@ void MatrixView::setAvailableWidth(int w)
     update();
 }
 
-void MatrixView::drawGrid(QPainter& p, const Grid& g, QPointF tl, const QFont& f, bool numeric) const
-{
-    const QFontMetricsF fm(f);
-    const double rowH = fm.height() + 2 * kCellPadY;
-    // Brackets: a vertical stroke with a short serif at each end.
-    p.setPen(QPen(QColor(0x30, 0x30, 0x30), 1.4));
-    const double l = tl.x() + 1, r = tl.x() + g.width - 1, t = tl.y() + 1, b = tl.y() + g.height - 1;
-    p.drawLine(QPointF(l, t), QPointF(l, b));
-    p.drawLine(QPointF(l, t), QPointF(l + kBracket - 2, t));
-    p.drawLine(QPointF(l, b), QPointF(l + kBracket - 2, b));
-    p.drawLine(QPointF(r, t), QPointF(r, b));
-    p.drawLine(QPointF(r, t), QPointF(r - kBracket + 2, t));
-    p.drawLine(QPointF(r, b), QPointF(r - kBracket + 2, b));
-    p.setFont(f);
-    p.setPen(numeric ? QColor(0x10, 0x10, 0x10) : kSymbol);
-    for (int row = 0; row < m_.rows; ++row) {
-        double x = tl.x() + kBracket;
-        for (int c = 0; c < m_.cols; ++c) {
-            const QRectF cell(x + kCellPadX, tl.y() + row * rowH, g.colWidths[c] - 2 * kCellPadX, rowH);
-            // Numbers right-aligned so that their decimal places line up; symbols centred.
-            p.drawText(cell, (numeric ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter,
-                       g.cells.value(row * m_.cols + c));
-            x += g.colWidths[c];
-        }
-    }
-}
-
 void MatrixView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
@@ -173,9 +145,9 @@ void MatrixView::paintEvent(QPaintEvent*)
     p.drawText(QRectF(0, 0, std::max(40, captionWidth_), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
                caption_);
 
-    const Grid n = measure(numbers_, numberFont());
+    const MatrixGrid n = numberGrid();
     const bool hasSym = !symbols_.isEmpty();
-    const Grid s = hasSym ? measure(symbols_, symbolFont()) : Grid{};
+    const MatrixGrid s = hasSym ? symbolGrid() : MatrixGrid{};
     double y = captionHeight() + 4;
     auto equals = [&](double x, double top, double h) {
         p.setFont(headFont());
@@ -184,19 +156,19 @@ void MatrixView::paintEvent(QPaintEvent*)
     };
 
     if (wide_) {
-        const double rowsH = std::max(hasSym ? s.height : 0.0, n.height);
+        const double rowsH = std::max(hasSym ? s.height() : 0.0, n.height());
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
         p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter,
                    headText(m_) + QStringLiteral(" ="));
         double x = leftWidth();
         if (hasSym) {
-            drawGrid(p, s, QPointF(x, y + (rowsH - s.height) / 2), symbolFont(), false);
-            x += s.width + kGap;
+            s.paint(p, QPointF(x, y + (rowsH - s.height()) / 2));
+            x += s.width() + kGap;
             equals(x, y, rowsH);
             x += 2 * kGap;
         }
-        drawGrid(p, n, QPointF(x, y + (rowsH - n.height) / 2), numberFont(), true);
+        n.paint(p, QPointF(x, y + (rowsH - n.height()) / 2));
         return;
     }
     const double headH = QFontMetricsF(headFont()).height();
@@ -205,12 +177,12 @@ void MatrixView::paintEvent(QPaintEvent*)
     p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_));
     y += headH + 4;
     if (hasSym) {
-        equals(0, y, s.height);
-        drawGrid(p, s, QPointF(kIndent, y), symbolFont(), false);
-        y += s.height + kGap;
+        equals(0, y, s.height());
+        s.paint(p, QPointF(kIndent, y));
+        y += s.height() + kGap;
     }
-    equals(0, y, n.height);
-    drawGrid(p, n, QPointF(kIndent, y), numberFont(), true);
+    equals(0, y, n.height());
+    n.paint(p, QPointF(kIndent, y));
 }
 
 // A points record as a table, one row per point, "—" for a point with no value; the columns
@@ -231,7 +203,7 @@ static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFo
         const double v[3] = {q ? q->x : 0, q ? q->y : 0, q ? q->z : 0};
         for (int k = 0; k < t.dim; ++k)
             html += QStringLiteral("<td align='right'>&nbsp;&nbsp;%1</td>")
-                        .arg(q ? formatNumber(v[k], 3) : QStringLiteral("\u2014"));
+                        .arg(q ? formatNumber(v[k]) : QStringLiteral("\u2014"));
         html += QStringLiteral("</tr>");
     }
     return html + QStringLiteral("</table>");
@@ -356,6 +328,25 @@ void MatrixPanel::refit()
         if (contentHeight(area->width()) <= area->height()) break;
     }
     fitting_ = false;
+}
+
+bool MatrixPanel::fitsRoom() const
+{
+    const QWidget* area = parentWidget() ? parentWidget() : this;
+    return contentHeight(area->width()) <= area->height();
+}
+
+QStringList MatrixPanel::shownTexts() const
+{
+    QStringList out;
+    for (MatrixView* v : matrixViews()) out << v->shownText();
+    for (const QLabel* l : {scalars_, values_, empty_})
+        if (!l->isHidden()) {
+            QTextDocument d;
+            d.setHtml(l->text());
+            out << d.toPlainText();
+        }
+    return out;
 }
 
 void MatrixPanel::resizeEvent(QResizeEvent* e)

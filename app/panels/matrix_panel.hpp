@@ -6,6 +6,7 @@
 #pragma once
 
 #include "core/record.hpp"
+#include "panels/matrix_grid.hpp"
 
 #include <QWidget>
 
@@ -25,6 +26,8 @@ public:
     const cg::MatrixRecord& matrix() const { return m_; }
     // The numbers as shown on screen, row by row (what a test compares with the engine's).
     QStringList shownNumbers() const;
+    // Every word it shows: the caption, the name and the symbols.
+    QString shownText() const;
 
     // Lays the matrix out for a panel `w` pixels wide: one row when it fits, else stacked.
     void setAvailableWidth(int w);
@@ -35,13 +38,8 @@ protected:
     void paintEvent(QPaintEvent*) override;
 
 private:
-    struct Grid {
-        QStringList cells;
-        QList<double> colWidths;
-        double width = 0, height = 0;
-    };
-    Grid measure(const QStringList& cells, const QFont& f) const;
-    void drawGrid(QPainter& p, const Grid& g, QPointF topLeft, const QFont& f, bool numeric) const;
+    MatrixGrid numberGrid() const;
+    MatrixGrid symbolGrid() const;
     double leftWidth() const;   // "T = T1 · T2 · T3 = " before the matrices, side by side
     double wideWidth() const;   // all on one row
     double narrowWidth() const; // name above, "= symbols" and "= numbers" below
@@ -75,6 +73,10 @@ public:
     void refit();
     // The height the content needs at `width` at the window's own text size.
     int naturalHeight(int width) const { return contentHeight(width); }
+    // Whether everything shows in the room the scroll area gives, with no scroll.
+    bool fitsRoom() const;
+    // Every word the panel shows, for the language tests.
+    QStringList shownTexts() const;
 
 protected:
     void changeEvent(QEvent*) override;

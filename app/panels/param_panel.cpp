@@ -126,6 +126,19 @@ QString ParamPanel::choiceLabel(const cg::ParamSpec& spec, std::size_t i) const
     return l && l->hasLabel(QString(), key) ? l->label(QString(), key, Language::instance().current()) : id;
 }
 
+QStringList ParamPanel::shownTexts() const
+{
+    QStringList out;
+    if (!none_->isHidden()) out << none_->text();
+    for (const Row& r : rows_) {
+        out << r.label->text();
+        if (r.combo)
+            for (int i = 0; i < r.combo->count(); ++i) out << r.combo->itemText(i);
+        if (r.spin) out << r.spin->suffix();
+    }
+    return out;
+}
+
 QComboBox* ParamPanel::comboBox(const QString& name) const
 {
     for (const Row& r : rows_)

@@ -26,6 +26,8 @@ public:
     QDoubleSpinBox* spinBox(const QString& name) const;
     QComboBox* comboBox(const QString& name) const;
     int rowCount() const { return static_cast<int>(rows_.size()); }
+    // Every word the panel shows: its labels, its choices, its note.
+    QStringList shownTexts() const;
 
 protected:
     void changeEvent(QEvent*) override;

@@ -1,40 +1,84 @@
 #include "panels/text_panel.hpp"
 
+#include "panels/typeset.hpp"
+
+#include <QScrollBar>
+#include <QTextBlock>
 #include <QTextDocument>
 #include <QTextFrame>
 #include <QTextTable>
+#include <QUrl>
 
 #include <cmath>
 #include <memory>
 
 namespace cgstep {
 
+namespace {
+constexpr double kPictureRatio = 2; // formula pictures at twice the pixels: sharp on exports at 2×
+}
+
 TextPanel::TextPanel(QWidget* parent) : QTextBrowser(parent)
 {
     setOpenExternalLinks(true);
     setFrameShape(QFrame::NoFrame);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff); // the text wraps; a formula is drawn to fit
     document()->setDocumentMargin(12);
 }
 
 void TextPanel::setStepText(const QString& title, const QString& markdown)
 {
     markdown_ = QStringLiteral("## ") + title + QStringLiteral("\n\n") + markdown;
-    setMarkdown(markdown_);
-    padTables();
+    renderedWidth_ = -1;
     fitText();
+}
+
+void TextPanel::render(const QFont& f)
+{
+    setFont(f);
+    document()->setDefaultFont(f);
+    const double width = viewport()->width() - 2 * document()->documentMargin();
+    const Typeset t = typesetMarkdown(markdown_, f, width, kPictureRatio);
+    images_ = t.images;
+    formulas_ = static_cast<int>(t.images.size());
+    setMarkdown(t.markdown);
+    alignImages();
+    padTables();
+}
+
+QVariant TextPanel::loadResource(int type, const QUrl& name)
+{
+    // The formulas' pictures of the text on screen, by number.
+    if (type == QTextDocument::ImageResource && name.scheme() == QLatin1String("formula")) {
+        bool ok = false;
+        const int i = name.path().toInt(&ok);
+        if (ok && i >= 0 && i < static_cast<int>(images_.size())) return images_[static_cast<std::size_t>(i)];
+    }
+    return QTextBrowser::loadResource(type, name);
+}
+
+int TextPanel::contentHeight(int width) const
+{
+    // A copy laid out at `width`, with the formulas' pictures (the copy cannot ask this panel).
+    std::unique_ptr<QTextDocument> d(document()->clone());
+    for (std::size_t i = 0; i < images_.size(); ++i)
+        d->addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("formula:%1").arg(i)), images_[i]);
+    d->setTextWidth(width);
+    return static_cast<int>(std::ceil(d->size().height())) + 2;
 }
 
 void TextPanel::setBaseFont(const QFont& f)
 {
     base_ = f;
     hasBase_ = true;
+    renderedWidth_ = -1;
     fitText();
 }
 
 void TextPanel::resizeEvent(QResizeEvent* e)
 {
     QTextBrowser::resizeEvent(e);
-    fitText();
+    if (viewport()->width() != renderedWidth_) fitText();
 }
 
 void TextPanel::fitText()
@@ -42,22 +86,31 @@ void TextPanel::fitText()
     if (fitting_ || markdown_.isEmpty()) return;
     fitting_ = true;
     const QFont base = hasBase_ ? base_ : (window() ? window()->font() : font());
-    for (double s : {1.0, 0.95, 0.9, 0.85, 0.8}) {
+    for (double s : {1.0, 0.95, 0.9, 0.85, 0.8, 0.76}) {
         scale_ = s;
         QFont f = base;
         f.setPointSizeF(base.pointSizeF() * s);
-        setFont(f);
-        document()->setDefaultFont(f);
+        render(f);
         if (contentHeight(viewport()->width()) <= viewport()->height()) break;
     }
+    renderedWidth_ = viewport()->width();
     fitting_ = false;
 }
 
-int TextPanel::contentHeight(int width) const
+// A formula's picture sits on the line's middle, as a formula does among words.
+void TextPanel::alignImages()
 {
-    std::unique_ptr<QTextDocument> d(document()->clone());
-    d->setTextWidth(width - 4);
-    return static_cast<int>(std::ceil(d->size().height())) + 4;
+    QTextCursor c(document());
+    for (QTextBlock b = document()->begin(); b.isValid(); b = b.next())
+        for (auto it = b.begin(); !it.atEnd(); ++it) {
+            const QTextFragment frag = it.fragment();
+            QTextCharFormat f = frag.charFormat();
+            if (!f.isImageFormat()) continue;
+            f.setVerticalAlignment(QTextCharFormat::AlignMiddle);
+            c.setPosition(frag.position());
+            c.setPosition(frag.position() + frag.length(), QTextCursor::KeepAnchor);
+            c.setCharFormat(f);
+        }
 }
 
 // Markdown tables come out cramped: give their cells room.

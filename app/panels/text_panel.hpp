@@ -1,7 +1,12 @@
-// The lesson text of the step, Markdown in the current language.
+// The lesson text of the step: Markdown in the current language, typeset (formulas with
+// matrices drawn as matrices, short formulas kept whole), and fitted to the pane: when the step's
+// text would need a scroll, it is set a little smaller until it does not.
 #pragma once
 
+#include <QImage>
 #include <QTextBrowser>
+
+#include <vector>
 
 namespace cgstep {
 
@@ -17,17 +22,25 @@ public:
     // goes down from it, a little at a time, until the step's text fits without a scroll.
     void setBaseFont(const QFont& f);
     double fitScale() const { return scale_; }
+    int formulaCount() const { return formulas_; }
+
+    QVariant loadResource(int type, const QUrl& name) override;
 
 protected:
     void resizeEvent(QResizeEvent* e) override;
 
 private:
+    void render(const QFont& f);
     void padTables();
+    void alignImages();
     void fitText();
     QString markdown_;
     QFont base_;
     bool hasBase_ = false, fitting_ = false;
     double scale_ = 1;
+    int formulas_ = 0;
+    int renderedWidth_ = -1;
+    std::vector<QImage> images_;
 };
 
 } // namespace cgstep

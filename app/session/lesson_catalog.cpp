@@ -82,6 +82,7 @@ private:
             return;
         }
         lesson.thesis = root.value(QLatin1String("thesis")).toString();
+        for (const QJsonValue& w : root.value(QLatin1String("latin")).toArray()) lesson.latin << w.toString();
         readSteps(lesson, root.value(QLatin1String("steps")));
         readLabels(lesson, root.value(QLatin1String("labels")));
     }

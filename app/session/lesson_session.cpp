@@ -3,6 +3,8 @@
 #include "session/language.hpp"
 #include "session/number_format.hpp"
 
+#include <QRegularExpression>
+
 #include <algorithm>
 
 namespace cgstep {
@@ -147,18 +149,52 @@ QHash<QString, QString> LessonSession::placeholderValues(int index) const
     return values;
 }
 
+std::optional<QString> LessonSession::recordValue(int index, const QString& name) const
+{
+    if (index < 0 || index >= stepCount()) return std::nullopt;
+    static const QRegularExpression ref(QStringLiteral(R"(^(.+?)(?:\[([0-9]+)(?:,([0-9]+))?\])?(?:\.([xyz]))?$)"));
+    const auto m = ref.match(name);
+    if (!m.hasMatch()) return std::nullopt;
+    const std::string rec = m.captured(1).toStdString();
+    const bool indexed = !m.captured(2).isEmpty(), entry = !m.captured(3).isEmpty();
+    const int i = m.captured(2).toInt(), j = m.captured(3).toInt();
+    const QString axis = m.captured(4);
+    for (const cg::Record& r : steps_[static_cast<std::size_t>(index)].records) {
+        if (const auto* s = std::get_if<cg::ScalarRecord>(&r); s && s->name == rec && !indexed) return formatNumber(s->value);
+        if (const auto* mat = std::get_if<cg::MatrixRecord>(&r); mat && mat->name == rec && entry) {
+            // Rows and columns counted from 1, as a teacher reads a matrix.
+            if (i < 1 || i > mat->rows || j < 1 || j > mat->cols) return std::nullopt;
+            return formatNumber(mat->at(i - 1, j - 1));
+        }
+        if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->name == rec && indexed && !entry) {
+            // Points counted from 0, as the vertex tables are.
+            if (i < 0 || i >= static_cast<int>(p->points.size()) || !p->points[static_cast<std::size_t>(i)])
+                return QStringLiteral("\u2014");
+            const cg::Vec3 q = *p->points[static_cast<std::size_t>(i)];
+            if (axis == QLatin1String("x")) return formatNumber(q.x);
+            if (axis == QLatin1String("y")) return formatNumber(q.y);
+            if (axis == QLatin1String("z")) return formatNumber(q.z);
+            return p->dim == 3 ? QStringLiteral("(%1, %2, %3)").arg(formatNumber(q.x), formatNumber(q.y), formatNumber(q.z))
+                               : QStringLiteral("(%1, %2)").arg(formatNumber(q.x), formatNumber(q.y));
+        }
+    }
+    return std::nullopt;
+}
+
 QString LessonSession::stepTitle(int index) const
 {
     if (!lesson_ || index < 0 || index >= stepCount()) return {};
     const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).title, placeholderValues(index));
+    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).title, placeholderValues(index),
+                            [this, index](const QString& n) { return recordValue(index, n); });
 }
 
 QString LessonSession::stepBody(int index) const
 {
     if (!lesson_ || index < 0 || index >= stepCount()) return {};
     const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).body, placeholderValues(index));
+    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).body, placeholderValues(index),
+                            [this, index](const QString& n) { return recordValue(index, n); });
 }
 
 QString LessonSession::label(const QString& name) const

@@ -45,6 +45,8 @@ public:
     QString label(const QString& name) const; // for the current step's kind
     QString label(const cg::Step& step, const QString& name) const;
     QHash<QString, QString> placeholderValues(int index) const;
+    // A {placeholder} that points into a record of step `index`: {S1}, {T[3,1]}, {screen[9].x}.
+    std::optional<QString> recordValue(int index, const QString& name) const;
 
 signals:
     void lessonChanged();

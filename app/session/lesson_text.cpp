@@ -47,18 +47,21 @@ ParsedText parseLessonMarkdown(const QString& text)
     return out;
 }
 
-QString fillPlaceholders(const QString& text, const QHash<QString, QString>& values)
+QString fillPlaceholders(const QString& text, const QHash<QString, QString>& values, const Lookup& lookup)
 {
-    static const QRegularExpression placeholder(QStringLiteral(R"(\{([A-Za-z_][A-Za-z0-9_]*)\})"));
+    static const QRegularExpression placeholder(
+        QStringLiteral(R"(\{([A-Za-z_][A-Za-z0-9_\x{00b7}\x{2032}]*(?:\[[0-9]+(?:,[0-9]+)?\])?(?:\.[xyz])?)\})"));
     QString out;
     qsizetype last = 0;
     auto it = placeholder.globalMatch(text);
     while (it.hasNext()) {
         const auto m = it.next();
-        const auto found = values.constFind(m.captured(1));
-        if (found == values.constEnd()) continue;
+        std::optional<QString> value;
+        if (const auto found = values.constFind(m.captured(1)); found != values.constEnd()) value = *found;
+        else if (lookup) value = lookup(m.captured(1));
+        if (!value) continue;
         out += QStringView(text).mid(last, m.capturedStart() - last);
-        out += *found;
+        out += *value;
         last = m.capturedEnd();
     }
     out += QStringView(text).mid(last);

@@ -6,6 +6,9 @@
 #include <QList>
 #include <QString>
 
+#include <functional>
+#include <optional>
+
 namespace cgstep {
 
 struct StepText {
@@ -23,7 +26,10 @@ struct ParsedText {
 
 ParsedText parseLessonMarkdown(const QString& text);
 
-// Replaces each {name} that `values` knows; any other brace text stays as typed.
-QString fillPlaceholders(const QString& text, const QHash<QString, QString>& values);
+// Replaces each {name} that `values` knows; any other brace text stays as typed. A name may
+// point into a record: {S1} (a scalar), {T[3,1]} (row 3, column 1 of a matrix), {screen[9]} (a
+// point, as "(x, y)"), {screen[9].x}; `lookup` answers those, or nothing.
+using Lookup = std::function<std::optional<QString>(const QString& name)>;
+QString fillPlaceholders(const QString& text, const QHash<QString, QString>& values, const Lookup& lookup = {});
 
 } // namespace cgstep

@@ -131,7 +131,7 @@ void RecordPainter::markers(const cg::PointsRecord& r, const Style& s)
         labels_.block(QRectF(at->x() - reach, at->y() - reach, 2 * reach, 2 * reach));
         const auto& q = *r.points[i];
         const QString t = i < r.texts.size() ? text_(r.texts[i])
-                          : r.dim == 2       ? QStringLiteral("(%1, %2)").arg(formatNumber(q.x, 3), formatNumber(q.y, 3))
+                          : r.dim == 2       ? QStringLiteral("(%1, %2)").arg(formatNumber(q.x), formatNumber(q.y))
                                              : QString();
         if (!t.isEmpty()) labels_.request({*at, t, f, s.colour.darker(125), reach, false});
     }

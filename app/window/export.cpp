@@ -19,7 +19,8 @@ QString exportFileName(const QString& lessonId, int index, int count, const QStr
     return QStringLiteral("%1-%2-%3.png").arg(lessonId).arg(index + 1, digits, 10, QLatin1Char('0')).arg(safe);
 }
 
-QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options, QString* error)
+QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options, QString* error,
+                              QStringList* warnings)
 {
     QStringList written;
     if (!QDir().mkpath(options.outDir)) {
@@ -40,6 +41,9 @@ QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const Ex
         // LanguageChange and layout requests are posted events, and a layout may ask for another.
         for (int pass = 0; pass < 3; ++pass) QCoreApplication::processEvents();
         const QImage img = window.grabImage(options.scale);
+        if (warnings)
+            for (const QString& w : window.layoutProblems())
+                *warnings << QStringLiteral("%1 step %2 (%3): %4").arg(lesson.id).arg(i + 1).arg(QString::fromStdString(s->step()->id), w);
         const QString file =
             QDir(options.outDir)
                 .filePath(exportFileName(lesson.id, i, s->stepCount(), QString::fromStdString(s->step()->id)));

@@ -23,7 +23,10 @@ struct ExportOptions {
 QString exportFileName(const QString& lessonId, int index, int count, const QString& stepId);
 
 // Walks every step of `lesson` in `window` and writes its PNG; the window's lesson, step and
-// language are put back afterwards. On failure returns what was written and sets *error.
-QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options, QString* error);
+// language are put back afterwards. On failure returns what was written and sets *error. Each
+// step whose screenshot would cut something off (MainWindow::layoutProblems) adds a line to
+// *warnings: "L01 step 3 (rotate): the text needs a scroll".
+QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const ExportOptions& options, QString* error,
+                              QStringList* warnings = nullptr);
 
 } // namespace cgstep

@@ -25,6 +25,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSplitter>
 #include <QVBoxLayout>
@@ -122,6 +123,7 @@ QWidget* MainWindow::buildLessonColumn()
     lessonList_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     lessonList_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     lv->addWidget(lessonList_);
+    lessonList_->viewport()->installEventFilter(this); // its rows wrap anew at each width
     v->addWidget(lessonsBox_);
     auto* rule = new QFrame;
     rule->setFrameShape(QFrame::HLine);
@@ -392,18 +394,26 @@ void MainWindow::arrangeColumns()
     if (presentation_) {
         columns_->setSizes({0, w * 7 / 10, w * 3 / 10});
     } else {
-        const int left = std::clamp(w * 21 / 100, 280, 420), right = std::clamp(w * 37 / 100, 440, 700);
+        const int left = std::clamp(w * 23 / 100, 300, 440), right = std::clamp(w * 35 / 100, 440, 660);
         columns_->setSizes({left, w - left - right, right});
     }
     fitLessonList();
 }
 
+bool MainWindow::eventFilter(QObject* o, QEvent* e)
+{
+    if (o == lessonList_->viewport() && e->type() == QEvent::Resize) fitLessonList();
+    return QMainWindow::eventFilter(o, e);
+}
+
 // The list exactly as tall as its rows, so that every lesson shows in either language.
 void MainWindow::fitLessonList()
 {
-    int h = 2 * lessonList_->frameWidth();
-    for (int i = 0; i < lessonList_->count(); ++i) h += lessonList_->sizeHintForRow(i);
-    lessonList_->setFixedHeight(std::max(h, 40));
+    if (lessonList_->count() == 0) return;
+    lessonList_->doItemsLayout(); // rows wrapped at the list's width as it is now
+    const QRect last = lessonList_->visualItemRect(lessonList_->item(lessonList_->count() - 1));
+    const int h = last.bottom() + lessonList_->verticalScrollBar()->value() + 2 * lessonList_->frameWidth() + 3;
+    if (h != lessonList_->height()) lessonList_->setFixedHeight(std::max(h, 40));
 }
 
 // The presentation layout: the canvas takes most of the screen; the text and the values sit in
@@ -503,6 +513,25 @@ QImage MainWindow::grabImage(qreal scale) const
     img.fill(palette().window().color());
     const_cast<MainWindow*>(this)->render(&img);
     return img;
+}
+
+QStringList MainWindow::layoutProblems() const
+{
+    QStringList out;
+    if (text_->contentHeight(text_->viewport()->width()) > text_->viewport()->height())
+        out << tr("the text needs a scroll");
+    if (!matrices_->fitsRoom()) out << tr("the values need a scroll");
+    for (StepView* v : stepViews_) {
+        if (!v->widget()->isVisible()) continue;
+        const QList<TextBox> boxes = v->textBoxes();
+        for (qsizetype i = 0; i < boxes.size(); ++i)
+            for (qsizetype j = i + 1; j < boxes.size(); ++j) {
+                const QRectF x = boxes[i].rect.intersected(boxes[j].rect);
+                if (x.width() > 0.5 && x.height() > 0.5)
+                    out << tr("\"%1\" is drawn over \"%2\"").arg(boxes[i].text, boxes[j].text);
+            }
+    }
+    return out;
 }
 
 void MainWindow::exportCurrentLesson()

@@ -38,6 +38,9 @@ public:
     void showProblems(const QList<LessonProblem>& problems);
     // The whole window drawn into an image at `scale` device pixels per pixel.
     QImage grabImage(qreal scale = 1) const;
+    // What a viewer of the step on screen would miss, as drawn at the last paint: a text or
+    // values pane that needs a scroll, two texts of a view over each other. Empty when none.
+    QStringList layoutProblems() const;
 
     LessonSession* session() const { return session_; }
     // The presentation layout (F5): canvas first, text and values in one column, larger text.
@@ -87,6 +90,7 @@ private:
 
 protected:
     void resizeEvent(QResizeEvent*) override;
+    bool eventFilter(QObject* o, QEvent* e) override;
 
 private:
 

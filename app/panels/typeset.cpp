@@ -1,0 +1,246 @@
+#include "panels/typeset.hpp"
+
+#include "panels/matrix_grid.hpp"
+
+#include <QFontMetricsF>
+#include <QPainter>
+#include <QRegularExpression>
+
+#include <cmath>
+
+namespace cgstep {
+
+namespace {
+
+const QColor kText(0x10, 0x10, 0x10);
+const QColor kEntry(0x1f, 0x4e, 0x79);
+constexpr QChar kNbsp(0x00a0);
+
+bool isThai(QChar c) { return c.unicode() >= 0x0E00 && c.unicode() <= 0x0E7F; }
+
+// Splits "a, f(b, c), d" at the commas outside brackets and parentheses.
+QStringList splitTopLevel(const QString& s, QChar sep)
+{
+    QStringList out;
+    int depth = 0;
+    QString cur;
+    for (QChar c : s) {
+        if (c == u'(' || c == u'[') ++depth;
+        if (c == u')' || c == u']') --depth;
+        if (c == sep && depth == 0) {
+            out << cur.trimmed();
+            cur.clear();
+        } else {
+            cur += c;
+        }
+    }
+    if (!cur.trimmed().isEmpty() || !out.isEmpty()) out << cur.trimmed();
+    return out;
+}
+
+// A piece of a formula: text, or a matrix (rows of cells).
+struct Piece {
+    QString text;
+    QList<QStringList> rows; // a matrix when not empty
+};
+
+// "[x y] · [[a, b], [c, d]] = (…)" → text "", matrix [x y], text " · ", matrix …, text " = (…)".
+QList<Piece> parseFormula(const QString& f)
+{
+    QList<Piece> out;
+    QString text;
+    for (qsizetype i = 0; i < f.size();) {
+        if (f[i] != u'[') {
+            text += f[i++];
+            continue;
+        }
+        // The matching bracket.
+        int depth = 0;
+        qsizetype j = i;
+        for (; j < f.size(); ++j) {
+            if (f[j] == u'[') ++depth;
+            if (f[j] == u']' && --depth == 0) break;
+        }
+        if (j >= f.size()) {
+            text += f.mid(i);
+            break;
+        }
+        const QString inner = f.mid(i + 1, j - i - 1).trimmed();
+        Piece m;
+        if (inner.startsWith(u'[')) {
+            // [[a, b], [c, d]]: rows inside brackets, cells split at top-level commas.
+            for (QString row : splitTopLevel(inner, u',')) {
+                if (row.startsWith(u'[')) row.remove(0, 1);
+                if (row.endsWith(u']')) row.chop(1);
+                m.rows << splitTopLevel(row, u',');
+            }
+        } else {
+            // [x y 1] or [x, y]: a row vector.
+            m.rows << (inner.contains(u',') ? splitTopLevel(inner, u',') : inner.split(u' ', Qt::SkipEmptyParts));
+        }
+        for (QStringList& r : m.rows)
+            for (QString& c : r) c = c.trimmed();
+        if (!text.isEmpty()) out << Piece{text, {}};
+        text.clear();
+        out << m;
+        i = j + 1;
+    }
+    if (!text.isEmpty()) out << Piece{text, {}};
+    return out;
+}
+
+struct Laid {
+    Piece piece;
+    MatrixGrid grid;
+    double width = 0, height = 0;
+};
+
+} // namespace
+
+bool isTypesetFormula(const QString& code)
+{
+    static const QRegularExpression vector(QStringLiteral(R"(\[[^\[\]{}"]+\])"));
+    return code.contains(QLatin1String("[[")) || vector.match(code).hasMatch();
+}
+
+QImage renderFormula(const QString& formula, const QFont& font, double width, double dpr)
+{
+    const QFontMetricsF fm(font);
+    QList<Laid> laid;
+    for (const Piece& p : parseFormula(formula)) {
+        Laid l{p, {}, 0, 0};
+        if (p.rows.isEmpty()) {
+            l.width = fm.horizontalAdvance(p.text);
+            l.height = fm.height();
+        } else {
+            QStringList cells;
+            int cols = 0;
+            for (const QStringList& r : p.rows) cols = std::max(cols, static_cast<int>(r.size()));
+            for (const QStringList& r : p.rows)
+                for (int c = 0; c < cols; ++c) cells << r.value(c);
+            l.grid = MatrixGrid(cells, static_cast<int>(p.rows.size()), cols, font, false, kEntry);
+            l.width = l.grid.width() + 2;
+            l.height = l.grid.height();
+        }
+        laid << l;
+    }
+    // Lines: a new one before each " = " once the line would pass the column's width.
+    QList<QList<Laid>> lines{{}};
+    double lineWidth = 0;
+    const double room = std::max(80.0, width - 6);
+    for (const Laid& l : laid) {
+        const bool equals = l.piece.rows.isEmpty() && l.piece.text.trimmed().startsWith(u'=');
+        if (equals && !lines.last().isEmpty() && lineWidth + l.width > room) {
+            lines << QList<Laid>{};
+            lineWidth = 0;
+        }
+        lines.last() << l;
+        lineWidth += l.width;
+    }
+    double w = 0, h = 0;
+    QList<double> heights;
+    for (const auto& line : lines) {
+        double lw = 0, lh = fm.height();
+        for (const Laid& l : line) lw += l.width, lh = std::max(lh, l.height);
+        w = std::max(w, lw);
+        heights << lh;
+        h += lh + 4;
+    }
+    // Still too wide (one matrix wider than the column): the whole picture a little smaller.
+    const double scale = std::clamp(room / w, 0.55, 1.0);
+    QImage img(QSize(static_cast<int>(std::ceil(w * scale * dpr)) + 2, static_cast<int>(std::ceil(h * scale * dpr)) + 2),
+               QImage::Format_ARGB32_Premultiplied);
+    img.setDevicePixelRatio(dpr);
+    img.fill(Qt::transparent);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setRenderHint(QPainter::TextAntialiasing);
+    p.scale(scale, scale);
+    double y = 0;
+    for (int li = 0; li < lines.size(); ++li) {
+        double x = 0;
+        for (const Laid& l : lines[li]) {
+            const double top = y + (heights[li] - l.height) / 2;
+            if (l.piece.rows.isEmpty()) {
+                p.setFont(font);
+                p.setPen(kText);
+                p.drawText(QRectF(x, top, l.width + 1, l.height), Qt::AlignLeft | Qt::AlignVCenter, l.piece.text);
+            } else {
+                l.grid.paint(p, QPointF(x + 1, top));
+            }
+            x += l.width;
+        }
+        y += heights[li] + 4;
+    }
+    return img;
+}
+
+QString keepTogether(const QString& text)
+{
+    QString s = text;
+    // A tuple "(x, −y)" or "(0.366, 1.366)" short and free of Thai: no break after its commas.
+    static const QRegularExpression tuple(QStringLiteral(R"(\([^()\n]{1,40}\))"));
+    QString out;
+    qsizetype last = 0;
+    for (auto it = tuple.globalMatch(s); it.hasNext();) {
+        const auto m = it.next();
+        QString t = m.captured(0);
+        if (std::none_of(t.begin(), t.end(), isThai)) t.replace(QLatin1String(", "), QString(u',') + kNbsp);
+        out += s.mid(last, m.capturedStart() - last) + t;
+        last = m.capturedEnd();
+    }
+    out += s.mid(last);
+    s = out;
+    // Around a sign between two short symbols ("θ = 90", "x + L", "d · ye"): no break.
+    static const QRegularExpression sign(QStringLiteral(R"((?<=[^\s\x{0E00}-\x{0E7F}*|]) ([=+−·×/<>≤≥≠]) (?=[^\s\x{0E00}-\x{0E7F}*|]))"));
+    s.replace(sign, QString(kNbsp) + QStringLiteral("\\1") + kNbsp);
+    // A Thai word, a space, then a short symbol ("แกน X", "หมุนไป −α"): the symbol stays with the word.
+    static const QRegularExpression bind(QStringLiteral(R"((?<=[\x{0E00}-\x{0E7F}]) (?=[^\s\x{0E00}-\x{0E7F}*|#\-]{1,6}(?:[\s,.;:)]|$)))"));
+    s.replace(bind, QString(kNbsp));
+    return s;
+}
+
+Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width, double dpr)
+{
+    Typeset t;
+    static const QRegularExpression code(QStringLiteral("`([^`\\n]+)`"));
+    const QStringList lines = markdown.split(u'\n');
+    QStringList out;
+    bool fenced = false;
+    for (const QString& line : lines) {
+        if (line.startsWith(QLatin1String("```"))) fenced = !fenced;
+        if (fenced || line.startsWith(QLatin1String("```"))) {
+            out << line;
+            continue;
+        }
+        QString done;
+        qsizetype last = 0;
+        for (auto it = code.globalMatch(line); it.hasNext();) {
+            const auto m = it.next();
+            QString before = line.mid(last, m.capturedStart() - last);
+            QString f = m.captured(1);
+            // "T = `[[…]]`": the name and its sign belong to the formula, so that no line ends in "T =".
+            static const QRegularExpression named(QStringLiteral(R"(((?:[^\s\x{0E00}-\x{0E7F}`]{1,14} = )+)$)"));
+            if (const auto n = named.match(before); n.hasMatch() && isTypesetFormula(f)) {
+                f = n.captured(1) + f;
+                before.chop(n.capturedLength(1));
+            }
+            done += keepTogether(before);
+            if (isTypesetFormula(f)) {
+                t.images.push_back(renderFormula(f, font, width, dpr));
+                done += QStringLiteral("![=](formula:%1)").arg(t.images.size() - 1); // an image with no alt text is dropped
+            } else if (f.size() <= 34) {
+                done += u'`' + QString(f).replace(u' ', kNbsp) + u'`'; // short: never broken
+            } else {
+                done += m.captured(0);
+            }
+            last = m.capturedEnd();
+        }
+        done += keepTogether(line.mid(last));
+        out << done;
+    }
+    t.markdown = out.join(u'\n');
+    return t;
+}
+
+} // namespace cgstep
