@@ -97,6 +97,7 @@ TEST(LessonCatalog, ThaiAndEnglishHaveTheSameStepIds)
 
 TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
 {
+    static const QRegularExpression braces(QStringLiteral(R"(\{([A-Za-z0-9_.]+)\})"));
     const LessonCatalog c = loadLessonCatalog(kSource);
     for (const Lesson& l : c.lessons) {
         // The defaults, and each parameter at its least and greatest value: the runs reach the
@@ -123,6 +124,11 @@ TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
                                 keys << QString::fromStdString(x.name);
                                 if constexpr (std::is_same_v<T, cg::SegmentRecord>)
                                     if (!x.visible) keys << QStringLiteral("outcome.none");
+                                // A record's texts may name labels in braces: "{display.cga} 640×200".
+                                if constexpr (std::is_same_v<T, cg::PointsRecord>)
+                                    for (const std::string& t : x.texts)
+                                        for (auto m = braces.globalMatch(QString::fromStdString(t)); m.hasNext();)
+                                            keys << m.next().captured(1);
                             }
                         },
                         r);

@@ -11,7 +11,7 @@
 
 namespace cgstep {
 
-QString headText(const cg::MatrixRecord& m);
+QString headText(const cg::MatrixRecord& m, const QString& symbol);
 
 namespace {
 constexpr double kGap = 12, kIndent = 22;
@@ -19,8 +19,8 @@ const QColor kCaption(0x55, 0x55, 0x55);
 const QColor kSymbol(0x1f, 0x4e, 0x79);
 } // namespace
 
-MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidget* parent)
-    : QWidget(parent), m_(m), caption_(caption)
+MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, const QString& symbol, QWidget* parent)
+    : QWidget(parent), m_(m), caption_(caption), symbol_(symbol)
 {
     for (double v : m.values) numbers_ << formatNumber(v);
     for (const auto& s : m.symbolic) symbols_ << QString::fromStdString(s);
@@ -30,7 +30,7 @@ MatrixView::MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidge
 
 QStringList MatrixView::shownNumbers() const { return numbers_; }
 
-QString MatrixView::shownText() const { return caption_ + u'\n' + headText(m_) + u'\n' + symbols_.join(u' '); }
+QString MatrixView::shownText() const { return caption_ + u'\n' + headText(m_, symbol_) + u'\n' + symbols_.join(u' '); }
 
 QFont MatrixView::numberFont() const
 {
@@ -72,10 +72,10 @@ MatrixGrid MatrixView::symbolGrid() const
     return MatrixGrid(symbols_, m_.rows, m_.cols, symbolFont(), false, kSymbol);
 }
 
-// "T1" or, for a product, "T = T1 · T2 · T3".
-QString headText(const cg::MatrixRecord& m)
+// "T1" or, for a product, "T = T1 · T2 · T3"; `symbol` when the lesson writes the name another way.
+QString headText(const cg::MatrixRecord& m, const QString& symbol)
 {
-    QString left = QString::fromStdString(m.name);
+    QString left = symbol.isEmpty() ? QString::fromStdString(m.name) : symbol;
     if (m.isProduct()) {
         QStringList f;
         for (const auto& n : m.factors) f << QString::fromStdString(n);
@@ -93,7 +93,7 @@ QFont MatrixView::headFont() const
 
 double MatrixView::leftWidth() const
 {
-    return QFontMetricsF(headFont()).horizontalAdvance(headText(m_) + QStringLiteral(" = "));
+    return QFontMetricsF(headFont()).horizontalAdvance(headText(m_, symbol_) + QStringLiteral(" = "));
 }
 
 double MatrixView::wideWidth() const
@@ -108,7 +108,7 @@ double MatrixView::narrowWidth() const
     // Name on its own line; below it "= symbols" and "= numbers", indented by the "= ".
     double w = numberGrid().width();
     if (!symbols_.isEmpty()) w = std::max(w, symbolGrid().width());
-    return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_)));
+    return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_, symbol_)));
 }
 
 int MatrixView::heightFor(bool wide) const
@@ -160,7 +160,7 @@ void MatrixView::paintEvent(QPaintEvent*)
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
         p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter,
-                   headText(m_) + QStringLiteral(" ="));
+                   headText(m_, symbol_) + QStringLiteral(" ="));
         double x = leftWidth();
         if (hasSym) {
             s.paint(p, QPointF(x, y + (rowsH - s.height()) / 2));
@@ -174,7 +174,7 @@ void MatrixView::paintEvent(QPaintEvent*)
     const double headH = QFontMetricsF(headFont()).height();
     p.setFont(headFont());
     p.setPen(QColor(0x10, 0x10, 0x10));
-    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_));
+    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_, symbol_));
     y += headH + 4;
     if (hasSym) {
         equals(0, y, s.height());
@@ -248,7 +248,10 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
     if (step) {
         for (const cg::Record& r : step->records) {
             if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
-                auto* view = new MatrixView(*m, label(QString::fromStdString(m->name)), this);
+                // A name the lesson writes another way: NAME.symbol ("Ta_printed" → "Ta*").
+                const QString name = QString::fromStdString(m->name), symbolKey = name + QStringLiteral(".symbol");
+                const QString symbol = label(symbolKey);
+                auto* view = new MatrixView(*m, label(name), symbol == symbolKey ? QString() : symbol, this);
                 matrices_->addWidget(view);
                 ++count;
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {

@@ -21,7 +21,7 @@ namespace cgstep {
 class MatrixView : public QWidget {
     Q_OBJECT
 public:
-    MatrixView(const cg::MatrixRecord& m, const QString& caption, QWidget* parent = nullptr);
+    MatrixView(const cg::MatrixRecord& m, const QString& caption, const QString& symbol = {}, QWidget* parent = nullptr);
 
     const cg::MatrixRecord& matrix() const { return m_; }
     // The numbers as shown on screen, row by row (what a test compares with the engine's).
@@ -51,7 +51,7 @@ private:
     QFont captionFont() const;
 
     cg::MatrixRecord m_;
-    QString caption_;
+    QString caption_, symbol_;
     QStringList numbers_, symbols_;
     bool wide_ = true;
     int captionWidth_ = 100000;

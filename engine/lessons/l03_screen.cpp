@@ -189,7 +189,7 @@ void aspectAllStep(Run& r)
         plain.insert(plain.end(), p.begin(), p.end());
         fixed.insert(fixed.end(), f.begin(), f.end());
         names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
-        names.texts.push_back(e.id + "  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
+        names.texts.push_back("{display." + e.id + "}  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
                               "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
     }
     r.rec.points("screens", screens, Shape::Polygons, Role::Reference, 4);

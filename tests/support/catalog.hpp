@@ -1,4 +1,5 @@
-// The built-in lessons, loaded once per test binary.
+// The built-in lessons, loaded once per test binary; CGSTEP_LESSONS_DIR=DIR reads the lesson
+// folders of DIR instead (a lesson author checks a change without rebuilding).
 #pragma once
 
 #include "session/lesson_catalog.hpp"
@@ -7,7 +8,8 @@ namespace cgstep {
 
 inline const LessonCatalog& builtInCatalog()
 {
-    static const LessonCatalog c = loadLessonCatalog();
+    static const LessonCatalog c = loadLessonCatalog(
+        qEnvironmentVariableIsEmpty("CGSTEP_LESSONS_DIR") ? QStringLiteral(":/lessons") : qEnvironmentVariable("CGSTEP_LESSONS_DIR"));
     return c;
 }
 
