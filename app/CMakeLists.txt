@@ -18,6 +18,7 @@ add_library(cgstep_app STATIC
   session/lesson_text.cpp
   session/number_format.cpp
   session/scene_file.cpp
+  session/thai_dictionary.cpp
   views/chart_view.cpp
   views/drawing_style.cpp
   views/label_layout.cpp
@@ -46,6 +47,23 @@ qt_add_resources(cgstep_app lessons
   BASE ${PROJECT_SOURCE_DIR}/lessons
   FILES ${lesson_paths}
 )
+
+# Thai line breaking: libthai's dictionary with the lessons' own words added, built here and
+# compiled in at :/thai/thbrk.tri (session/thai_dictionary.cpp points libthai at it).
+find_program(TRIETOOL trietool REQUIRED)
+find_file(LIBTHAI_DICTIONARY thbrk.tri PATHS /usr/share/libthai NO_DEFAULT_PATH REQUIRED)
+set(thai_words ${PROJECT_SOURCE_DIR}/lessons/thai-words.txt)
+set(thai_dir ${CMAKE_CURRENT_BINARY_DIR}/thai)
+add_custom_command(OUTPUT ${thai_dir}/thbrk.tri
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${thai_dir}
+  COMMAND ${CMAKE_COMMAND} -E copy ${LIBTHAI_DICTIONARY} ${thai_dir}/thbrk.tri
+  COMMAND sh -c "grep -v '^#' \"$1\" | grep -v '^[[:space:]]*$' > \"$2\"" sh ${thai_words} ${thai_dir}/words.txt
+  COMMAND ${TRIETOOL} -p ${thai_dir} thbrk add-list -e utf-8 ${thai_dir}/words.txt
+  DEPENDS ${thai_words} ${LIBTHAI_DICTIONARY}
+  COMMENT "Adding the lessons' Thai words to libthai's dictionary"
+  VERBATIM)
+set_source_files_properties(${thai_dir}/thbrk.tri PROPERTIES GENERATED TRUE)
+qt_add_resources(cgstep_app thai PREFIX /thai BASE ${thai_dir} FILES ${thai_dir}/thbrk.tri)
 
 # UI strings through Qt Linguist; the .qm files land at :/i18n/.
 qt_add_translations(cgstep_app

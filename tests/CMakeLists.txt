@@ -34,5 +34,6 @@ cgstep_qt_tests(lessons_tests lesson_catalog_test.cpp lesson_text_test.cpp scene
 cgstep_qt_tests(trace_tests trace_json_test.cpp golden_test.cpp)
 cgstep_qt_tests(app_tests main_window_test.cpp interaction_test.cpp)
 cgstep_qt_tests(layout_tests layout_test.cpp)
+cgstep_qt_tests(views_tests views_test.cpp)
 cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp)
 add_dependencies(cli_tests cgstep)

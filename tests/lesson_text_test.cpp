@@ -1,6 +1,8 @@
 // The Markdown side of a lesson: titles, step sections and their lines, placeholders.
 #include "session/lesson_text.hpp"
 
+#include <QFile>
+#include <QTextBoundaryFinder>
 #include <gtest/gtest.h>
 
 namespace cgstep {
@@ -71,3 +73,43 @@ TEST(Translations, ThaiCatalogueIsComplete)
     EXPECT_FALSE(xml.hasError()) << xml.errorString().toStdString() << " at line " << xml.lineNumber();
     EXPECT_GT(messages, 40);
 }
+
+namespace cgstep {
+
+// Every word of lessons/thai-words.txt is one unit for Qt's line breaking (libthai with the
+// build's dictionary): a line may end before it or after it, never inside it.
+TEST(ThaiLineBreaking, TheLessonsWordsAreNeverBrokenInside)
+{
+    QFile f(QStringLiteral(CGSTEP_SOURCE_DIR "/lessons/thai-words.txt"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    int words = 0;
+    for (const QString& line : QString::fromUtf8(f.readAll()).split(u'\n')) {
+        const QString w = line.trimmed();
+        if (w.isEmpty() || w.startsWith(u'#')) continue;
+        ++words;
+        const QString text = QStringLiteral("ดู") + w + QStringLiteral("ที่นี่");
+        QTextBoundaryFinder b(QTextBoundaryFinder::Line, text);
+        const qsizetype from = 2, to = 2 + w.size();
+        for (qsizetype at = b.toNextBoundary(); at != -1; at = b.toNextBoundary())
+            EXPECT_FALSE(at > from && at < to) << w.toStdString() << " may break after " << w.left(at - from).toStdString();
+    }
+    EXPECT_GT(words, 0);
+}
+
+} // namespace cgstep
+
+namespace cgstep {
+
+TEST(LessonText, PlaceholdersIntoRecordsAskTheLookup)
+{
+    const QHash<QString, QString> params = {{QStringLiteral("theta"), QStringLiteral("30")}};
+    const Lookup lookup = [](const QString& n) -> std::optional<QString> {
+        if (n == QLatin1String("T[3,1]")) return QStringLiteral("−1.4019");
+        if (n == QLatin1String("screen[9].x")) return QStringLiteral("0.25");
+        return std::nullopt;
+    };
+    EXPECT_EQ(fillPlaceholders(QStringLiteral("θ = {theta}, T31 = {T[3,1]}, x = {screen[9].x}, {nothing[2]}"), params, lookup),
+              QStringLiteral("θ = 30, T31 = −1.4019, x = 0.25, {nothing[2]}"));
+}
+
+} // namespace cgstep

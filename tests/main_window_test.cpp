@@ -192,3 +192,61 @@ TEST_F(WindowFixture, TheViewsAreNotBlankOnAnyStep)
 }
 
 } // namespace cgstep
+
+namespace cgstep {
+
+TEST_F(WindowFixture, TheLessonListShowsEveryLessonInBothLanguages)
+{
+    for (const QString& lang : Language::codes()) {
+        Language::instance().set(lang);
+        for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
+        QListWidget* list = window->lessonList();
+        ASSERT_EQ(list->count(), static_cast<int>(catalog().lessons.size()));
+        for (int r = 0; r < list->count(); ++r)
+            EXPECT_TRUE(list->viewport()->rect().contains(list->visualItemRect(list->item(r))))
+                << lang.toStdString() << ": " << list->item(r)->text().toStdString() << " is cut off";
+    }
+}
+
+TEST_F(WindowFixture, ThePresentationLayoutGivesTheCanvasMostOfTheScreen)
+{
+    go(QStringLiteral("L01"), QStringLiteral("rotate"));
+    const int canvasBefore = window->planeView()->width();
+    const double textBefore = window->textPanel()->font().pointSizeF();
+    QTest::keyClick(window.get(), Qt::Key_F5);
+    for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
+    EXPECT_TRUE(window->presentation());
+    EXPECT_FALSE(window->lessonList()->isVisible()); // folded away
+    EXPECT_GT(window->planeView()->width(), canvasBefore + 100);
+    EXPECT_GT(window->planeView()->width(), window->width() / 2);
+    // The text and the values share one column at the right, the text above.
+    const QPoint text = window->textPanel()->mapTo(window.get(), QPoint(0, 0));
+    const QPoint values = window->matrixPanel()->mapTo(window.get(), QPoint(0, 0));
+    EXPECT_GT(text.x(), window->planeView()->mapTo(window.get(), QPoint(0, 0)).x());
+    EXPECT_NEAR(text.x(), values.x(), 30);
+    EXPECT_LT(text.y(), values.y());
+    EXPECT_GT(window->textPanel()->font().pointSizeF(), textBefore * 0.99);
+    // The clicker keys still step, and F5 again goes back.
+    QTest::keyClick(window.get(), Qt::Key_PageDown);
+    EXPECT_EQ(QString::fromStdString(window->session()->step()->id), QStringLiteral("translate_add"));
+    QTest::keyClick(window.get(), Qt::Key_F5);
+    for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
+    EXPECT_FALSE(window->presentation());
+    EXPECT_TRUE(window->lessonList()->isVisible());
+}
+
+TEST(WindowSettings, ThePresentationLayoutIsRemembered)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("settings.ini"));
+    {
+        QSettings settings(path, QSettings::IniFormat);
+        MainWindow w(&catalog(), &settings);
+        w.setPresentation(true);
+    }
+    QSettings settings(path, QSettings::IniFormat);
+    MainWindow again(&catalog(), &settings);
+    EXPECT_TRUE(again.presentation());
+}
+
+} // namespace cgstep

@@ -148,3 +148,27 @@ TEST(TraceJson, FixedPointDecision)
 }
 
 } // namespace cgstep
+
+namespace cgstep {
+
+// The lesson text reads numbers from the step's own records, in the values panel's format.
+TEST(RecordValues, ScalarsMatrixEntriesAndPointsOfTheStep)
+{
+    LessonSession s;
+    s.setLesson(builtInCatalog().find(QStringLiteral("L01")));
+    s.setParams(s.lesson()->program->withDefaults({{"theta", 90}, {"L", 3}, {"M", 2}, {"mu", 0.5}}));
+    const int t3 = s.indexOfStep(QStringLiteral("composite_t3")), nest = s.indexOfStep(QStringLiteral("nest_one"));
+    const int rotate = s.indexOfStep(QStringLiteral("rotate"));
+    // θ = 90, (L, M) = (3, 2): T's bottom row is (L cos θ − M sin θ − L, L sin θ + M cos θ − M) = (−5, 1).
+    EXPECT_EQ(s.recordValue(t3, QStringLiteral("T[3,1]")), QStringLiteral("\u22125"));
+    EXPECT_EQ(s.recordValue(t3, QStringLiteral("T[3,2]")), QStringLiteral("1"));
+    EXPECT_EQ(s.recordValue(t3, QStringLiteral("T[4,1]")), std::nullopt); // no fourth row
+    // μ = ½: α = atan(1) = 45°.
+    EXPECT_EQ(s.recordValue(nest, QStringLiteral("alpha")), QStringLiteral("45"));
+    // The first vertex (1, 1) turned by 90° is (−1, 1).
+    EXPECT_EQ(s.recordValue(rotate, QStringLiteral("rotated[0]")), QStringLiteral("(\u22121, 1)"));
+    EXPECT_EQ(s.recordValue(rotate, QStringLiteral("rotated[0].y")), QStringLiteral("1"));
+    EXPECT_EQ(s.recordValue(rotate, QStringLiteral("nothing")), std::nullopt);
+}
+
+} // namespace cgstep

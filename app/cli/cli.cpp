@@ -7,6 +7,7 @@
 #include "session/lesson_session.hpp"
 #include "session/number_format.hpp"
 #include "session/scene_file.hpp"
+#include "session/thai_dictionary.hpp"
 #include "window/export.hpp"
 #include "window/main_window.hpp"
 
@@ -80,8 +81,9 @@ QString usage()
         "  cgstep trace LESSON [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
         "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
         "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale 2]\n"
-        "                [--set NAME=VALUE]... [--scene FILE]\n"
-        "      Write one PNG of the whole window per step, named in step order.\n"
+        "                [--presentation] [--set NAME=VALUE]... [--scene FILE]\n"
+        "      Write one PNG of the whole window per step, named in step order; a warning on\n"
+        "      stderr for each step whose screenshot would cut something off.\n"
         "\n"
         "Options:\n"
         "  --lessons DIR       read the lessons from DIR instead of the built-in ones\n"
@@ -107,6 +109,7 @@ struct Options {
     QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
     QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
     QCommandLineOption json{QStringLiteral("json")};
+    QCommandLineOption presentation{QStringLiteral("presentation")};
     QCommandLineOption measure{QStringLiteral("measure-startup")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};
@@ -114,7 +117,7 @@ struct Options {
     Options()
     {
         parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-        parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, json, measure, help, version});
+        parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, json, presentation, measure, help, version});
     }
 };
 
@@ -238,6 +241,7 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
     ExportOptions opt;
     opt.outDir = o.parser.value(o.out);
+    opt.presentation = o.parser.isSet(o.presentation);
     opt.lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
     if (!Language::isKnown(opt.lang))
         return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
@@ -474,6 +478,7 @@ int runMain(int argc, char** argv)
             qputenv("XDG_RUNTIME_DIR", dir);
     }
 
+    useLessonThaiDictionary();
     std::unique_ptr<QCoreApplication> app;
     if (windowed || command == QLatin1String("export"))
         app = std::make_unique<QApplication>(argc, argv);

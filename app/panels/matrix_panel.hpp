@@ -71,8 +71,9 @@ public:
     double fitScale() const { return scale_; }
     // Lays the content out again for the room the scroll area gives (after a text size change).
     void refit();
-    // The height the content needs at `width` at the window's own text size.
-    int naturalHeight(int width) const { return contentHeight(width); }
+    // About the height the content needs at `width` at the window's own text size (the panel may
+    // be showing it smaller: heights go with the text size).
+    int naturalHeight(int width) const { return static_cast<int>(contentHeight(width) / scale_); }
     // Whether everything shows in the room the scroll area gives, with no scroll.
     bool fitsRoom() const;
     // Every word the panel shows, for the language tests.

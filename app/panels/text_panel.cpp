@@ -29,7 +29,7 @@ TextPanel::TextPanel(QWidget* parent) : QTextBrowser(parent)
 void TextPanel::setStepText(const QString& title, const QString& markdown)
 {
     markdown_ = QStringLiteral("## ") + title + QStringLiteral("\n\n") + markdown;
-    renderedWidth_ = -1;
+    renderedSize_ = {};
     fitText();
 }
 
@@ -71,14 +71,14 @@ void TextPanel::setBaseFont(const QFont& f)
 {
     base_ = f;
     hasBase_ = true;
-    renderedWidth_ = -1;
+    renderedSize_ = {};
     fitText();
 }
 
 void TextPanel::resizeEvent(QResizeEvent* e)
 {
     QTextBrowser::resizeEvent(e);
-    if (viewport()->width() != renderedWidth_) fitText();
+    if (viewport()->size() != renderedSize_) fitText();
 }
 
 void TextPanel::fitText()
@@ -93,7 +93,7 @@ void TextPanel::fitText()
         render(f);
         if (contentHeight(viewport()->width()) <= viewport()->height()) break;
     }
-    renderedWidth_ = viewport()->width();
+    renderedSize_ = viewport()->size();
     fitting_ = false;
 }
 

@@ -22,6 +22,9 @@ public:
     // goes down from it, a little at a time, until the step's text fits without a scroll.
     void setBaseFont(const QFont& f);
     double fitScale() const { return scale_; }
+    // About the height the text needs at `width` at its base size (lines and their count both
+    // go with the text size).
+    int naturalHeight(int width) const { return static_cast<int>(contentHeight(width) / (scale_ * scale_)); }
     int formulaCount() const { return formulas_; }
 
     QVariant loadResource(int type, const QUrl& name) override;
@@ -39,7 +42,7 @@ private:
     bool hasBase_ = false, fitting_ = false;
     double scale_ = 1;
     int formulas_ = 0;
-    int renderedWidth_ = -1;
+    QSize renderedSize_; // the viewport the text was fitted to
     std::vector<QImage> images_;
 };
 

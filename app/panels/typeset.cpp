@@ -99,6 +99,7 @@ struct Laid {
 
 bool isTypesetFormula(const QString& code)
 {
+    if (code.contains(u'"') || code.contains(u'{')) return false; // JSON or a placeholder, not maths
     static const QRegularExpression vector(QStringLiteral(R"(\[[^\[\]{}"]+\])"));
     return code.contains(QLatin1String("[[")) || vector.match(code).hasMatch();
 }
@@ -128,9 +129,12 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
     QList<QList<Laid>> lines{{}};
     double lineWidth = 0;
     const double room = std::max(80.0, width - 6);
-    for (const Laid& l : laid) {
+    for (qsizetype k = 0; k < laid.size(); ++k) {
+        const Laid& l = laid[k];
         const bool equals = l.piece.rows.isEmpty() && l.piece.text.trimmed().startsWith(u'=');
-        if (equals && !lines.last().isEmpty() && lineWidth + l.width > room) {
+        // The sign goes to the next line with what follows it when the two would not fit here.
+        const double next = k + 1 < laid.size() ? laid[k + 1].width : 0;
+        if (equals && !lines.last().isEmpty() && lineWidth + l.width + next > room) {
             lines << QList<Laid>{};
             lineWidth = 0;
         }
@@ -139,6 +143,7 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
     }
     double w = 0, h = 0;
     QList<double> heights;
+
     for (const auto& line : lines) {
         double lw = 0, lh = fm.height();
         for (const Laid& l : line) lw += l.width, lh = std::max(lh, l.height);

@@ -33,8 +33,10 @@ QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const Ex
     const QString beforeLang = Language::instance().current();
     const QSize beforeSize = window.size();
 
+    const bool beforeLayout = window.presentation();
     Language::instance().set(options.lang);
     window.resize(options.size);
+    window.setPresentation(options.presentation);
     if (s->lesson() != &lesson) window.openLesson(lesson.id);
     for (int i = 0; i < s->stepCount(); ++i) {
         s->setStepIndex(i);
@@ -55,6 +57,7 @@ QStringList exportLessonSteps(MainWindow& window, const Lesson& lesson, const Ex
     }
 
     Language::instance().set(beforeLang);
+    window.setPresentation(beforeLayout);
     window.resize(beforeSize);
     if (before && before != &lesson) window.openLesson(before->id);
     s->setStepIndex(beforeStep);

@@ -17,6 +17,7 @@ struct ExportOptions {
     QString outDir;
     QSize size{1440, 900};
     qreal scale = 1;
+    bool presentation = false; // the presentation layout (F5): drawing large, text and values beside
 };
 
 // The file name of step `index` (0-based) of `count`.

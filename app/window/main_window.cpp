@@ -60,6 +60,8 @@ MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidge
 }
 
 namespace {
+constexpr double kPresentationText = 1.2; // the text and values' size in the presentation layout
+
 // A vertical layout with no margins or gaps: panels sit edge to edge.
 QVBoxLayout* column(QWidget* w)
 {
@@ -392,7 +394,7 @@ void MainWindow::arrangeColumns()
 {
     const int w = std::max(width(), 800);
     if (presentation_) {
-        columns_->setSizes({0, w * 7 / 10, w * 3 / 10});
+        columns_->setSizes({0, w * 64 / 100, w * 36 / 100});
     } else {
         const int left = std::clamp(w * 23 / 100, 300, 440), right = std::clamp(w * 35 / 100, 440, 660);
         columns_->setSizes({left, w - left - right, right});
@@ -431,7 +433,7 @@ void MainWindow::setPresentation(bool on)
     }
     leftColumn_->setVisible(!on);
     QFont f = font();
-    f.setPointSizeF(font().pointSizeF() * (on ? 1.25 : 1.0));
+    f.setPointSizeF(font().pointSizeF() * (on ? kPresentationText : 1.0));
     text_->setBaseFont(on ? f : font());
     valuesBox_->setFont(on ? f : font());
     if (settings_) settings_->setValue(QStringLiteral("window/presentation"), on);
@@ -445,7 +447,7 @@ void MainWindow::shareSideColumn()
 {
     if (!presentation_) return;
     const int h = std::max(rightColumn_->height(), 300);
-    const int textNeeds = text_->contentHeight(rightColumn_->width());
+    const int textNeeds = text_->naturalHeight(rightColumn_->width());
     const int valuesNeed = matrices_->naturalHeight(rightColumn_->width()) + 30;
     const int textShare = std::clamp(h * textNeeds / std::max(1, textNeeds + valuesNeed), h / 4, h * 3 / 4);
     rightColumn_->setSizes({textShare, h - textShare});
@@ -598,7 +600,7 @@ void MainWindow::changeTextSize(int delta)
     f.setPointSizeF(std::clamp(f.pointSizeF() + delta, 7.0, 28.0));
     setFont(f);
     QFont big = f;
-    big.setPointSizeF(f.pointSizeF() * 1.25);
+    big.setPointSizeF(f.pointSizeF() * kPresentationText);
     text_->setBaseFont(presentation_ ? big : f);
     if (presentation_) valuesBox_->setFont(big);
     matrices_->refit();

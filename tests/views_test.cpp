@@ -1,0 +1,155 @@
+// The pieces the views and panels share: the label layout, the styles by role, the typeset
+// formulas and the text kept together. Hand-made cases with numbers a reader can check.
+#include "catalog.hpp"
+#include "panels/typeset.hpp"
+#include "views/drawing_style.hpp"
+#include "views/label_layout.hpp"
+
+#include <QFontMetricsF>
+#include <gtest/gtest.h>
+
+namespace cgstep {
+
+namespace {
+constexpr QChar kNbsp(0x00a0);
+
+bool overlaps(const QList<TextBox>& b)
+{
+    for (qsizetype i = 0; i < b.size(); ++i)
+        for (qsizetype j = i + 1; j < b.size(); ++j)
+            if (b[i].rect.intersects(b[j].rect)) return true;
+    return false;
+}
+} // namespace
+
+TEST(LabelLayout, LabelsOfOnePointGoToDifferentPlaces)
+{
+    LabelLayout l(QRectF(0, 0, 400, 300));
+    const QFont f;
+    for (const char* t : {"P1", "P2", "P3", "P4"}) l.request({QPointF(200, 150), QString::fromLatin1(t), f, Qt::black, 6, false});
+    l.place();
+    EXPECT_EQ(l.boxes().size(), 4);
+    EXPECT_FALSE(overlaps(l.boxes()));
+    // The first goes where a hand would put it: up and to the right of the point.
+    EXPECT_GT(l.boxes()[0].rect.left(), 200);
+    EXPECT_LT(l.boxes()[0].rect.bottom(), 150);
+}
+
+TEST(LabelLayout, KeepsOffFixedTextsMarksAndTheEdge)
+{
+    LabelLayout l(QRectF(0, 0, 400, 300));
+    const QFont f;
+    const QRectF tick(210, 120, 60, 20), mark(190, 140, 20, 20);
+    l.fixed(tick, QStringLiteral("10"));
+    l.block(mark);
+    l.request({QPointF(200, 150), QStringLiteral("vertex"), f, Qt::black, 6, false});
+    l.request({QPointF(398, 2), QStringLiteral("corner"), f, Qt::black, 6, false}); // at the edge
+    l.place();
+    const QList<TextBox> b = l.boxes();
+    ASSERT_EQ(b.size(), 3);
+    for (const TextBox& t : b.mid(1)) {
+        EXPECT_FALSE(t.rect.intersects(tick)) << t.text.toStdString();
+        EXPECT_FALSE(t.rect.intersects(mark)) << t.text.toStdString();
+        EXPECT_TRUE(QRectF(0, 0, 400, 300).contains(t.rect)) << t.text.toStdString();
+    }
+}
+
+TEST(LabelLayout, ACentredLabelSitsOnItsAnchorWhenFree)
+{
+    LabelLayout l(QRectF(0, 0, 400, 300));
+    l.request({QPointF(100, 100), QStringLiteral("0000"), QFont(), Qt::black, 8, true});
+    l.place();
+    EXPECT_NEAR(l.boxes()[0].rect.center().x(), 100, 0.5);
+    EXPECT_NEAR(l.boxes()[0].rect.center().y(), 100, 0.5);
+}
+
+TEST(Styles, TheSubjectIsTheBoldestAndTheReferenceGrey)
+{
+    const QColor blue = resultHue(0);
+    const Style subject = roleStyle(cg::Role::Subject, blue), result = roleStyle(cg::Role::Result, blue),
+                reference = roleStyle(cg::Role::Reference, blue), ghost = roleStyle(cg::Role::Ghost, blue),
+                discarded = roleStyle(cg::Role::Discarded, blue);
+    for (const Style& s : {result, reference, ghost, discarded}) EXPECT_GT(subject.width, s.width);
+    EXPECT_EQ(subject.colour, kSubjectColour);
+    EXPECT_EQ(reference.colour, kReferenceColour);
+    EXPECT_EQ(result.colour, blue);
+    EXPECT_NE(ghost.dash, Qt::SolidLine);
+    EXPECT_NE(discarded.dash, Qt::SolidLine);
+    EXPECT_LT(discarded.width, result.width);
+}
+
+// On every step of every lesson (defaults), no two drawings of one view that a legend lists look
+// alike, and a step with a subject draws it boldest.
+TEST(Styles, NoTwoLegendEntriesOfAStepLookAlike)
+{
+    for (const Lesson& lesson : builtInCatalog().lessons) {
+        cg::Recorder rec;
+        lesson.program->run(lesson.program->defaults(), lesson.program->defaultScene(), rec);
+        Palette palette;
+        palette.assign(rec.steps());
+        for (const cg::Step& s : rec.steps()) {
+            const std::vector<Style> styles = palette.stepStyles(s);
+            std::vector<const cg::PointsRecord*> recs;
+            for (const cg::Record& r : s.records)
+                if (const auto* p = std::get_if<cg::PointsRecord>(&r)) recs.push_back(p);
+            ASSERT_EQ(styles.size(), recs.size());
+            double boldest = 0, subject = 0;
+            for (std::size_t i = 0; i < recs.size(); ++i) {
+                if (recs[i]->shape == cg::Shape::Labels || recs[i]->table) continue;
+                boldest = std::max(boldest, styles[i].width);
+                if (recs[i]->role == cg::Role::Subject) subject = std::max(subject, styles[i].width);
+                for (std::size_t j = i + 1; j < recs.size(); ++j) {
+                    const bool sameClass = (recs[i]->shape == cg::Shape::Markers) == (recs[j]->shape == cg::Shape::Markers) &&
+                                           (recs[i]->shape == cg::Shape::Arrows) == (recs[j]->shape == cg::Shape::Arrows) &&
+                                           (recs[i]->shape == cg::Shape::Polygon) == (recs[j]->shape == cg::Shape::Polygon);
+                    if (recs[j]->shape == cg::Shape::Labels || recs[i]->dim != recs[j]->dim || recs[i]->name == recs[j]->name || !sameClass)
+                        continue;
+                    EXPECT_FALSE(styles[i].looksLike(styles[j], recs[i]->shape == cg::Shape::Markers))
+                        << lesson.id.toStdString() << " " << s.id << ": " << recs[i]->name << " and " << recs[j]->name;
+                }
+            }
+            if (subject > 0) EXPECT_EQ(subject, boldest) << lesson.id.toStdString() << " " << s.id;
+        }
+    }
+}
+
+TEST(Typeset, FormulasWithMatricesOrVectorsArePictures)
+{
+    EXPECT_TRUE(isTypesetFormula(QStringLiteral("[[1, 0], [0, 1]]")));
+    EXPECT_TRUE(isTypesetFormula(QStringLiteral("[x y] · R = (x cos θ − y sin θ, x sin θ + y cos θ)")));
+    EXPECT_FALSE(isTypesetFormula(QStringLiteral("p' = p · M")));
+    EXPECT_FALSE(isTypesetFormula(QStringLiteral("{\"window\": [0, 0, 4, 3]}"))); // JSON, not maths
+}
+
+TEST(Typeset, ANarrowColumnSplitsAFormulaAtItsEqualsSigns)
+{
+    const QFont f;
+    const QString formula = QStringLiteral("T = T1·T2 = [[cos θ, sin θ, 0], [−sin θ, cos θ, 0], [L, M, 1]] = [[1, 0, 0], [0, 1, 0], [3, 2, 1]]");
+    const QImage wide = renderFormula(formula, f, 2000, 1), narrow = renderFormula(formula, f, 260, 1);
+    EXPECT_LE(narrow.width(), 262);
+    EXPECT_GT(narrow.height(), wide.height()); // more than one line
+    // At 2 device pixels per pixel the picture has twice the pixels, and the same size on screen.
+    const QImage sharp = renderFormula(formula, f, 2000, 2);
+    EXPECT_NEAR(sharp.width() / sharp.devicePixelRatio(), wide.width(), 2);
+}
+
+TEST(Typeset, TuplesAndShortFormulasStayWhole)
+{
+    EXPECT_EQ(keepTogether(QStringLiteral("goes to (0.366, 1.366) now")),
+              QStringLiteral("goes to (0.366,") + kNbsp + QStringLiteral("1.366) now"));
+    EXPECT_EQ(keepTogether(QStringLiteral("set θ = 90 and")), QStringLiteral("set θ") + kNbsp + u'=' + kNbsp + QStringLiteral("90 and"));
+    // A Thai word keeps the symbol after it; English words do not need it.
+    EXPECT_EQ(keepTogether(QStringLiteral("หมุนรอบแกน X แล้ว")), QStringLiteral("หมุนรอบแกน") + kNbsp + QStringLiteral("X แล้ว"));
+    EXPECT_EQ(keepTogether(QStringLiteral("about the X axis")), QStringLiteral("about the X axis"));
+}
+
+TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)
+{
+    const Typeset t = typesetMarkdown(QStringLiteral("S = `[[sx, 0], [0, sy]]` and `p' = p · M`\n"), QFont(), 300, 2);
+    ASSERT_EQ(t.images.size(), 1u);
+    // The name and its sign go into the picture with the matrix, so that "S =" never ends a line.
+    EXPECT_TRUE(t.markdown.startsWith(QLatin1String("![=](formula:0)"))) << t.markdown.toStdString();
+    EXPECT_TRUE(t.markdown.contains(QStringLiteral("`p'") + kNbsp + u'=')) << t.markdown.toStdString();
+}
+
+} // namespace cgstep
