@@ -368,6 +368,13 @@
     </message>
 </context>
 <context>
+    <name>cgstep::PlaneView</name>
+    <message>
+        <source>a point you can drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>cgstep::StepBar</name>
     <message>
         <source>First step (Home)</source>

@@ -369,6 +369,13 @@
     </message>
 </context>
 <context>
+    <name>cgstep::PlaneView</name>
+    <message>
+        <source>a point you can drag</source>
+        <translation>จุดที่ลากย้ายได้</translation>
+    </message>
+</context>
+<context>
     <name>cgstep::StepBar</name>
     <message>
         <source>First step (Home)</source>

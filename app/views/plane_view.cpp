@@ -126,6 +126,7 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
                 if (q) x0 = std::min(x0, q->x), x1 = std::max(x1, q->x), y0 = std::min(y0, q->y), y1 = std::max(y1, q->y);
             sample(p, f.samples);
         }
+        if (s.options.dragHandles) entries.append({tr("a point you can drag"), cg::Shape::Markers, {}, true});
         f.legend = f.legend.expandedTo(legendSize(entries, legendFont));
         f.legendWide = f.legendWide.expandedTo(legendSize(entries, legendFont, std::max(120, width()) - 2 * kMargin));
     }
@@ -246,6 +247,8 @@ QList<LegendEntry> PlaneView::legendEntries() const
     QList<LegendEntry> entries;
     for (const Drawing& d : drawings_)
         if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    if (options_.dragHandles && !handles_.empty())
+        entries.append({tr("a point you can drag"), cg::Shape::Markers, {}, true});
     return entries;
 }
 
@@ -483,15 +486,10 @@ void PlaneView::mouseReleaseEvent(QMouseEvent* e)
 void PlaneView::drawHandles(QPainter& p, LabelLayout& labels) const
 {
     if (!options_.dragHandles) return;
-    // A thin square ring around the point, so that the mark inside it keeps its own look.
     for (std::size_t i = 0; i < handles_.size(); ++i) {
         const QPointF at = toScreen({handles_[i].at.x, handles_[i].at.y});
-        const bool hot = static_cast<int>(i) == hoverHandle_ || static_cast<int>(i) == dragHandle_;
-        const double r = hot ? 10 : 8.5;
-        p.setPen(QPen(QColor(0x30, 0x30, 0x30), hot ? 2 : 1.1));
-        p.setBrush(hot ? QColor(0xff, 0xe0, 0x80, 120) : QColor(Qt::transparent));
-        p.drawRect(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
-        labels.block(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
+        drawHandleRing(p, at, static_cast<int>(i) == hoverHandle_ || static_cast<int>(i) == dragHandle_);
+        labels.block(QRectF(at.x() - 10, at.y() - 10, 20, 20));
     }
 }
 

@@ -184,6 +184,17 @@ void RecordPainter::swatch(QPainter& p, cg::Shape shape, const Style& s, const Q
     p.restore();
 }
 
+void drawHandleRing(QPainter& p, QPointF at, bool hot)
+{
+    // A thin square ring around the point, so that the mark inside it keeps its own look.
+    const double r = hot ? 10 : 8.5;
+    p.save();
+    p.setPen(QPen(QColor(0x30, 0x30, 0x30), hot ? 2 : 1.1));
+    p.setBrush(hot ? QColor(0xff, 0xe0, 0x80, 120) : QColor(Qt::transparent));
+    p.drawRect(QRectF(at.x() - r, at.y() - r, 2 * r, 2 * r));
+    p.restore();
+}
+
 QFont legendFont(const QFont& viewFont)
 {
     QFont f = viewFont;
@@ -241,7 +252,16 @@ QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& 
         const LegendEntry& e = entries[i];
         const int col = i / g.rows, row = i % g.rows;
         const double x = box.left() + kInset + col * (g.entryWidth + kColumnGap), y = box.top() + 4 + row * g.line;
-        RecordPainter::swatch(p, e.shape, e.style, QRectF(x, y + g.line / 2 - 8, kSwatch, 16));
+        const QRectF swatchBox(x, y + g.line / 2 - 8, kSwatch, 16);
+        if (e.handle) {
+            p.save();
+            p.translate(swatchBox.center());
+            p.scale(0.8, 0.8);
+            drawHandleRing(p, {0, 0}, false);
+            p.restore();
+        } else {
+            RecordPainter::swatch(p, e.shape, e.style, swatchBox);
+        }
         const QRectF text(x + kSwatch + kSwatchGap, y + (g.line - fm.height()) / 2, fm.horizontalAdvance(e.label) + 2, fm.height());
         p.setPen(QColor(0x20, 0x20, 0x20));
         p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter, e.label);

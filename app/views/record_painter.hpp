@@ -62,7 +62,11 @@ struct LegendEntry {
     QString label;
     cg::Shape shape;
     Style style;
+    bool handle = false; // the ring around a point that can be dragged
 };
+
+// The ring a draggable point wears, `hot` while the mouse is on it; its legend swatch too.
+void drawHandleRing(QPainter& p, QPointF at, bool hot);
 // The legend's font (a little smaller than the view's), the size it needs in as many columns as
 // fit in `maxWidth` (one when none is given), and the legend drawn with its top left at `at`.
 // Each entry's text box goes to `labels` as fixed, so that nothing is placed over it.
