@@ -340,18 +340,6 @@
         <extracomment>View menu: the layout for a projector (F5): the drawing large, text and values beside it.</extracomment>
         <translation type="unfinished"></translation>
     </message>
-    <message>
-        <source>the text needs a scroll</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>the values need a scroll</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; is drawn over &quot;%2&quot;</source>
-        <translation type="unfinished"></translation>
-    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>

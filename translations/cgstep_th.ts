@@ -341,18 +341,6 @@
         <extracomment>View menu: the layout for a projector (F5): the drawing large, text and values beside it.</extracomment>
         <translation>มุมมองสำหรับการบรรยาย (&amp;P)</translation>
     </message>
-    <message>
-        <source>the text needs a scroll</source>
-        <translation>ต้องเลื่อนดูเนื้อหาบทเรียนจึงจะเห็นครบ</translation>
-    </message>
-    <message>
-        <source>the values need a scroll</source>
-        <translation>ต้องเลื่อนดูแผงค่าจึงจะเห็นครบ</translation>
-    </message>
-    <message>
-        <source>&quot;%1&quot; is drawn over &quot;%2&quot;</source>
-        <translation>ข้อความ &quot;%1&quot; ทับ &quot;%2&quot;</translation>
-    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>

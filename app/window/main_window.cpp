@@ -521,8 +521,8 @@ QStringList MainWindow::layoutProblems() const
 {
     QStringList out;
     if (text_->contentHeight(text_->viewport()->width()) > text_->viewport()->height())
-        out << tr("the text needs a scroll");
-    if (!matrices_->fitsRoom()) out << tr("the values need a scroll");
+        out << QStringLiteral("the text needs a scroll");
+    if (!matrices_->fitsRoom()) out << QStringLiteral("the values need a scroll");
     for (StepView* v : stepViews_) {
         if (!v->widget()->isVisible()) continue;
         const QList<TextBox> boxes = v->textBoxes();
@@ -530,7 +530,7 @@ QStringList MainWindow::layoutProblems() const
             for (qsizetype j = i + 1; j < boxes.size(); ++j) {
                 const QRectF x = boxes[i].rect.intersected(boxes[j].rect);
                 if (x.width() > 0.5 && x.height() > 0.5)
-                    out << tr("\"%1\" is drawn over \"%2\"").arg(boxes[i].text, boxes[j].text);
+                    out << QStringLiteral("\"%1\" is drawn over \"%2\"").arg(boxes[i].text, boxes[j].text);
             }
     }
     return out;

@@ -40,6 +40,7 @@ public:
     QImage grabImage(qreal scale = 1) const;
     // What a viewer of the step on screen would miss, as drawn at the last paint: a text or
     // values pane that needs a scroll, two texts of a view over each other. Empty when none.
+    // In English, as the command line speaks: it is for whoever checks a lesson's screenshots.
     QStringList layoutProblems() const;
 
     LessonSession* session() const { return session_; }
