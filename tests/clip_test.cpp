@@ -235,3 +235,24 @@ TEST(Clip, TracedAndSilentRunsAgree)
 }
 
 } // namespace cg
+
+namespace cg {
+
+// Regression: the prime marks the endpoint a cut moved, never the one that stayed. Segment 4,
+// (6, 5)–(12, 8): P2 is cut onto edge R at (10, 7); P1, inside, keeps its name.
+TEST(Clip, OnlyTheMovedEndpointIsPrimed)
+{
+    Recorder rec;
+    clipSegment({6, 5}, {12, 8}, kWindow, &rec, 3);
+    const Step* cut = nullptr;
+    for (const Step& s : rec.steps())
+        if (s.id == "seg4.clip1") cut = &s;
+    ASSERT_NE(cut, nullptr);
+    const PointsRecord* ends = nullptr;
+    for (const Record& r : cut->records)
+        if (const auto* p = std::get_if<PointsRecord>(&r); p && p->name == "endpoints") ends = p;
+    ASSERT_NE(ends, nullptr);
+    EXPECT_EQ(ends->texts, (std::vector<std::string>{"P1  0000", "P2\u2032  0000"}));
+}
+
+} // namespace cg

@@ -62,12 +62,15 @@ void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2, Role segment)
     rec.points("segment", seg, Shape::Polyline, segment);
 }
 
+// The endpoints with their codes; an endpoint that a cut has moved is marked ′ (P1′), the
+// other keeps its name.
 void endpointMarkers(Recorder& rec, const char* name, Vec2 p1, std::uint8_t c1, Vec2 p2, std::uint8_t c2,
-                     const char* prime)
+                     bool moved1 = false, bool moved2 = false)
 {
     PointsRecord m{name, 2, {}, Shape::Markers, Role::Subject};
     m.points = {Vec3{p1.x, p1.y, 0}, Vec3{p2.x, p2.y, 0}};
-    m.texts = {std::string("P1") + prime + "  " + outcodeBits(c1), std::string("P2") + prime + "  " + outcodeBits(c2)};
+    const std::string prime = "\u2032";
+    m.texts = {"P1" + (moved1 ? prime : "") + "  " + outcodeBits(c1), "P2" + (moved2 ? prime : "") + "  " + outcodeBits(c2)};
     rec.points(std::move(m));
 }
 
@@ -84,7 +87,7 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
     if (splitSteps) {
         rec->beginStep(id + ".or", "clip_or", {{"segment", std::to_string(segment + 1)}});
         drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
+        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
     }
     rec->decision(
         "or_test",
@@ -94,7 +97,7 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
     if (splitSteps) {
         rec->beginStep(id + ".and", "clip_and", {{"segment", std::to_string(segment + 1)}});
         drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
+        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
     }
     rec->decision(
         "and_test",
@@ -138,7 +141,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
         rec->beginGroup(id);
         rec->beginStep(id + ".outcodes", "clip_outcodes", {{"segment", segNo}});
         drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "");
+        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
         for (int e = 1; e <= 2; ++e) {
             const Vec2 p = e == 1 ? p1 : p2;
             const std::uint8_t c = e == 1 ? c1 : c2;
@@ -202,7 +205,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             drawScene(*rec, w, given1, given2, Role::Ghost);
             const std::array<Vec2, 2> kept = {p1, p2};
             rec->points("kept", kept, Shape::Polyline, Role::Result);
-            endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, "\u2032");
+            endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, p1 != given1, p2 != given2);
             rec->scalar(edge[0] == 'T' || edge[0] == 'B' ? "x_new" : "y_new",
                         edge[0] == 'T' || edge[0] == 'B' ? q.x : q.y, formula);
             rec->decision("intersect",
