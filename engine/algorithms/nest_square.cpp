@@ -34,15 +34,11 @@ Mat3 nestMatrix(Vec2 c, double mu, Recorder* rec)
 Symbolic nestMatrixSymbolic()
 {
     const std::string m = "\u2212";
-    return {"s cos \u03b1",
-            "s sin \u03b1",
-            "0",
-            m + "s sin \u03b1",
-            "s cos \u03b1",
-            "0",
-            "cx \u2212 s(cx cos \u03b1 \u2212 cy sin \u03b1)",
-            "cy \u2212 s(cx sin \u03b1 + cy cos \u03b1)",
-            "1"};
+    return byRows({
+        {"s cos \u03b1", "s sin \u03b1", "0"},
+        {m + "s sin \u03b1", "s cos \u03b1", "0"},
+        {"cx \u2212 s(cx cos \u03b1 \u2212 cy sin \u03b1)", "cy \u2212 s(cx sin \u03b1 + cy cos \u03b1)", "1"},
+    });
 }
 
 std::vector<Vec2> pointsAlongEdges(const Square& sq, double mu)

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstddef>
+#include <initializer_list>
 #include <span>
 #include <string>
 #include <vector>
@@ -70,5 +71,13 @@ std::vector<Vec2> applyAll(std::span<const Vec2> pts, const M& mat)
 
 // A matrix's symbolic form, row by row, as the thesis prints it ("cos θ", "−L").
 using Symbolic = std::vector<std::string>;
+
+// A symbolic form written as its rows, so that the source reads like the matrix.
+inline Symbolic byRows(std::initializer_list<std::vector<std::string>> rows)
+{
+    Symbolic out;
+    for (const auto& r : rows) out.insert(out.end(), r.begin(), r.end());
+    return out;
+}
 
 } // namespace cg

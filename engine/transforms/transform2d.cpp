@@ -45,42 +45,43 @@ FixedPoint checkFixedPoint(Vec2 p, const Mat3& M)
 Symbolic rotateAfterTranslateSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c,  s, "0", minus + s, c, "0", L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c,
-            "1"};
+    return byRows({
+        {c, s, "0"},
+        {minus + s, c, "0"},
+        {L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c, "1"},
+    });
 }
 
 Symbolic rotateAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c,
-            s,
-            "0",
-            minus + s,
-            c,
-            "0",
-            L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L,
-            L + " " + s + " + " + M + " " + c + " \u2212 " + M,
-            "1"};
+    return byRows({
+        {c, s, "0"},
+        {minus + s, c, "0"},
+        {L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L, L + " " + s + " + " + M + " " + c + " \u2212 " + M,
+         "1"},
+    });
 }
 
 Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return {c,
-            s,
-            "0",
-            minus + s,
-            c,
-            "0",
-            L + " \u2212 " + L + " " + c + " + " + M + " " + s,
-            M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c,
-            "1"};
+    return byRows({
+        {c, s, "0"},
+        {minus + s, c, "0"},
+        {L + " \u2212 " + L + " " + c + " + " + M + " " + s, M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c,
+         "1"},
+    });
 }
 
 Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx,
                                  const std::string& sy)
 {
-    return {sx, "0", "0", "0", sy, "0", L + " " + sx + " \u2212 " + L, M + " " + sy + " \u2212 " + M, "1"};
+    return byRows({
+        {sx, "0", "0"},
+        {"0", sy, "0"},
+        {L + " " + sx + " \u2212 " + L, M + " " + sy + " \u2212 " + M, "1"},
+    });
 }
 
 std::string negated(const std::string& symbol)

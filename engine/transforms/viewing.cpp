@@ -29,50 +29,34 @@ Symbolic viewT1Symbolic()
 
 Symbolic viewT2Symbolic()
 {
-    return {"sin\u03b8", "cos\u03b8", "0", "0", kMinus + "cos\u03b8", "sin\u03b8", "0", "0", "0", "0", "1", "0",
-            "0",         "0",         "0", "1"};
+    return byRows({
+        {"sin\u03b8", "cos\u03b8", "0", "0"},
+        {kMinus + "cos\u03b8", "sin\u03b8", "0", "0"},
+        {"0", "0", "1", "0"},
+        {"0", "0", "0", "1"},
+    });
 }
 
 Symbolic viewT3Symbolic()
 {
-    return {"1",
-            "0",
-            "0",
-            "0",
-            "0",
-            kMinus + "cos\u03c6",
-            kMinus + "sin\u03c6",
-            "0",
-            "0",
-            "sin\u03c6",
-            kMinus + "cos\u03c6",
-            "0",
-            "0",
-            "0",
-            "0",
-            "1"};
+    return byRows({
+        {"1", "0", "0", "0"},
+        {"0", kMinus + "cos\u03c6", kMinus + "sin\u03c6", "0"},
+        {"0", "sin\u03c6", kMinus + "cos\u03c6", "0"},
+        {"0", "0", "0", "1"},
+    });
 }
 
 Symbolic viewT4Symbolic() { return scale3Symbolic(kMinus + "1", "1", "1"); }
 
 Symbolic viewTSymbolic()
 {
-    return {kMinus + "sin\u03b8",
-            kMinus + "cos\u03b8 cos\u03c6",
-            kMinus + "cos\u03b8 sin\u03c6",
-            "0",
-            "cos\u03b8",
-            kMinus + "sin\u03b8 cos\u03c6",
-            kMinus + "sin\u03b8 sin\u03c6",
-            "0",
-            "0",
-            "sin\u03c6",
-            kMinus + "cos\u03c6",
-            "0",
-            "0",
-            "0",
-            "D",
-            "1"};
+    return byRows({
+        {kMinus + "sin\u03b8", kMinus + "cos\u03b8 cos\u03c6", kMinus + "cos\u03b8 sin\u03c6", "0"},
+        {"cos\u03b8", kMinus + "sin\u03b8 cos\u03c6", kMinus + "sin\u03b8 sin\u03c6", "0"},
+        {"0", "sin\u03c6", kMinus + "cos\u03c6", "0"},
+        {"0", "0", "D", "1"},
+    });
 }
 
 EyeFrame eyeFrame(const ViewingTransform& v, double theta, double phi, double D)
