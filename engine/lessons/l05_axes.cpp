@@ -52,6 +52,8 @@ void moveAxesStep(Run& r)
     r.movedAxes(r.origin, Mat4::identity(), 3);
     record3(r.rec, "P", {r.P}, Shape::Markers, Role::Result, {"P"});
     record3(r.rec, "to_new_origin", {r.origin, r.P}, Shape::Segments, Role::Reference);
+    // The house stays where it is, as P does: the screen view shows it as on the other steps.
+    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
 }
 
 // Fig 2.10: axes turned by −α about Z; P, held still, is then at P · Rz(+α).

@@ -52,11 +52,13 @@ struct Run {
         record3(rec, "eye_position", {f.at}, Shape::Markers, Role::Reference, {"E"});
         record3(rec, "line_of_sight", {f.at, {0, 0, 0}}, Shape::Segments, Role::Reference);
     }
-    // The axes a point has reached after C = T1·…·Tk, drawn at the eye.
-    void eyeAxes(const Mat4& C) const
+    // The axes a point has reached after C = T1·…·Tk, drawn at the eye: X′, Y′, Z′ on the
+    // way (fig 2.13 a–c), the eye's own Xe, Ye, Ze once T4 has made them (d).
+    void eyeAxes(const Mat4& C, bool final = true) const
     {
+        const std::string p = "\u2032";
         recordAxes(rec, "eye_axes", f.at, frameAxes(C), axisLength, 1.15 * axisLength, Role::Subject,
-                   {"Xe", "Ye", "Ze"});
+                   final ? std::vector<std::string>{"Xe", "Ye", "Ze"} : std::vector<std::string>{"X" + p, "Y" + p, "Z" + p});
     }
     // The house's edges as the eye sees them, cut at the near plane, at screen distance d.
     std::vector<Vec2> screenEdges() const { return projectSegments(h.edgePoints(E), d, 0.1 * d); }
@@ -99,7 +101,7 @@ void t1Step(Run& r)
     r.rec.beginStep("t1");
     r.rec.matrix("T1", r.v.T1, viewT1Symbolic());
     r.scene();
-    r.eyeAxes(r.v.T1);
+    r.eyeAxes(r.v.T1, false);
 }
 
 void t2Step(Run& r)
@@ -109,7 +111,7 @@ void t2Step(Run& r)
     r.rec.matrix("T2", r.v.T2, viewT2Symbolic());
     r.rec.product("T1\u00b7T2", r.v.T1 * r.v.T2, {"T1", "T2"});
     r.scene();
-    r.eyeAxes(r.v.T1 * r.v.T2);
+    r.eyeAxes(r.v.T1 * r.v.T2, false);
 }
 
 void t3Step(Run& r)
@@ -118,7 +120,7 @@ void t3Step(Run& r)
     r.rec.matrix("T3", r.v.T3, viewT3Symbolic());
     r.rec.product("T1\u00b7T2\u00b7T3", r.v.T1 * r.v.T2 * r.v.T3, {"T1", "T2", "T3"});
     r.scene();
-    r.eyeAxes(r.v.T1 * r.v.T2 * r.v.T3);
+    r.eyeAxes(r.v.T1 * r.v.T2 * r.v.T3, false);
 }
 
 // T and the checks that must hold; the thesis's printed bottom row (0, 0, 0, 1) fails one.
