@@ -57,8 +57,10 @@ set(thai_dir ${CMAKE_CURRENT_BINARY_DIR}/thai)
 add_custom_command(OUTPUT ${thai_dir}/thbrk.tri
   COMMAND ${CMAKE_COMMAND} -E make_directory ${thai_dir}
   COMMAND ${CMAKE_COMMAND} -E copy ${LIBTHAI_DICTIONARY} ${thai_dir}/thbrk.tri
-  COMMAND sh -c "grep -v '^#' \"$1\" | grep -v '^[[:space:]]*$' > \"$2\"" sh ${thai_words} ${thai_dir}/words.txt
+  COMMAND sh -c "grep -v '^[#-]' \"$1\" | grep -v '^[[:space:]]*$' > \"$2\"" sh ${thai_words} ${thai_dir}/words.txt
+  COMMAND sh -c "grep '^-' \"$1\" | cut -c2- > \"$2\"" sh ${thai_words} ${thai_dir}/not-words.txt
   COMMAND ${TRIETOOL} -p ${thai_dir} thbrk add-list -e utf-8 ${thai_dir}/words.txt
+  COMMAND ${TRIETOOL} -p ${thai_dir} thbrk delete-list -e utf-8 ${thai_dir}/not-words.txt
   DEPENDS ${thai_words} ${LIBTHAI_DICTIONARY}
   COMMENT "Adding the lessons' Thai words to libthai's dictionary"
   VERBATIM)

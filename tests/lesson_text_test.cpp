@@ -85,11 +85,12 @@ TEST(ThaiLineBreaking, TheLessonsWordsAreNeverBrokenInside)
     int words = 0;
     for (const QString& line : QString::fromUtf8(f.readAll()).split(u'\n')) {
         const QString w = line.trimmed();
-        if (w.isEmpty() || w.startsWith(u'#')) continue;
+        if (w.isEmpty() || w.startsWith(u'#') || w.startsWith(u'-')) continue; // "-word": taken out
         ++words;
-        const QString text = QStringLiteral("ดู") + w + QStringLiteral("ที่นี่");
+        // Between spaces, so that no neighbour joins it ("ดูเหมือน" would take part of "เหมือนกัน").
+        const QString text = QStringLiteral("ดู ") + w + QStringLiteral(" แล้ว");
         QTextBoundaryFinder b(QTextBoundaryFinder::Line, text);
-        const qsizetype from = 2, to = 2 + w.size();
+        const qsizetype from = 3, to = 3 + w.size();
         for (qsizetype at = b.toNextBoundary(); at != -1; at = b.toNextBoundary())
             EXPECT_FALSE(at > from && at < to) << w.toStdString() << " may break after " << w.left(at - from).toStdString();
     }

@@ -1,6 +1,7 @@
 // The JSON trace's schema (what `cgstep trace L01 --json` prints) and L01's matrices in it.
 #include "catalog.hpp"
 #include "cli/trace_json.hpp"
+#include "session/language.hpp"
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
 
@@ -169,6 +170,37 @@ TEST(RecordValues, ScalarsMatrixEntriesAndPointsOfTheStep)
     EXPECT_EQ(s.recordValue(rotate, QStringLiteral("rotated[0]")), QStringLiteral("(\u22121, 1)"));
     EXPECT_EQ(s.recordValue(rotate, QStringLiteral("rotated[0].y")), QStringLiteral("1"));
     EXPECT_EQ(s.recordValue(rotate, QStringLiteral("nothing")), std::nullopt);
+}
+
+} // namespace cgstep
+
+namespace cgstep {
+
+// No step's text shows a {placeholder} unfilled, in either language, at the defaults or at any
+// parameter's extremes: each names a parameter, a variable or a record the step has.
+TEST(RecordValues, EveryPlaceholderOfEveryStepIsFilled)
+{
+    static const QRegularExpression left(QStringLiteral(R"(\{[A-Za-z_][A-Za-z0-9_\x{00b7}\x{2032}]*(\[[0-9,]+\])?(\.[xyz])?\})"));
+    for (const Lesson& lesson : builtInCatalog().lessons) {
+        std::vector<cg::Params> runs = {lesson.program->defaults()};
+        for (const auto& p : lesson.program->params())
+            for (double v : {p.min, p.max}) runs.push_back(lesson.program->withDefaults({{p.name, v}}));
+        for (const QString& lang : Language::codes()) {
+            Language::instance().set(lang);
+            for (const cg::Params& params : runs) {
+                LessonSession s;
+                s.setLesson(&lesson);
+                s.setParams(params);
+                for (int i = 0; i < s.stepCount(); ++i) {
+                    const QString text = s.stepTitle(i) + u'\n' + s.stepBody(i);
+                    const auto m = left.match(text);
+                    EXPECT_FALSE(m.hasMatch()) << lesson.id.toStdString() << " " << lang.toStdString() << " "
+                                               << s.steps()[static_cast<std::size_t>(i)].id << ": " << m.captured(0).toStdString();
+                }
+            }
+        }
+    }
+    Language::instance().set(QStringLiteral("en"));
 }
 
 } // namespace cgstep

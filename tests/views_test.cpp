@@ -141,14 +141,27 @@ TEST(Typeset, TuplesAndShortFormulasStayWhole)
     // A Thai word keeps the symbol after it; English words do not need it.
     EXPECT_EQ(keepTogether(QStringLiteral("หมุนรอบแกน X แล้ว")), QStringLiteral("หมุนรอบแกน") + kNbsp + QStringLiteral("X แล้ว"));
     EXPECT_EQ(keepTogether(QStringLiteral("about the X axis")), QStringLiteral("about the X axis"));
+    // A slash keeps its two sides; in a Thai line a negative number keeps its sign (libthai
+    // would break after U+2212) and a fraction its slash; "ๆ" keeps its word.
+    constexpr QChar wj(0x2060);
+    EXPECT_EQ(keepTogether(QStringLiteral("d·ye/ze")), QStringLiteral("d·ye/") + wj + QStringLiteral("ze"));
+    EXPECT_EQ(keepTogether(QStringLiteral("ไปที่ −8.45"), true), QStringLiteral("ไปที่") + kNbsp + QStringLiteral("-8.45"));
+    EXPECT_EQ(keepTogether(QStringLiteral("−8.45"), false), QStringLiteral("−8.45"));
+    EXPECT_EQ(keepTogether(QStringLiteral("ค่า 4/640"), true), QStringLiteral("ค่า 4") + kNbsp + u'/' + kNbsp + QStringLiteral("640"));
+    EXPECT_EQ(keepTogether(QStringLiteral("ตรง ๆ")), QStringLiteral("ตรง") + kNbsp + QChar(0x0e46));
+    EXPECT_EQ(keepTogether(QStringLiteral("IBM PC")), QStringLiteral("IBM") + kNbsp + QStringLiteral("PC"));
 }
 
 TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)
 {
     const Typeset t = typesetMarkdown(QStringLiteral("S = `[[sx, 0], [0, sy]]` and `p' = p · M`\n"), QFont(), 300, 2);
     ASSERT_EQ(t.images.size(), 1u);
-    // The name and its sign go into the picture with the matrix, so that "S =" never ends a line.
-    EXPECT_TRUE(t.markdown.startsWith(QLatin1String("![=](formula:0)"))) << t.markdown.toStdString();
+    // The name and its sign go into the picture with the matrix, so that "S =" never ends a line;
+    // a matrix of several rows stands on a line of its own.
+    EXPECT_TRUE(t.markdown.startsWith(QLatin1String("\n\n![=](formula:0)\n\n"))) << t.markdown.toStdString();
+    // A row vector stays in its sentence.
+    const Typeset row = typesetMarkdown(QStringLiteral("the point `[x y 1]` moves\n"), QFont(), 300, 2);
+    EXPECT_TRUE(row.markdown.startsWith(QLatin1String("the point ![=](formula:0) moves"))) << row.markdown.toStdString();
     EXPECT_TRUE(t.markdown.contains(QStringLiteral("`p'") + kNbsp + u'=')) << t.markdown.toStdString();
 }
 

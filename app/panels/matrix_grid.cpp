@@ -46,7 +46,7 @@ void MatrixGrid::paint(QPainter& p, QPointF tl) const
         double x = tl.x() + kBracket;
         for (int c = 0; c < cols_; ++c) {
             const QRectF cell(x + pad, tl.y() + row * rowH, colWidths_[c] - 2 * pad, rowH);
-            p.drawText(cell, (numeric_ ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter, cells_.value(row * cols_ + c));
+            p.drawText(cell, (numeric_ ? Qt::AlignRight : Qt::AlignHCenter) | Qt::AlignVCenter | Qt::TextDontClip, cells_.value(row * cols_ + c));
             x += colWidths_[c];
         }
     }

@@ -142,7 +142,7 @@ void MatrixView::paintEvent(QPaintEvent*)
     p.setRenderHint(QPainter::TextAntialiasing);
     p.setFont(captionFont());
     p.setPen(kCaption);
-    p.drawText(QRectF(0, 0, std::max(40, captionWidth_), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap,
+    p.drawText(QRectF(0, 0, std::max(40, captionWidth_), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap | Qt::TextDontClip,
                caption_);
 
     const MatrixGrid n = numberGrid();
@@ -152,14 +152,14 @@ void MatrixView::paintEvent(QPaintEvent*)
     auto equals = [&](double x, double top, double h) {
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
-        p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter, QStringLiteral("="));
+        p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, QStringLiteral("="));
     };
 
     if (wide_) {
         const double rowsH = std::max(hasSym ? s.height() : 0.0, n.height());
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));
-        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter,
+        p.drawText(QRectF(0, y, leftWidth(), rowsH), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip,
                    headText(m_, symbol_) + QStringLiteral(" ="));
         double x = leftWidth();
         if (hasSym) {
@@ -174,7 +174,7 @@ void MatrixView::paintEvent(QPaintEvent*)
     const double headH = QFontMetricsF(headFont()).height();
     p.setFont(headFont());
     p.setPen(QColor(0x10, 0x10, 0x10));
-    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter, headText(m_, symbol_));
+    p.drawText(QRectF(0, y, width(), headH), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, headText(m_, symbol_));
     y += headH + 4;
     if (hasSym) {
         equals(0, y, s.height());

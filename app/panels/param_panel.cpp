@@ -39,8 +39,10 @@ QString ParamPanel::labelFor(const QString& name) const
 {
     const Lesson* l = session_->lesson();
     if (!l) return name;
+    // KIND/param.NAME words the parameter for one kind of step ("points turn by +α").
     const QString key = QStringLiteral("param.") + name;
-    return l->hasLabel(QString(), key) ? l->label(QString(), key, Language::instance().current()) : name;
+    const QString kind = session_->step() ? QString::fromStdString(session_->step()->kind) : QString();
+    return l->hasLabel(kind, key) ? l->label(kind, key, Language::instance().current()) : name;
 }
 
 void ParamPanel::refresh()
@@ -52,6 +54,7 @@ void ParamPanel::refresh()
     const QString lessonId = lesson ? lesson->id : QString();
     if (names != shown_ || lessonId != shownLesson_) rebuild(names);
     shownLesson_ = lessonId;
+    for (Row& r : rows_) r.label->setText(labelFor(r.name));
     for (Row& r : rows_) {
         const double v = session_->param(r.name);
         if (r.combo) {

@@ -9,6 +9,7 @@
 #include <QTextTable>
 #include <QUrl>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -55,6 +56,13 @@ QVariant TextPanel::loadResource(int type, const QUrl& name)
         if (ok && i >= 0 && i < static_cast<int>(images_.size())) return images_[static_cast<std::size_t>(i)];
     }
     return QTextBrowser::loadResource(type, name);
+}
+
+bool TextPanel::formulasFit() const
+{
+    const double room = viewport()->width() - 2 * document()->documentMargin() + 1;
+    return std::all_of(images_.begin(), images_.end(),
+                       [&](const QImage& i) { return i.width() / i.devicePixelRatio() <= room; });
 }
 
 int TextPanel::contentHeight(int width) const

@@ -26,6 +26,8 @@ public:
     // go with the text size).
     int naturalHeight(int width) const { return static_cast<int>(contentHeight(width) / (scale_ * scale_)); }
     int formulaCount() const { return formulas_; }
+    // Whether every formula's picture fits the text's width.
+    bool formulasFit() const;
 
     QVariant loadResource(int type, const QUrl& name) override;
 

@@ -15,6 +15,7 @@ namespace {
 const QColor kText(0x10, 0x10, 0x10);
 const QColor kEntry(0x1f, 0x4e, 0x79);
 constexpr QChar kNbsp(0x00a0);
+constexpr QChar kWordJoiner(0x2060); // no break on either side, and no width
 
 bool isThai(QChar c) { return c.unicode() >= 0x0E00 && c.unicode() <= 0x0E7F; }
 
@@ -151,8 +152,9 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
         heights << lh;
         h += lh + 4;
     }
-    // Still too wide (one matrix wider than the column): the whole picture a little smaller.
-    const double scale = std::clamp(room / w, 0.55, 1.0);
+    // Still too wide (one matrix wider than the column): the whole picture a little smaller, but
+    // never so small that a projector loses it; wider than that, it is the lesson's to shorten.
+    const double scale = std::clamp(room / w, kSmallestFormula, 1.0);
     QImage img(QSize(static_cast<int>(std::ceil(w * scale * dpr)) + 2, static_cast<int>(std::ceil(h * scale * dpr)) + 2),
                QImage::Format_ARGB32_Premultiplied);
     img.setDevicePixelRatio(dpr);
@@ -169,7 +171,7 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
             if (l.piece.rows.isEmpty()) {
                 p.setFont(font);
                 p.setPen(kText);
-                p.drawText(QRectF(x, top, l.width + 1, l.height), Qt::AlignLeft | Qt::AlignVCenter, l.piece.text);
+                p.drawText(QRectF(x, top, l.width + 1, l.height), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, l.piece.text);
             } else {
                 l.grid.paint(p, QPointF(x + 1, top));
             }
@@ -180,30 +182,85 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
     return img;
 }
 
-QString keepTogether(const QString& text)
+QString keepTogether(const QString& text, bool thai)
 {
     QString s = text;
-    // A tuple "(x, −y)" or "(0.366, 1.366)" short and free of Thai: no break after its commas.
+    // A tuple "(x, −y)" or "(px cos α, …)" short and free of Thai: no break inside it.
     static const QRegularExpression tuple(QStringLiteral(R"(\([^()\n]{1,40}\))"));
     QString out;
     qsizetype last = 0;
     for (auto it = tuple.globalMatch(s); it.hasNext();) {
         const auto m = it.next();
         QString t = m.captured(0);
-        if (std::none_of(t.begin(), t.end(), isThai)) t.replace(QLatin1String(", "), QString(u',') + kNbsp);
+        if (std::none_of(t.begin(), t.end(), isThai)) t.replace(u' ', kNbsp);
         out += s.mid(last, m.capturedStart() - last) + t;
         last = m.capturedEnd();
     }
     out += s.mid(last);
     s = out;
-    // Around a sign between two short symbols ("θ = 90", "x + L", "d · ye"): no break.
-    static const QRegularExpression sign(QStringLiteral(R"((?<=[^\s\x{0E00}-\x{0E7F}*|]) ([=+−·×/<>≤≥≠]) (?=[^\s\x{0E00}-\x{0E7F}*|]))"));
+    // Around a sign between two short symbols ("θ = 90", "x + L", "s ≈ 0.71"): no break.
+    static const QRegularExpression sign(
+        QStringLiteral(R"((?<=[^\s\x{0E00}-\x{0E7F}*|]) ([=+−·×/<>≤≥≠≈→]) (?=[^\s\x{0E00}-\x{0E7F}*|]))"));
     s.replace(sign, QString(kNbsp) + QStringLiteral("\\1") + kNbsp);
+    // A sign before a Thai word stays with the word ("+ หมายถึง OR"), not alone at a line's end.
+    static const QRegularExpression signWord(QStringLiteral(R"( ([=+−·≈→]) (?=[\x{0E00}-\x{0E7F}]))"));
+    s.replace(signWord, QStringLiteral(" \\1") + kNbsp);
+    // No break around a slash between two symbols ("d·ye/ze", "K1/(K1 + K2)", "H/Nh").
+    static const QRegularExpression slash(QStringLiteral(R"((?<=[^\s])/(?=[A-Za-z(\x{03b1}-\x{03c9}]))"));
+    s.replace(slash, QStringLiteral("/") + kWordJoiner);
+    if (thai) {
+        // In a Thai line, numbers and signs are laid out by libthai, which breaks after any sign
+        // it does not know, so "−3.4" could end a line with its "−" alone: the ASCII hyphen-minus
+        // keeps its number; "4/640" keeps together only with a space either side of the slash.
+        static const QRegularExpression minus(QStringLiteral(R"(\x{2212}(?=[0-9]))"));
+        s.replace(minus, QStringLiteral("-"));
+        static const QRegularExpression fraction(QStringLiteral(R"((?<=[0-9])/(?=[0-9]))"));
+        s.replace(fraction, QString(kNbsp) + u'/' + kNbsp);
+    }
+    // Two names in capitals are one name ("IBM PC").
+    static const QRegularExpression caps(QStringLiteral(R"(\b([A-Z]{2,5}) (?=[A-Z]{2,5}\b))"));
+    s.replace(caps, QStringLiteral("\\1") + kNbsp);
+    // "ๆ" repeats the word before it and never starts a line.
+    s.replace(QStringLiteral(" \u0e46"), QString(kNbsp) + QChar(0x0e46));
     // A Thai word, a space, then a short symbol ("แกน X", "หมุนไป −α"): the symbol stays with the word.
-    static const QRegularExpression bind(QStringLiteral(R"((?<=[\x{0E00}-\x{0E7F}]) (?=[^\s\x{0E00}-\x{0E7F}*|#\-]{1,6}(?:[\s,.;:)]|$)))"));
+    static const QRegularExpression bind(
+        QStringLiteral(R"((?<=[\x{0E00}-\x{0E7F}]) (?=[^\s\x{0E00}-\x{0E7F}*|#]{1,6}(?:[\s,.;:)]|$)))"));
     s.replace(bind, QString(kNbsp));
     return s;
 }
+
+bool isTallFormula(const QString& formula)
+{
+    const QList<Piece> pieces = parseFormula(formula);
+    return std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.rows.size() >= 2; });
+}
+
+namespace {
+
+// A long formula in a code span may break only after its top-level commas and around its "=".
+QString breakOnlyAtSigns(const QString& code)
+{
+    QString out;
+    int depth = 0;
+    for (qsizetype i = 0; i < code.size(); ++i) {
+        const QChar c = code[i];
+        if (c == u'(' || c == u'[') ++depth;
+        if (c == u')' || c == u']') --depth;
+        const bool breakable = c == u' ' && ((depth == 0 && i > 0 && code[i - 1] == u',') ||
+                                             (i + 1 < code.size() && code[i + 1] == u'=') || (i > 0 && code[i - 1] == u'='));
+        out += c == u' ' && !breakable ? kNbsp : c;
+    }
+    return out;
+}
+
+// A list item or a table row: a picture on its own line would end the list or the table.
+bool inListOrTable(const QString& line)
+{
+    static const QRegularExpression item(QStringLiteral(R"(^\s*([-*+]|\d+[.)])\s|^\s*\|)"));
+    return item.match(line).hasMatch();
+}
+
+} // namespace
 
 Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width, double dpr)
 {
@@ -220,6 +277,7 @@ Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width
         }
         QString done;
         qsizetype last = 0;
+        const bool thai = std::any_of(line.begin(), line.end(), isThai);
         for (auto it = code.globalMatch(line); it.hasNext();) {
             const auto m = it.next();
             QString before = line.mid(last, m.capturedStart() - last);
@@ -230,18 +288,25 @@ Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width
                 f = n.captured(1) + f;
                 before.chop(n.capturedLength(1));
             }
-            done += keepTogether(before);
+            done += keepTogether(before, thai);
+            // What follows the span closely (a comma, a full stop) stays on its line.
+            QString after;
+            if (m.capturedEnd() < line.size() && QStringLiteral(",.;:)").contains(line[m.capturedEnd()])) after = kWordJoiner;
             if (isTypesetFormula(f)) {
                 t.images.push_back(renderFormula(f, font, width, dpr));
-                done += QStringLiteral("![=](formula:%1)").arg(t.images.size() - 1); // an image with no alt text is dropped
+                const QString image = QStringLiteral("![=](formula:%1)").arg(t.images.size() - 1);
+                // A matrix of several rows is set apart on its own line, as on a board; a row
+                // vector stays in the sentence.
+                if (isTallFormula(f) && !inListOrTable(line)) done += QStringLiteral("\n\n") + image + QStringLiteral("\n\n");
+                else done += image + after;
             } else if (f.size() <= 34) {
-                done += u'`' + QString(f).replace(u' ', kNbsp) + u'`'; // short: never broken
+                done += u'`' + QString(f).replace(u' ', kNbsp) + u'`' + after; // short: never broken
             } else {
-                done += m.captured(0);
+                done += u'`' + breakOnlyAtSigns(f) + u'`' + after;
             }
             last = m.capturedEnd();
         }
-        done += keepTogether(line.mid(last));
+        done += keepTogether(line.mid(last), thai);
         out << done;
     }
     t.markdown = out.join(u'\n');

@@ -178,6 +178,11 @@ std::optional<QString> LessonSession::recordValue(int index, const QString& name
                                : QStringLiteral("(%1, %2)").arg(formatNumber(q.x), formatNumber(q.y));
         }
     }
+    // A record the lesson knows that this run did not make (no ys for a vertex behind the eye, no
+    // arrow for a point that stays put): there is no value to show. An unknown name stays as typed.
+    const auto& step = steps_[static_cast<std::size_t>(index)];
+    if (lesson_ && lesson_->hasLabel(QString::fromStdString(step.kind), QString::fromStdString(rec)))
+        return QStringLiteral("\u2014");
     return std::nullopt;
 }
 

@@ -4,8 +4,10 @@ namespace cgstep {
 
 QColor resultHue(int i)
 {
+    // Blue, bluish green, reddish purple, indigo, olive: far from the subject's vermillion, from
+    // the references' grey and from one another.
     static const QColor hues[] = {QColor(0x00, 0x72, 0xB2), QColor(0x00, 0x9E, 0x73), QColor(0xCC, 0x79, 0xA7),
-                                  QColor(0x56, 0xB4, 0xE9), QColor(0x7A, 0x4A, 0x1E)};
+                                  QColor(0x33, 0x22, 0x88), QColor(0x99, 0x99, 0x33)};
     return hues[static_cast<std::size_t>(i) % std::size(hues)];
 }
 
@@ -14,6 +16,11 @@ QPen Style::pen() const
     QPen p(colour, width, dash);
     p.setJoinStyle(Qt::RoundJoin);
     p.setCapStyle(dash == Qt::SolidLine ? Qt::RoundCap : Qt::FlatCap);
+    if (dash == Qt::DotLine) {
+        // Round dots, not the short dashes a flat-capped dot line draws.
+        p.setCapStyle(Qt::RoundCap);
+        p.setDashPattern({0.01, 2.4});
+    }
     return p;
 }
 

@@ -15,7 +15,7 @@ namespace cgstep {
 // The subject's vermillion is kept for the subject alone.
 inline const QColor kSubjectColour(0xD5, 0x5E, 0x00);
 inline const QColor kReferenceColour(0x7a, 0x7a, 0x7a);
-inline const QColor kDiscardedColour(0xb8, 0xa0, 0xa0);
+inline const QColor kDiscardedColour(0xc0, 0x80, 0x80); // a pale red: thrown away
 QColor resultHue(int i); // blue, bluish green, reddish purple, sky blue, dark brown
 
 struct Style {

@@ -30,6 +30,17 @@ QList<QRectF> candidates(QPointF a, QSizeF s, double r, bool centred)
     return out;
 }
 
+// Whether a line passes through a box.
+bool crosses(const QLineF& l, const QRectF& r)
+{
+    if (r.contains(l.p1()) || r.contains(l.p2())) return true;
+    const QLineF edges[] = {{r.topLeft(), r.topRight()}, {r.topRight(), r.bottomRight()},
+                            {r.bottomRight(), r.bottomLeft()}, {r.bottomLeft(), r.topLeft()}};
+    for (const QLineF& e : edges)
+        if (l.intersects(e, nullptr) == QLineF::BoundedIntersection) return true;
+    return false;
+}
+
 double overlap(const QRectF& a, const QRectF& b)
 {
     const QRectF i = a.intersected(b);
@@ -48,6 +59,8 @@ bool LabelLayout::isFree(const QRectF& r) const
         if (padded.intersects(f.rect)) return false;
     for (const Placed& p : placed_)
         if (padded.intersects(p.box)) return false;
+    for (const QLineF& l : lines_)
+        if (crosses(l, padded)) return false;
     return true;
 }
 
@@ -66,8 +79,10 @@ void LabelLayout::place()
             double best = 1e300;
             for (int i = 0; i < options.size(); ++i) {
                 double cover = bounds_.contains(options[i]) ? 0 : 1e6;
-                for (const TextBox& f : fixed_) cover += overlap(options[i], f.rect);
-                for (const Placed& p : placed_) cover += overlap(options[i], p.box);
+                for (const TextBox& f : fixed_) cover += 50 * overlap(options[i], f.rect);
+                for (const Placed& p : placed_) cover += 50 * overlap(options[i], p.box);
+                for (const QRectF& b : blocks_) cover += 5 * overlap(options[i], b);
+                for (const QLineF& l : lines_) cover += crosses(l, options[i]) ? 40 : 0;
                 if (cover < best) best = cover, chosen = i;
             }
         }
@@ -96,7 +111,7 @@ void LabelLayout::paint(QPainter& p) const
         p.drawRoundedRect(d.box, 3, 3);
         p.setFont(d.label.font);
         p.setPen(d.label.colour);
-        p.drawText(d.box, Qt::AlignCenter, d.label.text);
+        p.drawText(d.box, Qt::AlignCenter | Qt::TextDontClip, d.label.text);
     }
     p.restore();
 }

@@ -1,12 +1,13 @@
 // One placement pass for every text a view draws: ticks, axis names and legend entries are
 // fixed where their owner puts them; labels of points and marks are placed at the first of
-// several candidate positions around their anchor that is free of every other text, every mark
-// and the legend, with a leader line when it had to go farther out. The boxes of all of them
+// several candidate positions around their anchor that is free of every other text, every mark,
+// the legend and the lines that matter, with a leader line when it had to go farther out. The boxes of all of them
 // are kept, so that a test can check that no two overlap.
 #pragma once
 
 #include <QColor>
 #include <QFont>
+#include <QLineF>
 #include <QList>
 #include <QRectF>
 #include <QString>
@@ -36,6 +37,8 @@ public:
 
     // A mark labels keep off (a marker's dot, a handle).
     void block(const QRectF& r) { blocks_.append(r); }
+    // A line labels keep off when they can: the step's subject and results, the axes.
+    void avoid(const QLineF& l) { lines_.append(l); }
     // A text its owner draws itself, where it is; labels keep off it.
     void fixed(const QRectF& r, const QString& text) { fixed_.append({r, text}); }
     bool isFree(const QRectF& r) const;
@@ -55,6 +58,7 @@ private:
     };
     QRectF bounds_;
     QList<QRectF> blocks_;
+    QList<QLineF> lines_;
     QList<TextBox> fixed_;
     QList<Label> requests_;
     QList<Placed> placed_;

@@ -102,9 +102,9 @@ void PlaneView::setLessonSteps(const std::vector<cg::Step>& steps, const StepLab
 {
     steps_ = steps;
     stepLabel_ = label;
-    std::vector<cg::Step> planeSteps;
     palette_.assign(steps_);
-    if (autoFit_ && drag_ == Drag::None) fit();
+    // The step on screen may be gone from the new run: it is refitted when the window hands the
+    // new one over (setStep).
 }
 
 PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
@@ -141,7 +141,7 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
 void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
 {
     drawings_.clear();
-    step_ = step;
+    step_ = step ? std::optional<cg::Step>(*step) : std::nullopt;
     label_ = label;
     const cg::StepOptions before = options_;
     options_ = step ? step->options : cg::StepOptions{};
@@ -154,10 +154,10 @@ void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
             drawings_.push_back({recs[i], label(QString::fromStdString(recs[i].name)), styles[i]});
     }
     const QString frame = step ? QString::fromStdString(step->options.frame.empty() ? "step:" + step->id : step->options.frame) : QString();
-    if (frame != frame_ || before.yDown != options_.yDown) {
-        frame_ = frame;
-        if (drag_ == Drag::None) fit();
-    }
+    // A new frame is fitted; so is the same one after a rerun, unless the user zoomed or is dragging.
+    const bool newFrame = frame != frame_ || before.yDown != options_.yDown;
+    frame_ = frame;
+    if ((newFrame || autoFit_) && drag_ == Drag::None) fit();
     update();
 }
 
@@ -172,7 +172,9 @@ void PlaneView::fit()
     autoFit_ = true;
     if (!step_) return update();
     const Fit f = fitFor(*step_);
-    const QRectF b = f.bounds;
+    // A little room round the drawing, for the marks and labels at its edge.
+    const QRectF b = f.bounds.marginsAdded(QMarginsF(0.04 * f.bounds.width(), 0.04 * f.bounds.height(),
+                                                     0.04 * f.bounds.width(), 0.04 * f.bounds.height()));
     const double W = std::max(120, width()), H = std::max(120, height());
     const double lw = f.legend.width(), lh = f.legendWide.height();
     auto scaleIn = [&](double w, double h) { return std::max(1e-6, std::min(w / b.width(), h / b.height())); };
@@ -189,10 +191,12 @@ void PlaneView::fit()
     const double rowScale = scaleIn(W - 2 * kMargin, H - lh - 3 * kMargin);
     const Layout col{colScale, QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin)};
     const Layout row{rowScale, QRectF(kMargin, lh + 2 * kMargin, W - 2 * kMargin, H - lh - 3 * kMargin)};
-    layouts.push_back(colScale >= rowScale ? col : row);
+    // Above is preferred when it costs little: the drawing then stays in the middle of the canvas.
+    const bool column = colScale > 1.1 * rowScale;
+    layouts.push_back(column ? col : row);
     for (const Layout& l : layouts) {
         scale_ = l.scale;
-        legendWidth_ = &l == &layouts.back() && colScale < rowScale ? W - 2 * kMargin : 0;
+        legendWidth_ = &l == &layouts.back() && !column ? W - 2 * kMargin : 0;
         const QSizeF legend = legendWidth_ > 0 ? f.legendWide : f.legend;
         const QPointF mid = l.area.center() - QPointF(W / 2, H / 2); // the area's centre off the widget's
         centre_ = b.center() - QPointF(mid.x() / scale_, (options_.yDown ? mid.y() : -mid.y()) / scale_);
@@ -285,6 +289,7 @@ void PlaneView::paintEvent(QPaintEvent*)
     const QList<LegendEntry> entries = legendEntries();
     legendRect_ = entries.isEmpty() ? QRectF() : chooseLegendCorner(legendSize(entries, font(), legendWidth_));
     if (!legendRect_.isNull()) labels.block(legendRect_);
+    gridTexts_.clear();
     drawGrid(p, labels);
 
     // References under the others; the subject on top.
@@ -294,6 +299,7 @@ void PlaneView::paintEvent(QPaintEvent*)
         for (const Drawing& d : drawings_)
             if (d.rec.role == role) painter.draw(d.rec, d.style);
     drawHandles(p, labels);
+    paintGridTexts(p);
     if (drag_ == Drag::Rectangle) {
         p.setPen(QPen(kSubjectColour, 1.5, Qt::DashLine));
         p.setBrush(QColor(0xD5, 0x5E, 0x00, 24));
@@ -310,7 +316,7 @@ void PlaneView::paintEvent(QPaintEvent*)
     }
 }
 
-void PlaneView::drawGrid(QPainter& p, LabelLayout& labels) const
+void PlaneView::drawGrid(QPainter& p, LabelLayout& labels)
 {
     const QRectF w = visibleWorld();
     QFont small = font();
@@ -340,24 +346,34 @@ void PlaneView::drawGrid(QPainter& p, LabelLayout& labels) const
     p.setPen(QPen(kAxis, 1.4));
     p.drawLine(QPointF(0, ay), QPointF(width(), ay));
     p.drawLine(QPointF(ax, 0), QPointF(ax, height()));
+    labels.avoid(QLineF(0, ay, width(), ay));
+    labels.avoid(QLineF(ax, 0, ax, height()));
 
-    // The axes' names and the origin's 0, then the numbers that leave them and the legend free.
+    // The axes' names and the origin's 0, then the numbers that leave them and the legend free;
+    // they are painted after the drawing (paintGridTexts), over it on a light ground.
     QFont axisFont = small;
     axisFont.setItalic(true);
     axisFont.setBold(true);
     const QFontMetricsF afm(axisFont);
-    auto fixedText = [&](const QRectF& r, const QString& t, const QFont& f) {
-        if (!labels.isFree(r)) return;
-        p.setFont(f);
-        p.setPen(kAxis);
-        p.drawText(r, Qt::AlignCenter, t);
-        labels.fixed(r, t);
+    auto fixedText = [&](std::initializer_list<QRectF> places, const QString& t, const QFont& f) {
+        for (const QRectF& r : places)
+            if (labels.isFree(r)) {
+                labels.fixed(r, t);
+                gridTexts_.push_back({r, t, f});
+                return;
+            }
     };
     const QSizeF xs(afm.horizontalAdvance(QStringLiteral("x")) + 4, afm.height());
-    fixedText(QRectF(QPointF(width() - xs.width() - 6, ay - xs.height() - 3), xs), QStringLiteral("x"), axisFont);
-    fixedText(QRectF(QPointF(ax + 6, options_.yDown ? height() - xs.height() - 6 : 4), xs), QStringLiteral("y"), axisFont);
+    // Each axis's name at its far end, or beside the legend when the legend is there.
+    const double below = legendRect_.isNull() ? 4 : legendRect_.bottom() + 4;
+    fixedText({QRectF(QPointF(width() - xs.width() - 6, ay - xs.height() - 3), xs), QRectF(QPointF(width() - xs.width() - 6, ay + 3), xs)},
+              QStringLiteral("x"), axisFont);
+    const double yTop = options_.yDown ? height() - xs.height() - 6 : 4;
+    fixedText({QRectF(QPointF(ax + 6, yTop), xs), QRectF(QPointF(ax - xs.width() - 6, yTop), xs),
+               QRectF(QPointF(ax + 6, below), xs), QRectF(QPointF(ax - xs.width() - 6, below), xs)},
+              QStringLiteral("y"), axisFont);
     if (o.x() >= 0 && o.x() < width() && o.y() >= 0 && o.y() < height())
-        fixedText(QRectF(o.x() - fm.horizontalAdvance(QStringLiteral("0")) - 8, o.y() + 3, fm.horizontalAdvance(QStringLiteral("0")) + 4, fm.height()),
+        fixedText({QRectF(o.x() - fm.horizontalAdvance(QStringLiteral("0")) - 8, o.y() + 3, fm.horizontalAdvance(QStringLiteral("0")) + 4, fm.height())},
                   QStringLiteral("0"), small);
 
     p.setPen(kAxis);
@@ -368,17 +384,30 @@ void PlaneView::drawGrid(QPainter& p, LabelLayout& labels) const
         const QString t = formatNumber(x, 6);
         const double tw = fm.horizontalAdvance(t) + 2;
         const double ty = ay + fm.height() + 4 > height() - 2 ? ay - 5 - fm.height() : ay + 4;
-        fixedText(QRectF(sx - tw / 2, ty, tw, fm.height()), t, small);
+        fixedText({QRectF(sx - tw / 2, ty, tw, fm.height())}, t, small);
     }
     for (double y = std::ceil(w.top() / step) * step; y <= w.bottom(); y += step) {
         if (std::abs(y) < step * 1e-6) continue;
         const double sy = toScreen({0, y}).y();
-        p.setPen(kAxis);
         p.drawLine(QPointF(ax - 3, sy), QPointF(ax + 3, sy));
         const QString t = formatNumber(y, 6);
         const double tw = fm.horizontalAdvance(t) + 2;
         const double tx = ax - tw - 6 < 2 ? ax + 6 : ax - tw - 6;
-        fixedText(QRectF(tx, sy - fm.height() / 2, tw, fm.height()), t, small);
+        fixedText({QRectF(tx, sy - fm.height() / 2, tw, fm.height())}, t, small);
+    }
+}
+
+// The grid's numbers and names over the drawing, each on a light ground so that a line under it
+// does not cross it out.
+void PlaneView::paintGridTexts(QPainter& p) const
+{
+    for (const GridText& t : gridTexts_) {
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(255, 255, 255, 200));
+        p.drawRoundedRect(t.box, 2, 2);
+        p.setFont(t.font);
+        p.setPen(kAxis);
+        p.drawText(t.box, Qt::AlignCenter | Qt::TextDontClip, t.text);
     }
 }
 
@@ -394,7 +423,7 @@ void PlaneView::drawCursorReadout(QPainter& p) const
     p.setBrush(QColor(255, 255, 255, 220));
     p.drawRoundedRect(box, 4, 4);
     p.setPen(QColor(0x30, 0x30, 0x30));
-    p.drawText(box, Qt::AlignCenter, t);
+    p.drawText(box, Qt::AlignCenter | Qt::TextDontClip, t);
 }
 
 void PlaneView::resizeEvent(QResizeEvent*)

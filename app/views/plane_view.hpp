@@ -10,6 +10,8 @@
 #include "views/step_view.hpp"
 
 #include <QRectF>
+
+#include <optional>
 #include <QWidget>
 
 namespace cgstep {
@@ -74,7 +76,8 @@ private:
     QList<LegendEntry> legendEntries() const;
     QRectF chooseLegendCorner(const QSizeF& size) const;
     void zoomAbout(double factor, QPointF screen);
-    void drawGrid(QPainter& p, LabelLayout& labels) const;
+    void drawGrid(QPainter& p, LabelLayout& labels);
+    void paintGridTexts(QPainter& p) const;
     void drawHandles(QPainter& p, LabelLayout& labels) const;
     void drawCursorReadout(QPainter& p) const;
     int handleAt(QPointF screen) const;
@@ -86,7 +89,7 @@ private:
     std::vector<Drawing> drawings_;
     std::vector<cg::Handle> handles_;
     LabelFor label_;
-    const cg::Step* step_ = nullptr;
+    std::optional<cg::Step> step_; // a copy: the session's steps are replaced by each rerun
     cg::StepOptions options_;
     QString frame_; // the named frame on screen, or the step's id
     QPointF centre_{0, 0}; // world point at the widget's centre
@@ -98,6 +101,12 @@ private:
     QPointF dragFrom_, dragNow_;
     QPointF cursor_{-1, -1}; // last mouse position, for the coordinate readout
     QRectF legendRect_;
+    struct GridText {
+        QRectF box;
+        QString text;
+        QFont font;
+    };
+    std::vector<GridText> gridTexts_; // the numbers and names of the last paint's grid
     double legendWidth_ = 0; // the width the legend may take in columns; 0 for one column
     QList<TextBox> texts_;
 };

@@ -29,9 +29,10 @@ void RecordPainter::arrowHead(QPainter& p, QPointF from, QPointF to)
     if (len < 4) return;
     const QPointF u = dir / len, n(-u.y(), u.x());
     const double w = std::max(4.5, p.pen().widthF() * 1.8), l = std::max(11.0, p.pen().widthF() * 4);
+    const QColor colour = p.pen().color(); // the head in the shaft's colour
     p.save();
     p.setPen(Qt::NoPen);
-    p.setBrush(p.pen().color());
+    p.setBrush(colour);
     p.drawPolygon(QPolygonF{to, to - l * u + w * n, to - l * u - w * n});
     p.restore();
 }
@@ -51,6 +52,12 @@ void RecordPainter::marker(QPainter& p, QPointF at, const Style& s)
     p.restore();
 }
 
+void RecordPainter::line(const QLineF& l)
+{
+    p_.drawLine(l);
+    if (important_) labels_.avoid(l);
+}
+
 void RecordPainter::outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst)
 {
     if (pts.size() < 2) return;
@@ -64,9 +71,11 @@ void RecordPainter::outline(const std::vector<cg::Vec3>& pts, const Style& s, bo
     if (whole) {
         p_.setBrush(s.fill);
         p_.drawPolygon(poly);
+        if (important_)
+            for (qsizetype i = 0; i < poly.size(); ++i) labels_.avoid(QLineF(poly[i], poly[(i + 1) % poly.size()]));
     } else {
         for (std::size_t i = 0; i < pts.size(); ++i)
-            if (auto l = proj_.line(pts[i], pts[(i + 1) % pts.size()])) p_.drawLine(*l);
+            if (auto l = proj_.line(pts[i], pts[(i + 1) % pts.size()])) line(*l);
     }
     if (markFirst)
         if (auto a = proj_.point(pts.front())) {
@@ -80,15 +89,17 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
 {
     const std::vector<cg::Vec3> pts = present(r);
     if (pts.empty()) return;
+    // Labels keep off the lines of what the step is about and of what it produces.
+    important_ = r.role == cg::Role::Subject || r.role == cg::Role::Result;
     p_.save();
     p_.setBrush(Qt::NoBrush);
     switch (r.shape) {
     case cg::Shape::Polygon: outline(pts, s, true); break;
     case cg::Shape::Polygons: {
         const std::size_t g = r.group > 0 ? static_cast<std::size_t>(r.group) : pts.size();
-        Style thin = s;
+        Style thin = s; // many outlines: thinner, unless they are what the step is about
         thin.fill = Qt::transparent;
-        thin.width = std::min(s.width, 1.8);
+        if (r.role != cg::Role::Subject && pts.size() > 2 * g) thin.width = std::min(s.width, 1.8);
         for (std::size_t i = 0; i + g <= pts.size(); i += g)
             outline(std::vector<cg::Vec3>(pts.begin() + static_cast<long>(i), pts.begin() + static_cast<long>(i + g)), thin, false);
         break;
@@ -96,7 +107,7 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
     case cg::Shape::Polyline:
         p_.setPen(s.pen());
         for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-            if (auto l = proj_.line(pts[i], pts[i + 1])) p_.drawLine(*l);
+            if (auto l = proj_.line(pts[i], pts[i + 1])) line(*l);
         break;
     case cg::Shape::Segments:
     case cg::Shape::Arrows: {
@@ -106,7 +117,7 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
         for (std::size_t i = 0; i + 1 < pts.size(); i += 2) {
             const auto l = proj_.line(pts[i], pts[i + 1]);
             if (!l) continue;
-            p_.drawLine(*l);
+            line(*l);
             // The head only where the arrow's tip itself is seen.
             if (r.shape == cg::Shape::Arrows && proj_.point(pts[i + 1])) arrowHead(p_, l->p1(), l->p2());
         }
@@ -118,8 +129,11 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
     p_.restore();
 }
 
-void RecordPainter::markers(const cg::PointsRecord& r, const Style& s)
+void RecordPainter::markers(const cg::PointsRecord& r, const Style& given)
 {
+    // Many points (a house's vertices) get smaller dots, so that they do not pile up.
+    Style s = given;
+    if (r.points.size() > 8) s.marker = std::min(s.marker, 4.5);
     QFont f = font_;
     f.setBold(s.bold);
     for (std::size_t i = 0; i < r.points.size(); ++i) {
@@ -264,7 +278,8 @@ QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& 
         }
         const QRectF text(x + kSwatch + kSwatchGap, y + (g.line - fm.height()) / 2, fm.horizontalAdvance(e.label) + 2, fm.height());
         p.setPen(QColor(0x20, 0x20, 0x20));
-        p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter, e.label);
+        // Not clipped to its box: a Thai tone mark stacked over a vowel reaches above the font's height.
+        p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, e.label);
         if (labels) labels->fixed(text, e.label);
     }
     p.restore();

@@ -47,6 +47,7 @@ public:
 
 private:
     void outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst);
+    void line(const QLineF& l); // drawn, and kept clear of labels when it matters
     void markers(const cg::PointsRecord& r, const Style& s);
     void labels(const cg::PointsRecord& r, const Style& s);
 
@@ -55,6 +56,7 @@ private:
     LabelLayout& labels_;
     QFont font_;
     TextFor text_;
+    bool important_ = false; // the record being drawn is the subject or a result
 };
 
 // A legend: one entry per drawing that is not a label, in the same style as its mark.

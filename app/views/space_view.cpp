@@ -1,5 +1,6 @@
 #include "views/space_view.hpp"
 
+#include "session/number_format.hpp"
 #include "transforms/transform3d.hpp"
 #include "transforms/viewing.hpp"
 
@@ -161,11 +162,11 @@ void SpaceView::paintEvent(QPaintEvent*)
     const QRectF legendBox(QPointF(kMargin * 0.6, kMargin * 0.6), legendSize(entries, font(), legendWidth_));
     if (!entries.isEmpty()) labels.block(legendBox);
     // Where the camera is, for a teacher who wants the same view again.
-    const QString where = QStringLiteral("\u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(std::lround(theta_)).arg(std::lround(phi_));
+    const QString where = QStringLiteral("\u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(formatNumber(std::round(theta_)), formatNumber(std::round(phi_)));
     const QFontMetricsF fm(font());
     const QRectF whereBox(width() - fm.horizontalAdvance(where) - 12, height() - fm.height() - 8, fm.horizontalAdvance(where) + 4, fm.height());
     p.setPen(QColor(0x70, 0x70, 0x70));
-    p.drawText(whereBox, Qt::AlignCenter, where);
+    p.drawText(whereBox, Qt::AlignCenter | Qt::TextDontClip, where);
     labels.fixed(whereBox, where);
 
     drawGround(p);

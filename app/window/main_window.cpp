@@ -396,7 +396,7 @@ void MainWindow::arrangeColumns()
     if (presentation_) {
         columns_->setSizes({0, w * 64 / 100, w * 36 / 100});
     } else {
-        const int left = std::clamp(w * 23 / 100, 300, 440), right = std::clamp(w * 35 / 100, 440, 660);
+        const int left = std::clamp(w * 23 / 100, 300, 420), right = std::clamp(w * 35 / 100, 440, 600);
         columns_->setSizes({left, w - left - right, right});
     }
     fitLessonList();
@@ -523,6 +523,7 @@ QStringList MainWindow::layoutProblems() const
     if (text_->contentHeight(text_->viewport()->width()) > text_->viewport()->height())
         out << QStringLiteral("the text needs a scroll");
     if (!matrices_->fitsRoom()) out << QStringLiteral("the values need a scroll");
+    if (!text_->formulasFit()) out << QStringLiteral("a formula is wider than the text");
     for (StepView* v : stepViews_) {
         if (!v->widget()->isVisible()) continue;
         const QList<TextBox> boxes = v->textBoxes();

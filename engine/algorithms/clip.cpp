@@ -111,9 +111,9 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
 std::string cutFormula(const char* u, double u1, double u2, double bound, double v1, double v2)
 {
     const std::string m = " \u2212 ";
-    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaNumber(u1) +
-           ")\u00b7(" + formulaNumber(bound) + m + formulaNumber(v1) + ") / (" + formulaNumber(v2) + m +
-           formulaNumber(v1) + ")";
+    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaTerm(u1) +
+           ")\u00b7(" + formulaNumber(bound) + m + formulaTerm(v1) + ") / (" + formulaNumber(v2) + m +
+           formulaTerm(v1) + ")";
 }
 
 const char* verdictName(OutcodeVerdict v)
@@ -203,8 +203,10 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
             rec->beginStep(id + ".clip" + k, "clip_edge",
                            {{"segment", segNo}, {"edge", edge}, {"endpoint", first ? "1" : "2"}, {"k", k}});
             drawScene(*rec, w, given1, given2, Role::Ghost);
+            // The part still kept: what this cut is about. One name for the kept part on every
+            // step, so that it keeps one colour from the cuts to the summary.
             const std::array<Vec2, 2> kept = {p1, p2};
-            rec->points("kept", kept, Shape::Polyline, Role::Result);
+            rec->points("clipped", kept, Shape::Polyline, Role::Subject);
             endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, p1 != given1, p2 != given2);
             rec->scalar(edge[0] == 'T' || edge[0] == 'B' ? "x_new" : "y_new",
                         edge[0] == 'T' || edge[0] == 'B' ? q.x : q.y, formula);
@@ -227,7 +229,8 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     }
     if (rec) {
         rec->beginStep(id + ".result", "clip_result", {{"segment", segNo}});
-        drawScene(*rec, w, given1, given2, Role::Ghost);
+        // No ghost of the given segment here: the visible part and the parts cut away are all of it.
+        recordWindowRegions(*rec, w, Role::Reference);
         if (r.visible) {
             // What the cuts took away, on either side of the visible part.
             std::vector<Vec2> away;

@@ -87,7 +87,7 @@ using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRe
 // Which views a step is drawn in.
 enum class ViewKind {
     Plane, // the 2D canvas
-    Space, // the 3D world view beside the screen view (the canvas, in screen units)
+    Space, // the 3D world view with the screen view (the canvas, in screen units) beside or below it
     Chart, // a chart of curves
 };
 

@@ -84,7 +84,7 @@ void summaryStep(Recorder& rec, const ClipScene& sc, const Drawing& d, const std
     rec.beginStep("summary");
     rec.points("window", corners(sc.window), Shape::Polygon, Role::Reference);
     rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
-    rec.points("visible_parts", visible, Shape::Segments, Role::Result);
+    rec.points("clipped", visible, Shape::Segments, Role::Result);
     rec.points(d.numbers);
 }
 

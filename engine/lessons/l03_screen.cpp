@@ -164,8 +164,10 @@ void aspectStep(Run& r)
     r.rec.scalar("dot_height", d.height / d.dotsDown, "V / Nv");
     r.rec.scalar("SCF", scf, "SCF = (V / Nv) / (H / Nh)");
     r.rec.points("screen", corners({0, 0, d.width * unit, d.height * unit}), Shape::Polygon, Role::Reference);
-    r.rec.points("circle_plain", circleOnDisplay(d, 1, {0, 0}, unit), Shape::Polygon, Role::Ghost);
-    r.rec.points("circle_scf", circleOnDisplay(d, scf, {0, 0}, unit), Shape::Polygon, Role::Result);
+    // Closed outlines without a first vertex: a circle has none to follow.
+    const auto plain = circleOnDisplay(d, 1, {0, 0}, unit), fixed = circleOnDisplay(d, scf, {0, 0}, unit);
+    r.rec.points("circle_plain", plain, Shape::Polygons, Role::Ghost, static_cast<int>(plain.size()));
+    r.rec.points("circle_scf", fixed, Shape::Polygons, Role::Result, static_cast<int>(fixed.size()));
     r.rec.decision("square_dots", {{"display", d.id}, {"SCF", scf}},
                    std::abs(scf - 1) < 1e-12 ? "square"
                    : scf > 1                 ? "tall"
@@ -181,7 +183,8 @@ void aspectAllStep(Run& r)
     PointsRecord names{"display_names", 2, {}, Shape::Labels, Role::Reference};
     for (std::size_t i = 0; i < displays().size(); ++i) {
         const Display& e = displays()[i];
-        const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1150.0 : 0.0};
+        // Two rows with room between them for the lower row's names.
+        const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1400.0 : 0.0};
         const double unit = 1000.0 / e.height;
         for (Vec2 c : corners({at.x, at.y, at.x + e.width * unit, at.y + e.height * unit})) screens.push_back(c);
         const auto p = loopEdges(circleOnDisplay(e, 1, at, unit)),

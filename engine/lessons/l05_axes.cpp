@@ -88,7 +88,7 @@ void turnPointsStep(Run& r)
     record3(r.rec, "P", {r.P}, Shape::Markers, Role::Ghost, {"P"});
     record3(r.rec, "P_turned", {Pt}, Shape::Markers, Role::Subject, {"P\u2032"});
     r.rec.answer("P_turned", {Pt.x, Pt.y, Pt.z});
-    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
+    recordWireframe(r.rec, "house", house(), house().vertices, Role::Ghost, &r.viewer);
     recordWireframe(r.rec, "house_turned", house(), applyAll(house().vertices, Rp), Role::Result, &r.viewer);
 }
 

@@ -41,7 +41,7 @@ struct Run {
     Run(Recorder& r, const Params& p)
         : rec(r), theta(p.at("theta")), phi(p.at("phi")), D(p.at("D")), d(p.at("d")),
           S(p.at("S")), eye{theta, phi, D, d, S, 0.1 * d}, v(eye.v()), f(eyeFrame(v, theta, phi, D)),
-          E(applyAll(h.vertices, v.T)), axisLength(std::max(2.0, 0.15 * D))
+          E(applyAll(h.vertices, v.T)), axisLength(std::max(2.0, 0.3 * D)) // long enough to see turn in the world view
     {}
     // The world, the house on both views, the eye and its line of sight.
     void scene() const
@@ -182,6 +182,7 @@ void lensStep(Run& r)
 {
     r.rec.beginStep("lens");
     r.rec.options().frame = "unit";
+    r.rec.options().fit = {}; // all three pictures: the telephoto one reaches past the screen's edge
     r.rec.scalar("d_over_S", r.d / r.S, "d / S = " + formulaNumber(r.d) + " / " + formulaNumber(r.S));
     recordWorldAxes(r.rec, 5);
     recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Reference, nullptr);

@@ -89,7 +89,8 @@ void precisionStep(Recorder& rec, const DepthMap& m, int levels)
     rec.points("levels", steps, Shape::Markers, Role::Subject);
     rec.points("level_depths", ticks, Shape::Markers, Role::Result);
     const double half = m.depthAt(0.5); // Z' = ½ is reached at 2·K1·K2/(K1 + K2)
-    rec.scalar("ze_half", half, "Ze(Z\u2032 = \u00bd) = 2\u00b7K1\u00b7K2 / (K1 + K2) = " + formulaNumber(half));
+    rec.scalar("ze_half", half, "Ze(Z\u2032 = \u00bd) = 2\u00b7K1\u00b7K2 / (K1 + K2) = 2\u00b7" + formulaNumber(m.K1) + "\u00b7" +
+                                    formulaNumber(m.K2) + " / (" + formulaNumber(m.K1) + " + " + formulaNumber(m.K2) + ")");
     rec.scalar("share_half", (half - m.K1) / (m.K2 - m.K1), "(Ze\u00bd \u2212 K1) / (K2 \u2212 K1)");
     const double first = m.levelSpan(0, levels), last = m.levelSpan(levels - 1, levels);
     rec.scalar("first_step", first, "Ze(1/n) \u2212 K1");
