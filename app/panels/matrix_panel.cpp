@@ -111,24 +111,33 @@ double MatrixView::narrowWidth() const
     return std::max(kIndent + w, QFontMetricsF(headFont()).horizontalAdvance(headText(m_, symbol_)));
 }
 
-int MatrixView::heightFor(bool wide) const
+// "T1 = [symbols]" on one row, "= [numbers]" under the symbols: for a matrix with symbols when
+// the three do not fit on one row.
+double MatrixView::halfWidth() const
+{
+    return leftWidth() + std::max(symbolGrid().width(), numberGrid().width());
+}
+
+int MatrixView::heightFor(Layout layout) const
 {
     const MatrixGrid n = numberGrid();
     const double s = symbols_.isEmpty() ? 0 : symbolGrid().height();
     double h = captionHeight();
-    if (wide)
-        h += std::max(s, n.height());
-    else
-        h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height();
+    switch (layout) {
+    case Layout::Wide: h += std::max(s, n.height()); break;
+    case Layout::Half: h += s + kGap + n.height(); break;
+    case Layout::Stacked: h += QFontMetricsF(headFont()).height() + 4 + (s > 0 ? s + kGap : 0) + n.height(); break;
+    }
     return static_cast<int>(std::ceil(h + 12));
 }
 
 void MatrixView::setAvailableWidth(int w)
 {
     captionWidth_ = w;
-    wide_ = wideWidth() + 8 <= w;
-    const int need = static_cast<int>(std::ceil(wide_ ? wideWidth() : narrowWidth())) + 8;
-    size_ = QSize(need, heightFor(wide_));
+    // As compact as the width allows: one row, then the numbers under the symbols, then stacked.
+    layout_ = wideWidth() + 8 <= w ? Layout::Wide : !symbols_.isEmpty() && halfWidth() + 8 <= w ? Layout::Half : Layout::Stacked;
+    const double need = layout_ == Layout::Wide ? wideWidth() : layout_ == Layout::Half ? halfWidth() : narrowWidth();
+    size_ = QSize(static_cast<int>(std::ceil(need)) + 8, heightFor(layout_));
     setMinimumSize(size_);
     setMaximumHeight(size_.height());
     updateGeometry();
@@ -155,7 +164,20 @@ void MatrixView::paintEvent(QPaintEvent*)
         p.drawText(QRectF(x, top, kIndent, h), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, QStringLiteral("="));
     };
 
-    if (wide_) {
+    if (layout_ == Layout::Half) {
+        // Row 1: "T1 = [symbols]"; row 2: "= [numbers]", the sign under the first one.
+        p.setFont(headFont());
+        p.setPen(QColor(0x10, 0x10, 0x10));
+        p.drawText(QRectF(0, y, leftWidth(), s.height()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip,
+                   headText(m_, symbol_) + QStringLiteral(" ="));
+        s.paint(p, QPointF(leftWidth(), y));
+        y += s.height() + kGap;
+        const double sign = leftWidth() - QFontMetricsF(headFont()).horizontalAdvance(QStringLiteral("= "));
+        equals(sign, y, n.height());
+        n.paint(p, QPointF(leftWidth(), y));
+        return;
+    }
+    if (layout_ == Layout::Wide) {
         const double rowsH = std::max(hasSym ? s.height() : 0.0, n.height());
         p.setFont(headFont());
         p.setPen(QColor(0x10, 0x10, 0x10));

@@ -41,9 +41,11 @@ private:
     MatrixGrid numberGrid() const;
     MatrixGrid symbolGrid() const;
     double leftWidth() const;   // "T = T1 · T2 · T3 = " before the matrices, side by side
+    enum class Layout { Wide, Half, Stacked };
     double wideWidth() const;   // all on one row
+    double halfWidth() const;   // "T1 = symbols" on one row, "= numbers" below them
     double narrowWidth() const; // name above, "= symbols" and "= numbers" below
-    int heightFor(bool wide) const;
+    int heightFor(Layout layout) const;
     QFont headFont() const;
     QFont numberFont() const;
     QFont symbolFont() const;
@@ -53,7 +55,7 @@ private:
     cg::MatrixRecord m_;
     QString caption_, symbol_;
     QStringList numbers_, symbols_;
-    bool wide_ = true;
+    Layout layout_ = Layout::Wide;
     int captionWidth_ = 100000;
     QSize size_;
 };

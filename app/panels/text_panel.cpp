@@ -94,7 +94,8 @@ void TextPanel::fitText()
     if (fitting_ || markdown_.isEmpty()) return;
     fitting_ = true;
     const QFont base = hasBase_ ? base_ : (window() ? window()->font() : font());
-    for (double s : {1.0, 0.95, 0.9, 0.85, 0.8, 0.76}) {
+    // Never below 85 %: smaller than that a projector loses it, and the lesson's text is too long.
+    for (double s : {1.0, 0.95, 0.9, 0.85}) {
         scale_ = s;
         QFont f = base;
         f.setPointSizeF(base.pointSizeF() * s);
