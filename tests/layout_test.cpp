@@ -33,12 +33,12 @@ struct Screen {
     const char* lang;
 };
 
-std::vector<Screen> screens()
+std::vector<Screen> screens(std::initializer_list<const char*> langs = {"en", "th"})
 {
     std::vector<Screen> out;
     for (const Lesson& l : builtInCatalog().lessons)
         for (QSize size : {QSize(1440, 900), QSize(1920, 1080)})
-            for (const char* lang : {"en", "th"}) out.push_back({qstrdup(qPrintable(l.id)), size, lang});
+            for (const char* lang : langs) out.push_back({qstrdup(qPrintable(l.id)), size, lang});
     return out;
 }
 
@@ -128,9 +128,10 @@ TEST_P(EveryScreen, TheTextAndTheValuesFitTheirPanes)
     }
 }
 
-TEST_P(EveryScreen, AThaiScreenShowsNoEnglish)
+class ThaiScreen : public EveryScreen {};
+
+TEST_P(ThaiScreen, ShowsNoEnglish)
 {
-    if (QLatin1String(GetParam().lang) != QLatin1String("th")) GTEST_SKIP() << "English screens may show English";
     const Lesson* lesson = window->session()->lesson();
     LessonSession* s = window->session();
     std::set<QString> seen;
@@ -150,8 +151,12 @@ TEST_P(EveryScreen, AThaiScreenShowsNoEnglish)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Lessons, EveryScreen, ::testing::ValuesIn(screens()), [](const auto& info) {
+std::string screenName(const ::testing::TestParamInfo<Screen>& info)
+{
     return std::string(info.param.lesson) + "_" + std::to_string(info.param.size.width()) + "_" + info.param.lang;
-});
+}
+
+INSTANTIATE_TEST_SUITE_P(Lessons, EveryScreen, ::testing::ValuesIn(screens()), screenName);
+INSTANTIATE_TEST_SUITE_P(Lessons, ThaiScreen, ::testing::ValuesIn(screens({"th"})), screenName);
 
 } // namespace cgstep
