@@ -247,10 +247,7 @@ QRectF PlaneView::visibleWorld() const
 
 QList<LegendEntry> PlaneView::legendEntries() const
 {
-    // Labels carry their own words on the drawing; everything else gets a line here.
-    QList<LegendEntry> entries;
-    for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    QList<LegendEntry> entries = cgstep::legendEntries(drawings_);
     if (options_.dragHandles && !handles_.empty())
         entries.append({tr("a point you can drag"), cg::Shape::Markers, {}, true});
     return entries;
@@ -295,9 +292,7 @@ void PlaneView::paintEvent(QPaintEvent*)
     // References under the others; the subject on top.
     const PlaneProjection proj(*this);
     RecordPainter painter(p, proj, labels, font(), [this](const std::string& t) { return fillLabelKeys(t, label_); });
-    for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
-        for (const Drawing& d : drawings_)
-            if (d.rec.role == role) painter.draw(d.rec, d.style);
+    painter.drawAll(drawings_);
     drawHandles(p, labels);
     paintGridTexts(p);
     if (drag_ == Drag::Rectangle) {

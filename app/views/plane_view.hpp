@@ -58,11 +58,6 @@ protected:
     void leaveEvent(QEvent*) override;
 
 private:
-    struct Drawing {
-        cg::PointsRecord rec;
-        QString label;
-        Style style;
-    };
     // What a fit must keep in view: the region, sample points of the drawings, the legend's size.
     struct Fit {
         QRectF bounds;

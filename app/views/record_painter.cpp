@@ -129,6 +129,22 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
     p_.restore();
 }
 
+void RecordPainter::drawAll(const std::vector<Drawing>& drawings)
+{
+    for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
+        for (const Drawing& d : drawings)
+            if (d.rec.role == role) draw(d.rec, d.style);
+}
+
+QList<LegendEntry> legendEntries(const std::vector<Drawing>& drawings)
+{
+    // Labels carry their own words on the drawing; everything else gets a line here.
+    QList<LegendEntry> entries;
+    for (const Drawing& d : drawings)
+        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    return entries;
+}
+
 void RecordPainter::markers(const cg::PointsRecord& r, const Style& given)
 {
     // Many points (a house's vertices) get smaller dots, so that they do not pile up.

@@ -32,6 +32,13 @@ public:
 // The words of a record's texts: "{display.cga} 640×200" → "CGA 640×200".
 using TextFor = std::function<QString(const std::string& text)>;
 
+// A record as a view draws it: the record, the words for its name, its look on this step.
+struct Drawing {
+    cg::PointsRecord rec;
+    QString label;
+    Style style;
+};
+
 class RecordPainter {
 public:
     RecordPainter(QPainter& p, const Projection& proj, LabelLayout& labels, const QFont& font, TextFor text)
@@ -39,6 +46,8 @@ public:
     {
     }
     void draw(const cg::PointsRecord& r, const Style& s);
+    // All of them, references under the others and the subject on top.
+    void drawAll(const std::vector<Drawing>& drawings);
 
     // A legend swatch for a drawing of `shape` in `s`, inside `box`.
     static void swatch(QPainter& p, cg::Shape shape, const Style& s, const QRectF& box);
@@ -66,6 +75,8 @@ struct LegendEntry {
     Style style;
     bool handle = false; // the ring around a point that can be dragged
 };
+
+QList<LegendEntry> legendEntries(const std::vector<Drawing>& drawings);
 
 // The ring a draggable point wears, `hot` while the mouse is on it; its legend swatch too.
 void drawHandleRing(QPainter& p, QPointF at, bool hot);

@@ -143,13 +143,7 @@ void SpaceView::fitToView(const QList<LegendEntry>& entries)
     offset_ = area.center() - QPointF(W / 2, H / 2) - mid;
 }
 
-QList<LegendEntry> SpaceView::legendEntries() const
-{
-    QList<LegendEntry> entries;
-    for (const Drawing& d : drawings_)
-        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
-    return entries;
-}
+QList<LegendEntry> SpaceView::legendEntries() const { return cgstep::legendEntries(drawings_); }
 
 void SpaceView::paintEvent(QPaintEvent*)
 {
@@ -172,9 +166,7 @@ void SpaceView::paintEvent(QPaintEvent*)
     drawGround(p);
     const SpaceProjection proj(*this);
     RecordPainter painter(p, proj, labels, font(), [this](const std::string& t) { return fillLabelKeys(t, label_); });
-    for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
-        for (const Drawing& d : drawings_)
-            if (d.rec.role == role) painter.draw(d.rec, d.style);
+    painter.drawAll(drawings_);
     labels.place();
     labels.paint(p);
     if (!entries.isEmpty()) drawLegend(p, font(), entries, legendBox.topLeft(), &labels, legendWidth_);

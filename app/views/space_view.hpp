@@ -48,11 +48,6 @@ protected:
     void wheelEvent(QWheelEvent*) override;
 
 private:
-    struct Drawing {
-        cg::PointsRecord rec;
-        QString label;
-        Style style;
-    };
     void drawGround(QPainter& p) const;
     void updateCamera();
     void fitToView(const QList<LegendEntry>& entries);
