@@ -364,6 +364,14 @@
     </message>
 </context>
 <context>
+    <name>cgstep::SpaceView</name>
+    <message>
+        <source>camera: θ %1°  φ %2°</source>
+        <extracomment>The world view&apos;s own camera, which the user orbits: not the lesson&apos;s eye.</extracomment>
+        <translation>กล้อง: θ %1°  φ %2°</translation>
+    </message>
+</context>
+<context>
     <name>cgstep::StepBar</name>
     <message>
         <source>First step (Home)</source>

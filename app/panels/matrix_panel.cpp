@@ -1,5 +1,6 @@
 #include "panels/matrix_panel.hpp"
 
+#include "panels/typeset.hpp"
 #include "session/lesson_text.hpp"
 #include "session/number_format.hpp"
 
@@ -278,8 +279,9 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 ++count;
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
                 const QString name = QString::fromStdString(s->name);
-                QString line = QStringLiteral("<b>%1</b>: %2 = <b>%3</b>")
-                                   .arg(label(name).toHtmlEscaped(), QString::fromStdString(s->formula).toHtmlEscaped(),
+                // The formula's brackets never broken across lines: "(Xwmax − Xwmin)" stays whole.
+                QString line = QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
+                                   .arg(label(name).toHtmlEscaped(), keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(),
                                         formatNumber(s->value));
                 scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {

@@ -182,17 +182,46 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
     return img;
 }
 
+namespace {
+
+// A long formula in a code span may break only after the commas of its outermost brackets and
+// around its "=", never inside a term.
+QString breakOnlyAtSigns(const QString& code)
+{
+    QString out;
+    int depth = 0;
+    for (qsizetype i = 0; i < code.size(); ++i) {
+        const QChar c = code[i];
+        if (c == u'(' || c == u'[') ++depth;
+        if (c == u')' || c == u']') --depth;
+        const bool breakable = c == u' ' && ((depth <= 1 && i > 0 && code[i - 1] == u',') ||
+                                             (i + 1 < code.size() && code[i + 1] == u'=') || (i > 0 && code[i - 1] == u'='));
+        out += c == u' ' && !breakable ? kNbsp : c;
+    }
+    return out;
+}
+
+// A list item or a table row: a picture on its own line would end the list or the table.
+bool inListOrTable(const QString& line)
+{
+    static const QRegularExpression item(QStringLiteral(R"(^\s*([-*+]|\d+[.)])\s|^\s*\|)"));
+    return item.match(line).hasMatch();
+}
+
+} // namespace
+
 QString keepTogether(const QString& text, bool thai)
 {
     QString s = text;
-    // A tuple "(x, −y)" or "(px cos α, …)" short and free of Thai: no break inside it.
-    static const QRegularExpression tuple(QStringLiteral(R"(\([^()\n]{1,40}\))"));
+    // A tuple free of Thai, "(x, −y)" or "(px cos α − py sin α, px sin α + py cos α, pz)": no
+    // break inside a short one, and in a long one only after its commas.
+    static const QRegularExpression tuple(QStringLiteral(R"(\([^()\n]{1,120}\))"));
     QString out;
     qsizetype last = 0;
     for (auto it = tuple.globalMatch(s); it.hasNext();) {
         const auto m = it.next();
         QString t = m.captured(0);
-        if (std::none_of(t.begin(), t.end(), isThai)) t.replace(u' ', kNbsp);
+        if (std::none_of(t.begin(), t.end(), isThai)) t = t.size() <= 40 ? t.replace(u' ', kNbsp) : breakOnlyAtSigns(t);
         out += s.mid(last, m.capturedStart() - last) + t;
         last = m.capturedEnd();
     }
@@ -220,6 +249,10 @@ QString keepTogether(const QString& text, bool thai)
     // Two names in capitals are one name ("IBM PC").
     static const QRegularExpression caps(QStringLiteral(R"(\b([A-Z]{2,5}) (?=[A-Z]{2,5}\b))"));
     s.replace(caps, QStringLiteral("\\1") + kNbsp);
+    // A function stays with what it multiplies ("X cosθ", "D sinφ"); an arrow with what it follows.
+    static const QRegularExpression function(QStringLiteral(R"((?<=[^\s\x{0E00}-\x{0E7F}]) (?=(?:sin|cos|tan)[\x{03b1}-\x{03c9} (]))"));
+    s.replace(function, QString(kNbsp));
+    s.replace(QStringLiteral(" \u2192"), QString(kNbsp) + QChar(0x2192));
     // "ๆ" repeats the word before it and never starts a line.
     s.replace(QStringLiteral(" \u0e46"), QString(kNbsp) + QChar(0x0e46));
     // A Thai word, a space, then a short symbol ("แกน X", "หมุนไป −α"): the symbol stays with the word.
@@ -235,32 +268,7 @@ bool isTallFormula(const QString& formula)
     return std::any_of(pieces.begin(), pieces.end(), [](const Piece& p) { return p.rows.size() >= 2; });
 }
 
-namespace {
 
-// A long formula in a code span may break only after its top-level commas and around its "=".
-QString breakOnlyAtSigns(const QString& code)
-{
-    QString out;
-    int depth = 0;
-    for (qsizetype i = 0; i < code.size(); ++i) {
-        const QChar c = code[i];
-        if (c == u'(' || c == u'[') ++depth;
-        if (c == u')' || c == u']') --depth;
-        const bool breakable = c == u' ' && ((depth == 0 && i > 0 && code[i - 1] == u',') ||
-                                             (i + 1 < code.size() && code[i + 1] == u'=') || (i > 0 && code[i - 1] == u'='));
-        out += c == u' ' && !breakable ? kNbsp : c;
-    }
-    return out;
-}
-
-// A list item or a table row: a picture on its own line would end the list or the table.
-bool inListOrTable(const QString& line)
-{
-    static const QRegularExpression item(QStringLiteral(R"(^\s*([-*+]|\d+[.)])\s|^\s*\|)"));
-    return item.match(line).hasMatch();
-}
-
-} // namespace
 
 Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width, double dpr)
 {
@@ -297,8 +305,17 @@ Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width
                 const QString image = QStringLiteral("![=](formula:%1)").arg(t.images.size() - 1);
                 // A matrix of several rows is set apart on its own line, as on a board; a row
                 // vector stays in the sentence.
-                if (isTallFormula(f) && !inListOrTable(line)) done += QStringLiteral("\n\n") + image + QStringLiteral("\n\n");
-                else done += image + after;
+                if (isTallFormula(f) && !inListOrTable(line)) {
+                    // Its punctuation goes with it: no line of the text may start with ", which".
+                    qsizetype end = m.capturedEnd();
+                    QString mark;
+                    while (end < line.size() && QStringLiteral(",.;:").contains(line[end])) mark += line[end++];
+                    done += QStringLiteral("\n\n") + image + mark + QStringLiteral("\n\n");
+                    last = end;
+                    continue;
+                } else {
+                    done += image + after;
+                }
             } else if (f.size() <= 34) {
                 done += u'`' + QString(f).replace(u' ', kNbsp) + u'`' + after; // short: never broken
             } else {

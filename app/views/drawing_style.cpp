@@ -113,7 +113,11 @@ std::vector<Style> Palette::stepStyles(const cg::Step& step) const
         // Markers and lines never look alike; two of one look get the next variant. Labels
         // are words on the drawing and need no look of their own.
         const int cls = swatchClass(p->shape);
-        for (int v = 1; v < 8 && cls >= 0; ++v) {
+        // A second ghost on a step gets its own dash even in another hue: light hues look alike.
+        int ghosts = 0;
+        for (const cg::PointsRecord* q : seen) ghosts += q->role == cg::Role::Ghost && q->dim == p->dim && q->name != p->name;
+        if (p->role == cg::Role::Ghost && ghosts > 0) s = style(p->name, p->role, ghosts);
+        for (int v = ghosts + 1; v < 8 && cls >= 0; ++v) {
             bool clash = false;
             // Within one view (same dimension); one name drawn twice is one thing.
             for (std::size_t i = 0; i < out.size(); ++i)

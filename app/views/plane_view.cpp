@@ -192,7 +192,7 @@ void PlaneView::fit()
     const Layout col{colScale, QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin)};
     const Layout row{rowScale, QRectF(kMargin, lh + 2 * kMargin, W - 2 * kMargin, H - lh - 3 * kMargin)};
     // Above is preferred when it costs little: the drawing then stays in the middle of the canvas.
-    const bool column = colScale > 1.1 * rowScale;
+    const bool column = colScale > 1.25 * rowScale;
     layouts.push_back(column ? col : row);
     for (const Layout& l : layouts) {
         scale_ = l.scale;

@@ -89,8 +89,8 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
 {
     const std::vector<cg::Vec3> pts = present(r);
     if (pts.empty()) return;
-    // Labels keep off the lines of what the step is about and of what it produces.
-    important_ = r.role == cg::Role::Subject || r.role == cg::Role::Result;
+    // Labels keep off every line drawn, when they can (they may cross one to stay near their point).
+    important_ = r.shape != cg::Shape::Labels;
     p_.save();
     p_.setBrush(Qt::NoBrush);
     switch (r.shape) {
@@ -149,8 +149,11 @@ void RecordPainter::markers(const cg::PointsRecord& r, const Style& given)
 {
     // Many points (a house's vertices) get smaller dots, so that they do not pile up.
     Style s = given;
-    if (r.points.size() > 8) s.marker = std::min(s.marker, 4.5);
     QFont f = font_;
+    if (r.points.size() > 8) {
+        s.marker = std::min(s.marker, 4.5);
+        f.setPointSizeF(font_.pointSizeF() * 0.85);
+    }
     f.setBold(s.bold);
     for (std::size_t i = 0; i < r.points.size(); ++i) {
         if (!r.points[i]) continue;

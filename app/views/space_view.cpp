@@ -130,8 +130,10 @@ void SpaceView::fitToView(const QList<LegendEntry>& entries)
     const double col = std::min((W - lw - 3 * kMargin) / bw, (H - 2 * kMargin) / bh);
     const double row = std::min((W - 2 * kMargin) / bw, (H - lh - 3 * kMargin - 18) / bh);
     QRectF area;
-    legendWidth_ = col >= row ? 0 : W - 2 * kMargin;
-    if (col >= row) {
+    // The legend above unless a column beside is clearly better: the scene then stays centred.
+    const bool column = col > 1.25 * row;
+    legendWidth_ = column ? 0 : W - 2 * kMargin;
+    if (column) {
         fit_ = std::max(col, 1.0);
         area = QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin);
     } else {
@@ -156,7 +158,8 @@ void SpaceView::paintEvent(QPaintEvent*)
     const QRectF legendBox(QPointF(kMargin * 0.6, kMargin * 0.6), legendSize(entries, font(), legendWidth_));
     if (!entries.isEmpty()) labels.block(legendBox);
     // Where the camera is, for a teacher who wants the same view again.
-    const QString where = QStringLiteral("\u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(formatNumber(std::round(theta_)), formatNumber(std::round(phi_)));
+    //: The world view's own camera, which the user orbits: not the lesson's eye.
+    const QString where = tr("camera: \u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(formatNumber(std::round(theta_)), formatNumber(std::round(phi_)));
     const QFontMetricsF fm(font());
     const QRectF whereBox(width() - fm.horizontalAdvance(where) - 12, height() - fm.height() - 8, fm.horizontalAdvance(where) + 4, fm.height());
     p.setPen(QColor(0x70, 0x70, 0x70));

@@ -121,7 +121,7 @@ void distortionStep(Run& r, const ViewportFromWindow& m)
     const Rect beside{v.xmax + gap, v.ymin, v.xmax + gap + v.width(), v.ymax};
     const Mat3 Wu = uniformViewportFromWindow(r.window, beside);
     r.rec.beginStep("distortion");
-    r.rec.options().frame = "device";
+    r.rec.options().frame = "device_beside"; // two viewports side by side: fitted alone
     scalars(r.rec, m);
     r.rec.scalar("s", std::min(m.S1, m.S2), "s = min(S1, S2)");
     r.rec.product("W", m.W, {"Tw", "S", "Tv"});
@@ -187,17 +187,17 @@ void aspectAllStep(Run& r)
         const Vec2 at{i % 2 == 0 ? 0.0 : 1900.0, i < 2 ? 1400.0 : 0.0};
         const double unit = 1000.0 / e.height;
         for (Vec2 c : corners({at.x, at.y, at.x + e.width * unit, at.y + e.height * unit})) screens.push_back(c);
-        const auto p = loopEdges(circleOnDisplay(e, 1, at, unit)),
-                   f = loopEdges(circleOnDisplay(e, screenCoordinateFactor(e), at, unit));
+        const auto p = circleOnDisplay(e, 1, at, unit), f = circleOnDisplay(e, screenCoordinateFactor(e), at, unit);
         plain.insert(plain.end(), p.begin(), p.end());
         fixed.insert(fixed.end(), f.begin(), f.end());
         names.points.emplace_back(Vec3{at.x + e.width * unit / 2, at.y + 1070, 0}); // centred above
-        names.texts.push_back("{display." + e.id + "}  " + std::to_string(e.dotsAcross) + "\u00d7" + std::to_string(e.dotsDown) +
-                              "   SCF = " + formulaNumber(screenCoordinateFactor(e)));
+        // Short enough to stay over its own screen; the dots are in the text's table.
+        names.texts.push_back("{display." + e.id + "}   SCF = " + formulaNumber(screenCoordinateFactor(e)));
     }
     r.rec.points("screens", screens, Shape::Polygons, Role::Reference, 4);
-    r.rec.points("circle_plain", plain, Shape::Segments, Role::Ghost);
-    r.rec.points("circle_scf", fixed, Shape::Segments, Role::Result);
+    // Each circle one closed outline (72 points), so that a dashed one reads as dashed.
+    r.rec.points("circle_plain", plain, Shape::Polygons, Role::Ghost, 72);
+    r.rec.points("circle_scf", fixed, Shape::Polygons, Role::Result, 72);
     r.rec.points(std::move(names));
 }
 
@@ -221,7 +221,7 @@ void zoomStep(Run& r, std::size_t k, const Rect& zoom)
     const auto z = viewportFromWindow(zoom, r.viewport);
     if (!z) return;
     r.rec.beginStep("zoom" + std::to_string(k + 1), "zoom", {{"level", std::to_string(k + 1)}});
-    r.rec.options().frame = "device";
+    r.rec.options().frame = "zoom"; // every zoom fills the same viewport
     r.rec.options().rubberBand = true;
     scalars(r.rec, *z, true);
     chain(r.rec, *z, true);
