@@ -139,6 +139,8 @@ TEST_F(WindowFixture, ParameterChangeRedrawsOnTheSameStep)
     ASSERT_NE(theta, nullptr);
     theta->setValue(90);
     EXPECT_EQ(s->param(QStringLiteral("theta")), 90);
+    // The box writes the value as the text does: "90°", not "90.0°"; "0.5", not "0.50".
+    EXPECT_EQ(theta->text(), QStringLiteral("90\u00b0"));
     EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("rotate"));
     // The matrix panel follows at once: R = [[0, 1], [−1, 0]].
     const QStringList shown = window->matrixPanel()->matrixViews().first()->shownNumbers();

@@ -150,6 +150,20 @@ TEST(Typeset, TuplesAndShortFormulasStayWhole)
     EXPECT_EQ(keepTogether(QStringLiteral("ค่า 4/640"), true), QStringLiteral("ค่า 4") + kNbsp + u'/' + kNbsp + QStringLiteral("640"));
     EXPECT_EQ(keepTogether(QStringLiteral("ตรง ๆ")), QStringLiteral("ตรง") + kNbsp + QChar(0x0e46));
     EXPECT_EQ(keepTogether(QStringLiteral("IBM PC")), QStringLiteral("IBM") + kNbsp + QStringLiteral("PC"));
+    // A sign between two Thai words is bound to both: no line starts with "+ หมายถึง".
+    EXPECT_EQ(keepTogether(QStringLiteral("โดย + หมายถึง OR"), true),
+              QStringLiteral("โดย") + kNbsp + u'+' + kNbsp + QStringLiteral("หมายถึง") + kNbsp + QStringLiteral("OR"));
+}
+
+TEST(Typeset, ALongChainBreaksOnlyAfterItsOutermostSigns)
+{
+    // Four products glued by the rules for short signs would be one unbreakable 45-character
+    // word, cut anywhere; it opens after each "+", never inside a product or its brackets.
+    const QString s = keepTogether(QStringLiteral("T(1)·T(2) + B(1)·B(2) + R(1)·R(2) + L(1)·L(2), where"));
+    EXPECT_EQ(s, QStringLiteral("T(1)·T(2)") + kNbsp + QStringLiteral("+ B(1)·B(2)") + kNbsp + QStringLiteral("+ R(1)·R(2)") +
+                     kNbsp + QStringLiteral("+ L(1)·L(2), where"));
+    // A short one stays whole.
+    EXPECT_EQ(keepTogether(QStringLiteral("x + L")), QStringLiteral("x") + kNbsp + u'+' + kNbsp + u'L');
 }
 
 TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)

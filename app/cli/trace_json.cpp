@@ -113,6 +113,7 @@ QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
             } else if constexpr (std::is_same_v<T, cg::ScalarRecord>) {
                 QJsonObject s{{"type", "scalar"}, {"name", QString::fromStdString(r.name)}, {"value", clean(r.value)}};
                 if (!r.formula.empty()) s.insert(QStringLiteral("formula"), QString::fromStdString(r.formula));
+                if (!r.unit.empty()) s.insert(QStringLiteral("unit"), QString::fromStdString(r.unit));
                 return s;
             } else if constexpr (std::is_same_v<T, cg::DecisionRecord>) {
                 return {{"type", "decision"},

@@ -71,7 +71,7 @@ QString traceToText(const QString& lessonId, const cg::Params& params, const std
                         out += pointsText(rec);
                     } else if constexpr (std::is_same_v<T, cg::ScalarRecord>) {
                         out += QStringLiteral("  %1 = %2   %3\n")
-                                   .arg(QString::fromStdString(rec.name), formatNumber(rec.value, 6),
+                                   .arg(QString::fromStdString(rec.name), formatNumber(rec.value, 6) + QString::fromStdString(rec.unit),
                                         QString::fromStdString(rec.formula));
                     } else if constexpr (std::is_same_v<T, cg::SegmentRecord>) {
                         out += rec.visible

@@ -282,7 +282,7 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 // The formula's brackets never broken across lines: "(Xwmax − Xwmin)" stays whole.
                 QString line = QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
                                    .arg(label(name).toHtmlEscaped(), keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(),
-                                        formatNumber(s->value));
+                                        formatNumber(s->value) + QString::fromStdString(s->unit));
                 scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;

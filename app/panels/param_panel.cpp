@@ -16,6 +16,26 @@
 
 namespace cgstep {
 
+namespace {
+
+// A value as the text and the matrices write it: "3" and "0.1", not "3.0" and "0.10".
+class ParamSpinBox final : public QDoubleSpinBox {
+public:
+    using QDoubleSpinBox::QDoubleSpinBox;
+    QString textFromValue(double v) const override
+    {
+        QString t = QDoubleSpinBox::textFromValue(v);
+        const QString point = locale().decimalPoint();
+        if (t.contains(point)) {
+            while (t.endsWith(u'0')) t.chop(1);
+            if (t.endsWith(point)) t.chop(point.size());
+        }
+        return t;
+    }
+};
+
+} // namespace
+
 ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent), session_(session)
 {
     auto* outer = new QVBoxLayout(this);
@@ -93,7 +113,7 @@ void ParamPanel::rebuild(const QStringList& names)
         slider->setRange(static_cast<int>(std::lround(spec->min / spec->step)),
                          static_cast<int>(std::lround(spec->max / spec->step)));
         slider->setMinimumWidth(90);
-        auto* spin = new QDoubleSpinBox(this);
+        auto* spin = new ParamSpinBox(this);
         spin->setRange(spec->min, spec->max);
         spin->setSingleStep(spec->step);
         spin->setDecimals(spec->kind == cg::ParamKind::Integer ? 0 : spec->step < 0.1 ? 2 : spec->step < 1 ? 1 : 0);

@@ -87,6 +87,15 @@ QList<Piece> parseFormula(const QString& f)
         i = j + 1;
     }
     if (!text.isEmpty()) out << Piece{text, {}};
+    // "T1·T2 = " before a matrix is a name and a sign: split, the sign may start the next line.
+    for (qsizetype k = 0; k + 1 < out.size(); ++k) {
+        const QString t = out[k].text;
+        const qsizetype eq = t.lastIndexOf(QLatin1String(" = "));
+        if (out[k].rows.isEmpty() && eq > 0 && t.mid(eq + 3).trimmed().isEmpty() && !out[k + 1].rows.isEmpty()) {
+            out[k].text = t.left(eq);
+            out.insert(k + 1, Piece{QStringLiteral(" = "), {}});
+        }
+    }
     return out;
 }
 
@@ -208,6 +217,31 @@ bool inListOrTable(const QString& line)
     return item.match(line).hasMatch();
 }
 
+// A chain the rules above glued that is longer than a short line ("T(1)·T(2) + B(1)·B(2) + … +
+// L(1)·L(2)") may break after its outermost "+", "−" and "=", as a printed formula does;
+// otherwise the line breaker would cut it anywhere, even before a ")".
+QString openLongChains(const QString& s)
+{
+    constexpr qsizetype kLong = 30;
+    QString out = s;
+    qsizetype start = 0;
+    for (qsizetype i = 0; i <= out.size(); ++i) {
+        if (i < out.size() && out[i] != u' ' && out[i] != u'\n') continue;
+        if (i - start > kLong) {
+            int depth = 0;
+            for (qsizetype j = start; j < i; ++j) {
+                const QChar c = out[j];
+                if (c == u'(' || c == u'[') ++depth;
+                if (c == u')' || c == u']') --depth;
+                const bool afterSign = j >= start + 2 && out[j - 2] == kNbsp && QStringLiteral("+−=").contains(out[j - 1]);
+                if (c == kNbsp && depth == 0 && afterSign) out[j] = u' ';
+            }
+        }
+        start = i + 1;
+    }
+    return out;
+}
+
 } // namespace
 
 QString keepTogether(const QString& text, bool thai)
@@ -231,7 +265,11 @@ QString keepTogether(const QString& text, bool thai)
     static const QRegularExpression sign(
         QStringLiteral(R"((?<=[^\s\x{0E00}-\x{0E7F}*|]) ([=+−·×/<>≤≥≠≈→]) (?=[^\s\x{0E00}-\x{0E7F}*|]))"));
     s.replace(sign, QString(kNbsp) + QStringLiteral("\\1") + kNbsp);
-    // A sign before a Thai word stays with the word ("+ หมายถึง OR"), not alone at a line's end.
+    // A sign between Thai words is bound to both ("โดย + หมายถึง OR"): no line starts or ends with it.
+    static const QRegularExpression signWords(
+        QStringLiteral(R"((?<=[\x{0E00}-\x{0E7F}]) ([=+−·≈→]) (?=[\x{0E00}-\x{0E7F}]))"));
+    s.replace(signWords, QString(kNbsp) + QStringLiteral("\\1") + kNbsp);
+    // A sign before a Thai word stays with the word ("x + หมายถึง"), not alone at a line's end.
     static const QRegularExpression signWord(QStringLiteral(R"( ([=+−·≈→]) (?=[\x{0E00}-\x{0E7F}]))"));
     s.replace(signWord, QStringLiteral(" \\1") + kNbsp);
     // No break around a slash between two symbols ("d·ye/ze", "K1/(K1 + K2)", "H/Nh").
@@ -259,7 +297,7 @@ QString keepTogether(const QString& text, bool thai)
     static const QRegularExpression bind(
         QStringLiteral(R"((?<=[\x{0E00}-\x{0E7F}]) (?=[^\s\x{0E00}-\x{0E7F}*|#]{1,6}(?:[\s,.;:)]|$)))"));
     s.replace(bind, QString(kNbsp));
-    return s;
+    return openLongChains(s);
 }
 
 bool isTallFormula(const QString& formula)

@@ -19,7 +19,7 @@ QPen Style::pen() const
     if (dash == Qt::DotLine) {
         // Round dots, not the short dashes a flat-capped dot line draws.
         p.setCapStyle(Qt::RoundCap);
-        p.setDashPattern({0.01, 2.4});
+        p.setDashPattern({0.01, 1.6});
     }
     return p;
 }
@@ -46,10 +46,14 @@ int swatchClass(cg::Shape s)
 // Second and third drawings of one role on one step: told apart by the dash.
 Qt::PenStyle variantDash(Qt::PenStyle first, int variant)
 {
+    // The role's own dash for the first of its kind on a step, then the others in turn.
     static const Qt::PenStyle solids[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
-    static const Qt::PenStyle dashed[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::SolidLine};
-    const auto& list = first == Qt::SolidLine ? solids : dashed;
-    return list[static_cast<std::size_t>(variant) % 4];
+    static const Qt::PenStyle broken[] = {Qt::DashLine, Qt::DotLine, Qt::DashDotLine, Qt::SolidLine};
+    if (first == Qt::SolidLine) return solids[static_cast<std::size_t>(variant) % 4];
+    QList<Qt::PenStyle> order{first};
+    for (Qt::PenStyle d : broken)
+        if (d != first) order << d;
+    return order[variant % 4];
 }
 } // namespace
 
@@ -72,7 +76,7 @@ Style roleStyle(cg::Role role, const QColor& hue, int variant)
         break;
     }
     case cg::Role::Discarded:
-        s = {kDiscardedColour, 1.5, Qt::DotLine, 4.5, Qt::transparent, false};
+        s = {kDiscardedColour, 2.5, Qt::DotLine, 4.5, Qt::transparent, false};
         break;
     }
     s.dash = variantDash(s.dash, variant);

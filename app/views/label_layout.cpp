@@ -10,6 +10,7 @@ namespace cgstep {
 namespace {
 
 constexpr double kPad = 2; // white space kept around a text
+constexpr double kGap = 7; // and beside another text, so that "5" and "0100" never read as "5 0100"
 
 // The candidate boxes for a text of size `s` about `a`: on it (when centred), then the eight
 // places around it at distance r, then farther rings (reached with a leader line).
@@ -17,7 +18,16 @@ QList<QRectF> candidates(QPointF a, QSizeF s, double r, bool centred)
 {
     QList<QRectF> out;
     const double w = s.width(), h = s.height();
-    if (centred) out << QRectF(a.x() - w / 2, a.y() - h / 2, w, h);
+    if (centred) {
+        // A region's code names the region, not a point: it moves within it, off an axis or a
+        // tick, by steps of about half its size, and needs no leader line.
+        out << QRectF(a.x() - w / 2, a.y() - h / 2, w, h);
+        for (int k = 1; k <= 4; ++k)
+            for (QPointF d : {QPointF(1, 0), QPointF(-1, 0), QPointF(0, -1), QPointF(0, 1), QPointF(1, -1),
+                              QPointF(-1, -1), QPointF(1, 1), QPointF(-1, 1)})
+                out << QRectF(a.x() - w / 2 + d.x() * k * 0.6 * w, a.y() - h / 2 + d.y() * k * 0.8 * h, w, h);
+        return out;
+    }
     for (double k : {1.0, 2.2, 3.6, 5.2, 7.0}) {
         const double d = r * k + 2;
         // Up-right first, as a hand labels a point; then right, down-right, up-left, left, …
@@ -55,10 +65,11 @@ bool LabelLayout::isFree(const QRectF& r) const
     if (!bounds_.contains(r)) return false;
     for (const QRectF& b : blocks_)
         if (padded.intersects(b)) return false;
+    const QRectF spaced = r.adjusted(-kGap, -kPad, kGap, kPad);
     for (const TextBox& f : fixed_)
-        if (padded.intersects(f.rect)) return false;
+        if (spaced.intersects(f.rect)) return false;
     for (const Placed& p : placed_)
-        if (padded.intersects(p.box)) return false;
+        if (spaced.intersects(p.box)) return false;
     for (const QLineF& l : lines_)
         if (crosses(l, padded)) return false;
     return true;
@@ -86,8 +97,7 @@ void LabelLayout::place()
                 if (cover < best) best = cover, chosen = i;
             }
         }
-        const int firstRing = l.centred ? 9 : 8;
-        placed_.append({l, options[chosen], chosen >= firstRing});
+        placed_.append({l, options[chosen], !l.centred && chosen >= 8});
     }
 }
 

@@ -20,7 +20,7 @@ Mat3 nestMatrix(Vec2 c, double mu, Recorder* rec)
     const Mat3 N = T1 * T2 * T3 * T4;
 
     if (rec) {
-        rec->scalar("alpha", alphaDeg, "\u03b1 = atan(\u03bc / (1 \u2212 \u03bc))");
+        rec->scalar("alpha", alphaDeg, "\u03b1 = atan(\u03bc / (1 \u2212 \u03bc))", "\u00b0");
         rec->scalar("s", s, "s = \u221a(\u03bc\u00b2 + (1 \u2212 \u03bc)\u00b2)");
         rec->matrix("T1", T1, translateSymbolic("\u2212cx", "\u2212cy"));
         rec->matrix("T2", T2, rotateSymbolic("\u03b1"));

@@ -18,9 +18,9 @@ void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, 
     add(std::move(r));
 }
 
-void Recorder::scalar(std::string name, double value, std::string formula)
+void Recorder::scalar(std::string name, double value, std::string formula, std::string unit)
 {
-    add(ScalarRecord{std::move(name), value, std::move(formula)});
+    add(ScalarRecord{std::move(name), value, std::move(formula), std::move(unit)});
 }
 
 void Recorder::decision(std::string test, Inputs inputs, std::string outcome)

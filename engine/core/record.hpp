@@ -62,6 +62,7 @@ struct ScalarRecord {
     std::string name;
     double value = 0;
     std::string formula;
+    std::string unit = {}; // "°" for an angle in degrees; shown after the number
 };
 
 using Value = std::variant<double, std::int64_t, bool, std::string>;
@@ -161,7 +162,7 @@ public:
     }
     void points(std::string name, std::span<const Vec2> pts, Shape shape, Role role, int group = 0);
     void points(PointsRecord rec) { add(std::move(rec)); }
-    void scalar(std::string name, double value, std::string formula = {});
+    void scalar(std::string name, double value, std::string formula = {}, std::string unit = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
     void segment(SegmentRecord rec) { add(std::move(rec)); }
     // Kept by traced and silent runs alike.

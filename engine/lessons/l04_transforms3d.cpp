@@ -50,8 +50,8 @@ void coordsStep(Run& r)
     r.rec.scalar("z", P.z, "z = D cos\u03c6 = " + D + " cos " + phi);
     const SphericalResult back = toSpherical(P);
     r.rec.scalar("D_back", back.s.D, "D = \u221a(x\u00b2 + y\u00b2 + z\u00b2)");
-    r.rec.scalar("phi_back", back.s.phiDeg, "\u03c6 = atan2(\u221a(x\u00b2 + y\u00b2), z)");
-    r.rec.scalar("theta_back", back.s.thetaDeg, "\u03b8 = atan2(y, x)");
+    r.rec.scalar("phi_back", back.s.phiDeg, "\u03c6 = atan2(\u221a(x\u00b2 + y\u00b2), z)", "\u00b0");
+    r.rec.scalar("theta_back", back.s.thetaDeg, "\u03b8 = atan2(y, x)", "\u00b0");
     r.rec.decision("angles_back", {{"x", P.x}, {"y", P.y}, {"z", P.z}},
                    !back.phiDefined     ? "origin"
                    : !back.thetaDefined ? "pole"

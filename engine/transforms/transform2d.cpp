@@ -80,7 +80,7 @@ Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, con
     return byRows({
         {sx, "0", "0"},
         {"0", sy, "0"},
-        {L + " " + sx + " \u2212 " + L, M + " " + sy + " \u2212 " + M, "1"},
+        {L + "\u00b7" + sx + " \u2212 " + L, M + "\u00b7" + sy + " \u2212 " + M, "1"},
     });
 }
 
