@@ -278,10 +278,10 @@ QString keepTogether(const QString& text, bool thai)
     if (thai) {
         // In a Thai line, numbers and signs are laid out by libthai, which breaks after any sign
         // it does not know, so "−3.4" could end a line with its "−" alone: the ASCII hyphen-minus
-        // keeps its number; "4/640" keeps together only with a space either side of the slash.
+        // keeps its number; "4/640" and "d/10" keep together only with a space either side of the slash.
         static const QRegularExpression minus(QStringLiteral(R"(\x{2212}(?=[0-9]))"));
         s.replace(minus, QStringLiteral("-"));
-        static const QRegularExpression fraction(QStringLiteral(R"((?<=[0-9])/(?=[0-9]))"));
+        static const QRegularExpression fraction(QStringLiteral(R"((?<=[0-9A-Za-z)])/\x{2060}?(?=[0-9A-Za-z(]))"));
         s.replace(fraction, QString(kNbsp) + u'/' + kNbsp);
     }
     // Two names in capitals are one name ("IBM PC").

@@ -119,6 +119,10 @@ void ChartView::placeLegend()
         grid->simplify();
         inset->addElement(plot_->legend, Qt::AlignTop | Qt::AlignRight);
     }
+    // In a corner the entries stand in one column.
+    grid->setMargins(QMargins());
+    plot_->legend->setWrap(0);
+    plot_->legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
     plot_->replot(QCustomPlot::rpImmediateRefresh); // lays the legend out, so that its size is known
     const QSize size = plot_->legend->outerRect().size();
     const QRect area = plot_->axisRect()->rect();
@@ -143,7 +147,15 @@ void ChartView::placeLegend()
     inset->take(plot_->legend);
     grid->addElement(1, 0, plot_->legend);
     grid->setRowStretchFactor(1, 0.001);
-    plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
+    // The legend's border is drawn on its outer edge: a margin keeps its right and bottom sides in the widget.
+    grid->setMargins(QMargins(4, 0, 4, 4));
+    // Below the plot: in one row when it fits the plot's width, else in as many columns as fit.
+    for (int columns = plot_->legend->itemCount(); columns >= 1; --columns) {
+        plot_->legend->setWrap(columns);
+        plot_->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+        // With room to spare: a text drawn into a 2× buffer can come out wider than its metrics said.
+        if (plot_->legend->minimumOuterSizeHint().width() * 1.08 + 12 <= plot_->width()) break;
+    }
 }
 
 void ChartView::resizeEvent(QResizeEvent* e)

@@ -12,21 +12,21 @@ namespace {
 constexpr double kPad = 2; // white space kept around a text
 constexpr double kGap = 7; // and beside another text, so that "5" and "0100" never read as "5 0100"
 
-// The candidate boxes for a text of size `s` about `a`: on it (when centred), then the eight
-// places around it at distance r, then farther rings (reached with a leader line).
+// The candidate boxes for a text of size `s` about `a`: on it and a little off it (when
+// centred), then the eight places around it at distance r, then farther rings (reached with a
+// leader line).
 QList<QRectF> candidates(QPointF a, QSizeF s, double r, bool centred)
 {
     QList<QRectF> out;
     const double w = s.width(), h = s.height();
     if (centred) {
-        // A region's code names the region, not a point: it moves within it, off an axis or a
-        // tick, by steps of about half its size, and needs no leader line.
+        // A region's code or an axis's name: on its place, else moved a little off an axis or a
+        // tick, by about half its size, with no leader line; farther out, the rings below.
         out << QRectF(a.x() - w / 2, a.y() - h / 2, w, h);
-        for (int k = 1; k <= 4; ++k)
+        for (int k = 1; k <= 2; ++k)
             for (QPointF d : {QPointF(1, 0), QPointF(-1, 0), QPointF(0, -1), QPointF(0, 1), QPointF(1, -1),
                               QPointF(-1, -1), QPointF(1, 1), QPointF(-1, 1)})
                 out << QRectF(a.x() - w / 2 + d.x() * k * 0.6 * w, a.y() - h / 2 + d.y() * k * 0.8 * h, w, h);
-        return out;
     }
     for (double k : {1.0, 2.2, 3.6, 5.2, 7.0}) {
         const double d = r * k + 2;
@@ -75,6 +75,34 @@ bool LabelLayout::isFree(const QRectF& r) const
     return true;
 }
 
+namespace {
+
+// A leader line from the mark's edge to the nearest point of the box.
+QLineF leader(const Label& l, const QRectF& box)
+{
+    const QPointF a = l.anchor;
+    const QPointF to(std::clamp(a.x(), box.left(), box.right()), std::clamp(a.y(), box.top(), box.bottom()));
+    const QPointF dir = to - a;
+    const double len = std::hypot(dir.x(), dir.y());
+    return len > l.clearance ? QLineF(a + dir * (l.clearance / len), to) : QLineF(to, to);
+}
+
+} // namespace
+
+// A leader passes no other text and no other mark, so that it cannot seem to point at them.
+bool LabelLayout::leaderIsClear(const Label& l, const QRectF& box) const
+{
+    const QLineF line = leader(l, box);
+    if (line.length() == 0) return true;
+    for (const QRectF& b : blocks_)
+        if (!b.contains(l.anchor) && crosses(line, b)) return false;
+    for (const TextBox& f : fixed_)
+        if (crosses(line, f.rect)) return false;
+    for (const Placed& p : placed_)
+        if (crosses(line, p.box)) return false;
+    return true;
+}
+
 void LabelLayout::place()
 {
     placed_.clear();
@@ -82,9 +110,10 @@ void LabelLayout::place()
         const QFontMetricsF fm(l.font);
         const QSizeF size(fm.horizontalAdvance(l.text) + 2 * kPad, fm.height());
         const QList<QRectF> options = candidates(l.anchor, size, l.clearance, l.centred);
+        const int firstRing = l.centred ? 25 : 8; // the candidates from here on need a leader
         int chosen = -1;
         for (int i = 0; i < options.size() && chosen < 0; ++i)
-            if (isFree(options[i])) chosen = i;
+            if (isFree(options[i]) && (i < firstRing || leaderIsClear(l, options[i]))) chosen = i;
         if (chosen < 0) {
             // Nowhere free: the place that covers least of the others (a crowded drawing).
             double best = 1e300;
@@ -97,7 +126,7 @@ void LabelLayout::place()
                 if (cover < best) best = cover, chosen = i;
             }
         }
-        placed_.append({l, options[chosen], !l.centred && chosen >= 8});
+        placed_.append({l, options[chosen], chosen >= firstRing});
     }
 }
 
@@ -105,16 +134,9 @@ void LabelLayout::paint(QPainter& p) const
 {
     p.save();
     for (const Placed& d : placed_) {
-        if (d.leader) {
-            // From the mark's edge to the nearest point of the label's box.
-            const QPointF a = d.label.anchor;
-            const QPointF to(std::clamp(a.x(), d.box.left(), d.box.right()), std::clamp(a.y(), d.box.top(), d.box.bottom()));
-            const QPointF dir = to - a;
-            const double len = std::hypot(dir.x(), dir.y());
-            if (len > d.label.clearance) {
-                p.setPen(QPen(d.label.colour.lighter(130), 1));
-                p.drawLine(a + dir * (d.label.clearance / len), to);
-            }
+        if (const QLineF line = leader(d.label, d.box); d.leader && line.length() > 0) {
+            p.setPen(QPen(d.label.colour.lighter(130), 1));
+            p.drawLine(line);
         }
         p.setPen(Qt::NoPen);
         p.setBrush(QColor(255, 255, 255, 215));

@@ -51,6 +51,7 @@ public:
     QList<TextBox> boxes() const;
 
 private:
+    bool leaderIsClear(const Label& l, const QRectF& box) const;
     struct Placed {
         Label label;
         QRectF box;

@@ -209,6 +209,11 @@ void RecordPainter::swatch(QPainter& p, cg::Shape shape, const Style& s, const Q
         p.setBrush(s.colour);
         p.drawEllipse(QPointF(a.x() + 3, box.bottom() - 2), kFirstVertex * 0.8, kFirstVertex * 0.8);
         break;
+    case cg::Shape::Polygons: // outlines, as drawn: no fill and no first vertex
+        p.setPen(s.pen());
+        p.setBrush(Qt::NoBrush);
+        p.drawRect(QRectF(a.x() + 3, box.top() + 2, b.x() - a.x() - 3, box.height() - 4));
+        break;
     default:
         p.setPen(s.pen());
         p.drawLine(a, b);
