@@ -67,14 +67,13 @@ QJsonObject traceOf(const Lesson& lesson, const GoldenRun& run)
     QString error;
     const auto params = parseSettings(lesson, run.set, &error);
     EXPECT_TRUE(params) << error.toStdString();
-    LessonSession s;
-    s.setLesson(&lesson);
-    if (params) s.setParams(*params);
+    std::optional<cg::Scene> scene = lesson.program->defaultScene();
     if (!run.scene.isEmpty()) {
-        const auto scene = readSceneFile(QDir(kGolden).filePath(run.scene), lesson.program->defaultScene(), &error);
+        scene = readSceneFile(QDir(kGolden).filePath(run.scene), lesson.program->defaultScene(), &error);
         EXPECT_TRUE(scene) << error.toStdString();
-        if (scene) s.setScene(*scene);
     }
+    LessonSession s;
+    s.open(&lesson, params.value_or(cg::Params{}), scene.value_or(lesson.program->defaultScene()));
     // Through text and back, as the command's reader sees it.
     const QByteArray text = QJsonDocument(traceToJson(lesson.id, s.params(), s.steps())).toJson();
     return QJsonDocument::fromJson(text).object();

@@ -15,9 +15,9 @@ namespace {
 
 QJsonObject traceL01(const cg::Params& params)
 {
+    const Lesson* l01 = builtInCatalog().find(QStringLiteral("L01"));
     LessonSession s;
-    s.setLesson(builtInCatalog().find(QStringLiteral("L01")));
-    s.setParams(params);
+    s.open(l01, params, l01->program->defaultScene());
     // Through text and back, as a consumer of the command's output reads it.
     const QByteArray text = QJsonDocument(traceToJson(QStringLiteral("L01"), s.params(), s.steps())).toJson();
     return QJsonDocument::fromJson(text).object();
@@ -185,12 +185,11 @@ TEST(RecordValues, EveryPlaceholderOfEveryStepIsFilled)
         std::vector<cg::Params> runs = {lesson.program->defaults()};
         for (const auto& p : lesson.program->params())
             for (double v : {p.min, p.max}) runs.push_back(lesson.program->withDefaults({{p.name, v}}));
-        for (const QString& lang : Language::codes()) {
-            Language::instance().set(lang);
-            for (const cg::Params& params : runs) {
-                LessonSession s;
-                s.setLesson(&lesson);
-                s.setParams(params);
+        for (const cg::Params& params : runs) {
+            LessonSession s; // one run; its texts read in each language
+            s.open(&lesson, params, lesson.program->defaultScene());
+            for (const QString& lang : Language::codes()) {
+                Language::instance().set(lang);
                 for (int i = 0; i < s.stepCount(); ++i) {
                     const QString text = s.stepTitle(i) + u'\n' + s.stepBody(i);
                     const auto m = left.match(text);

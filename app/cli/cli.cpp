@@ -199,9 +199,7 @@ int runTrace(const Options& o, const QStringList& args)
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
     LessonSession session;
-    session.setLesson(lesson);
-    session.setParams(*params);
-    session.setScene(*scene);
+    session.open(lesson, *params, *scene);
     int only = -1;
     if (o.parser.isSet(o.step) && (only = stepIndex(session, o.parser.value(o.step), &error)) < 0) return fail(error);
     if (o.parser.isSet(o.json)) {
@@ -267,8 +265,10 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
     std::optional<cg::Params> params;
     std::optional<cg::Scene> scene;
     if (lessons.size() == 1) {
-        if (!(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error))) return fail(error);
-        if (!(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
+        // Only what is given: the lesson opens at its defaults, and each change runs it again.
+        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error)))
+            return fail(error);
+        if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
     } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
         return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
     }
@@ -478,12 +478,13 @@ int runMain(int argc, char** argv)
             qputenv("XDG_RUNTIME_DIR", dir);
     }
 
-    useLessonThaiDictionary();
     std::unique_ptr<QCoreApplication> app;
-    if (windowed || command == QLatin1String("export"))
+    if (windowed || command == QLatin1String("export")) {
+        useLessonThaiDictionary(); // before Qt's first Thai line is broken; the other commands lay out none
         app = std::make_unique<QApplication>(argc, argv);
-    else
+    } else {
         app = std::make_unique<QCoreApplication>(argc, argv);
+    }
     QCoreApplication::setApplicationName(QStringLiteral("cgstep"));
     QCoreApplication::setOrganizationName(QStringLiteral("cgstep"));
     QCoreApplication::setApplicationVersion(QStringLiteral(CGSTEP_VERSION));

@@ -63,14 +63,14 @@ double MatrixView::captionHeight() const
     return r.height() + 4;
 }
 
-MatrixGrid MatrixView::numberGrid() const
+const MatrixView::Grids& MatrixView::grids() const
 {
-    return MatrixGrid(numbers_, m_.rows, m_.cols, numberFont(), true, QColor(0x10, 0x10, 0x10));
-}
-
-MatrixGrid MatrixView::symbolGrid() const
-{
-    return MatrixGrid(symbols_, m_.rows, m_.cols, symbolFont(), false, kSymbol);
+    if (!grids_ || gridsFont_ != font()) {
+        grids_ = Grids{MatrixGrid(numbers_, m_.rows, m_.cols, numberFont(), true, QColor(0x10, 0x10, 0x10)),
+                       symbols_.isEmpty() ? MatrixGrid() : MatrixGrid(symbols_, m_.rows, m_.cols, symbolFont(), false, kSymbol)};
+        gridsFont_ = font();
+    }
+    return *grids_;
 }
 
 // "T1" or, for a product, "T = T1 · T2 · T3"; `symbol` when the lesson writes the name another way.
@@ -99,7 +99,7 @@ double MatrixView::leftWidth() const
 
 double MatrixView::wideWidth() const
 {
-    const MatrixGrid n = numberGrid();
+    const MatrixGrid& n = numberGrid();
     if (symbols_.isEmpty()) return leftWidth() + n.width();
     return leftWidth() + symbolGrid().width() + 3 * kGap + n.width();
 }
@@ -121,7 +121,7 @@ double MatrixView::halfWidth() const
 
 int MatrixView::heightFor(Layout layout) const
 {
-    const MatrixGrid n = numberGrid();
+    const MatrixGrid& n = numberGrid();
     const double s = symbols_.isEmpty() ? 0 : symbolGrid().height();
     double h = captionHeight();
     switch (layout) {
@@ -155,9 +155,9 @@ void MatrixView::paintEvent(QPaintEvent*)
     p.drawText(QRectF(0, 0, std::max(40, captionWidth_), captionHeight()), Qt::AlignLeft | Qt::AlignVCenter | Qt::TextWordWrap | Qt::TextDontClip,
                caption_);
 
-    const MatrixGrid n = numberGrid();
+    const MatrixGrid& n = numberGrid();
     const bool hasSym = !symbols_.isEmpty();
-    const MatrixGrid s = hasSym ? symbolGrid() : MatrixGrid{};
+    const MatrixGrid& s = symbolGrid();
     double y = captionHeight() + 4;
     auto equals = [&](double x, double top, double h) {
         p.setFont(headFont());

@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include <functional>
+#include <optional>
 
 class QLabel;
 class QVBoxLayout;
@@ -38,8 +39,13 @@ protected:
     void paintEvent(QPaintEvent*) override;
 
 private:
-    MatrixGrid numberGrid() const;
-    MatrixGrid symbolGrid() const;
+    // The numbers' and the symbols' grids, measured once for each text size the panel tries.
+    struct Grids {
+        MatrixGrid numbers, symbols;
+    };
+    const Grids& grids() const;
+    const MatrixGrid& numberGrid() const { return grids().numbers; }
+    const MatrixGrid& symbolGrid() const { return grids().symbols; }
     double leftWidth() const;   // "T = T1 · T2 · T3 = " before the matrices, side by side
     enum class Layout { Wide, Half, Stacked };
     double wideWidth() const;   // all on one row
@@ -58,6 +64,8 @@ private:
     Layout layout_ = Layout::Wide;
     int captionWidth_ = 100000;
     QSize size_;
+    mutable std::optional<Grids> grids_;
+    mutable QFont gridsFont_;
 };
 
 class MatrixPanel : public QWidget {

@@ -34,11 +34,7 @@ private:
                 space();
                 if (key == std::get<QString>(part)) return depth + 1 == path.size() ? keyAt : find(path, depth + 1);
                 skip();
-                space();
-                if (peek() == ',') {
-                    ++i_;
-                    space();
-                }
+                separator();
             }
             return -1;
         }
@@ -48,17 +44,22 @@ private:
             for (int index = 0; peek() != ']' && i_ < t_.size(); ++index) {
                 if (index == std::get<int>(part)) return find(path, depth + 1);
                 skip();
-                space();
-                if (peek() == ',') {
-                    ++i_;
-                    space();
-                }
+                separator();
             }
         }
         return -1;
     }
 
     char peek() const { return i_ < t_.size() ? t_[i_] : '\0'; }
+    // Past a value's end: spaces, a comma if there is one, and the spaces after it.
+    void separator()
+    {
+        space();
+        if (peek() == ',') {
+            ++i_;
+            space();
+        }
+    }
     void space()
     {
         while (i_ < t_.size() && (t_[i_] == ' ' || t_[i_] == '\n' || t_[i_] == '\r' || t_[i_] == '\t')) ++i_;

@@ -17,6 +17,8 @@ namespace cgstep {
 
 namespace {
 
+const QString kLessonJson = QStringLiteral("lesson.json");
+
 class LessonReader {
 public:
     LessonReader(const QString& folder, QList<LessonProblem>& problems) : folder_(folder), problems_(problems) {}
@@ -40,6 +42,13 @@ private:
         problems_.append({path(file), line, message});
     }
 
+    // Whether lesson.json's `field` is an object; given as anything else, it is reported.
+    bool isObjectField(const QJsonValue& v, const QString& field, const QString& message)
+    {
+        if (!v.isObject() && !v.isUndefined()) problem(kLessonJson, jsonLine(json_, {field}), message);
+        return v.isObject();
+    }
+
     bool readFile(const QString& name, QByteArray& out)
     {
         QFile f(path(name));
@@ -53,7 +62,7 @@ private:
 
     void readJson(Lesson& lesson)
     {
-        const QString file = QStringLiteral("lesson.json");
+        const QString& file = kLessonJson;
         if (!readFile(file, json_)) return;
         QJsonParseError err;
         const QJsonDocument doc = QJsonDocument::fromJson(json_, &err);
@@ -89,25 +98,22 @@ private:
 
     void readSteps(Lesson& lesson, const QJsonValue& v)
     {
-        const QString file = QStringLiteral("lesson.json");
-        if (!v.isObject()) {
-            if (!v.isUndefined())
-                problem(file, jsonLine(json_, {QStringLiteral("steps")}),
-                        LoaderText::tr("field \"steps\" must be an object of step kinds"));
+        const QString& file = kLessonJson;
+        if (!isObjectField(v, QStringLiteral("steps"), LoaderText::tr("field \"steps\" must be an object of step kinds")))
             return;
-        }
         const auto kinds = lesson.program->stepKinds();
         const QJsonObject steps = v.toObject();
         for (auto it = steps.begin(); it != steps.end(); ++it) {
             const QString kind = it.key();
-            const int line = jsonLine(json_, {QStringLiteral("steps"), kind});
+            // Found in the file only for a problem: a scan of the text each time.
+            const auto line = [&] { return jsonLine(json_, {QStringLiteral("steps"), kind}); };
             if (std::find(kinds.begin(), kinds.end(), kind.toStdString()) == kinds.end()) {
-                problem(file, line, LoaderText::tr("steps: \"%1\" is not a step of %2").arg(kind, lesson.id));
+                problem(file, line(), LoaderText::tr("steps: \"%1\" is not a step of %2").arg(kind, lesson.id));
                 continue;
             }
             const QJsonValue params = it.value().toObject().value(QLatin1String("params"));
             if (!params.isArray() && !params.isUndefined()) {
-                problem(file, line, LoaderText::tr("steps.%1.params must be a list of parameter names").arg(kind));
+                problem(file, line(), LoaderText::tr("steps.%1.params must be a list of parameter names").arg(kind));
                 continue;
             }
             QStringList names;
@@ -127,13 +133,8 @@ private:
 
     void readLabels(Lesson& lesson, const QJsonValue& v)
     {
-        const QString file = QStringLiteral("lesson.json");
-        if (!v.isObject()) {
-            if (!v.isUndefined())
-                problem(file, jsonLine(json_, {QStringLiteral("labels")}),
-                        LoaderText::tr("field \"labels\" must be an object"));
-            return;
-        }
+        const QString& file = kLessonJson;
+        if (!isObjectField(v, QStringLiteral("labels"), LoaderText::tr("field \"labels\" must be an object"))) return;
         const QJsonObject labels = v.toObject();
         for (auto it = labels.begin(); it != labels.end(); ++it) {
             const QJsonObject words = it.value().toObject();
@@ -248,12 +249,12 @@ LessonCatalog loadLessonCatalog(const QString& root)
     const QStringList folders = dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
     for (const QString& name : folders) {
         const QString folder = dir.filePath(name);
-        if (!QFile::exists(QDir(folder).filePath(QStringLiteral("lesson.json")))) continue;
+        if (!QFile::exists(QDir(folder).filePath(kLessonJson))) continue;
         Lesson lesson;
         LessonReader reader(folder, catalog.problems);
         if (!reader.read(lesson)) continue;
         if (catalog.find(lesson.id)) {
-            catalog.problems.append({QDir(folder).filePath(QStringLiteral("lesson.json")), 0,
+            catalog.problems.append({QDir(folder).filePath(kLessonJson), 0,
                                      LoaderText::tr("lesson %1 is already loaded from another folder").arg(lesson.id)});
             continue;
         }

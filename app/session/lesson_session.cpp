@@ -11,16 +11,32 @@ namespace cgstep {
 
 void LessonSession::setLesson(const Lesson* lesson)
 {
-    if (lesson_) {
-        remembered_.insert(lesson_->id, params_);
-        rememberedScenes_.insert(lesson_->id, scene_);
-    }
+    remember();
+    if (!lesson) return start(nullptr, {}, {});
+    start(lesson, lesson->program->withDefaults(remembered_.value(lesson->id)),
+          rememberedScenes_.contains(lesson->id) ? rememberedScenes_.value(lesson->id) : lesson->program->defaultScene());
+}
+
+void LessonSession::open(const Lesson* lesson, const cg::Params& params, const cg::Scene& scene)
+{
+    remember();
+    start(lesson, lesson ? lesson->program->withDefaults(params) : cg::Params{}, lesson ? scene : cg::Scene{});
+}
+
+// The lesson being left keeps its parameters and scene for when it is opened again.
+void LessonSession::remember()
+{
+    if (!lesson_) return;
+    remembered_.insert(lesson_->id, params_);
+    rememberedScenes_.insert(lesson_->id, scene_);
+}
+
+void LessonSession::start(const Lesson* lesson, cg::Params params, cg::Scene scene)
+{
     lesson_ = lesson;
     index_ = 0;
-    params_ = lesson ? lesson->program->withDefaults(remembered_.value(lesson->id)) : cg::Params{};
-    scene_ = !lesson                                  ? cg::Scene{}
-             : rememberedScenes_.contains(lesson->id) ? rememberedScenes_.value(lesson->id)
-                                                      : lesson->program->defaultScene();
+    params_ = std::move(params);
+    scene_ = std::move(scene);
     rerun();
     emit lessonChanged();
     emit stepsChanged();
@@ -186,27 +202,20 @@ std::optional<QString> LessonSession::recordValue(int index, const QString& name
     return std::nullopt;
 }
 
-QString LessonSession::stepTitle(int index) const
+QString LessonSession::stepTitle(int index) const { return filledText(index, &StepText::title); }
+
+QString LessonSession::stepBody(int index) const { return filledText(index, &StepText::body); }
+
+// A part of a step's text in the language on screen, its placeholders filled from the run.
+QString LessonSession::filledText(int index, QString StepText::*part) const
 {
     if (!lesson_ || index < 0 || index >= stepCount()) return {};
     const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).title, placeholderValues(index),
+    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).*part, placeholderValues(index),
                             [this, index](const QString& n) { return recordValue(index, n); });
 }
 
-QString LessonSession::stepBody(int index) const
-{
-    if (!lesson_ || index < 0 || index >= stepCount()) return {};
-    const QString kind = QString::fromStdString(steps_[static_cast<std::size_t>(index)].kind);
-    return fillPlaceholders(lesson_->stepText(kind, Language::instance().current()).body, placeholderValues(index),
-                            [this, index](const QString& n) { return recordValue(index, n); });
-}
-
-QString LessonSession::label(const QString& name) const
-{
-    if (!lesson_ || !step()) return name;
-    return lesson_->label(QString::fromStdString(step()->kind), name, Language::instance().current());
-}
+QString LessonSession::label(const QString& name) const { return step() ? label(*step(), name) : name; }
 
 QString LessonSession::label(const cg::Step& step, const QString& name) const
 {

@@ -15,6 +15,9 @@ public:
 
     // Opens a lesson at its first step with the parameters last used with it (or its defaults).
     void setLesson(const Lesson* lesson);
+    // A lesson with these parameters (the others at their defaults) and this scene, run once:
+    // what a command such as `cgstep trace L02 --set … --scene …` needs.
+    void open(const Lesson* lesson, const cg::Params& params, const cg::Scene& scene);
     const Lesson* lesson() const { return lesson_; }
 
     const cg::Params& params() const { return params_; }
@@ -54,6 +57,9 @@ signals:
     void stepChanged();  // another step is on screen
 
 private:
+    void remember();
+    QString filledText(int index, QString StepText::*part) const;
+    void start(const Lesson* lesson, cg::Params params, cg::Scene scene);
     void rerun();
     void rerunKeepingStep();
 

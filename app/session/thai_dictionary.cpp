@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFile>
 #include <QSaveFile>
+#include <QStandardPaths>
 
 namespace cgstep {
 
@@ -12,10 +13,14 @@ void useLessonThaiDictionary()
     QFile dict(QStringLiteral(":/thai/thbrk.tri"));
     if (!dict.open(QIODevice::ReadOnly)) return; // libthai's own dictionary then
     const QByteArray data = dict.readAll();
-    // One folder per dictionary, so that a newer build never reads an older copy.
-    const QString dir = QDir::temp().filePath(QStringLiteral("cgstep-thai-%1").arg(qChecksum(data), 4, 16, QLatin1Char('0')));
+    // In the user's own cache (not a shared /tmp that another user could fill first), one folder
+    // per dictionary, so that a newer build never reads an older copy; written when it differs.
+    const QString cache = QStandardPaths::writableLocation(QStandardPaths::GenericCacheLocation);
+    const QString base = cache.isEmpty() ? QDir::tempPath() : cache;
+    const QString dir = QDir(base).filePath(QStringLiteral("cgstep/thai-%1").arg(qChecksum(data), 4, 16, QLatin1Char('0')));
     const QString path = QDir(dir).filePath(QStringLiteral("thbrk.tri"));
-    if (QFileInfo(path).size() != data.size()) {
+    QFile existing(path);
+    if (!existing.open(QIODevice::ReadOnly) || existing.readAll() != data) {
         QDir().mkpath(dir);
         QSaveFile out(path);
         if (!out.open(QIODevice::WriteOnly) || out.write(data) != data.size() || !out.commit()) return;

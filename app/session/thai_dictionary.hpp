@@ -6,7 +6,7 @@
 
 namespace cgstep {
 
-// Writes the compiled-in dictionary to a folder of its own (once per version of it) and points
+// Writes the compiled-in dictionary to a folder of its own in the user's cache (once per version of it) and points
 // LIBTHAI_DICTDIR there, unless the variable is set already. Call before QApplication.
 void useLessonThaiDictionary();
 

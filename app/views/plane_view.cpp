@@ -7,6 +7,8 @@
 #include <QPainter>
 #include <QWheelEvent>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace cgstep {
@@ -49,6 +51,14 @@ void sample(const cg::PointsRecord& r, std::vector<QPointF>& out)
         break;
     default: break;
     }
+}
+
+// The four places a legend of `size` may take in a W × H canvas: top left first.
+std::array<QRectF, 4> legendCorners(double W, double H, const QSizeF& size)
+{
+    const double w = size.width(), h = size.height();
+    return {QRectF(QPointF(10, 10), size), QRectF(QPointF(W - w - 10, 10), size), QRectF(QPointF(10, H - h - 10), size),
+            QRectF(QPointF(W - w - 10, H - h - 10), size)};
 }
 
 // A clipped segment's visible part, drawn as a result.
@@ -116,17 +126,17 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
         // The steps of the current one's named frame, or the current step alone.
         const bool same = current.options.frame.empty() ? s.id == current.id : s.options.frame == current.options.frame;
         if (!same) continue;
-        QList<LegendEntry> entries;
+        std::vector<Drawing> drawn; // only what the legend's size needs: the words and the shapes
         for (const cg::PointsRecord& p : planeRecords(s)) {
             const auto& only = s.options.fit;
-            if (p.shape != cg::Shape::Labels)
-                entries.append({stepLabel_ ? stepLabel_(s, QString::fromStdString(p.name)) : QString::fromStdString(p.name), p.shape, {}});
+            drawn.push_back({p, stepLabel_ ? stepLabel_(s, QString::fromStdString(p.name)) : QString::fromStdString(p.name), {}});
             if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end()) continue;
             for (const auto& q : p.points)
                 if (q) x0 = std::min(x0, q->x), x1 = std::max(x1, q->x), y0 = std::min(y0, q->y), y1 = std::max(y1, q->y);
             sample(p, f.samples);
         }
-        if (s.options.dragHandles) entries.append({tr("a point you can drag"), cg::Shape::Markers, {}, true});
+        QList<LegendEntry> entries = cgstep::legendEntries(drawn);
+        if (s.options.dragHandles) entries.append(dragEntry());
         f.legend = f.legend.expandedTo(legendSize(entries, legendFont));
         f.legendWide = f.legendWide.expandedTo(legendSize(entries, legendFont, std::max(120, width()) - 2 * kMargin));
     }
@@ -191,8 +201,7 @@ void PlaneView::fit()
     const double rowScale = scaleIn(W - 2 * kMargin, H - lh - 3 * kMargin);
     const Layout col{colScale, QRectF(lw + 2 * kMargin, kMargin, W - lw - 3 * kMargin, H - 2 * kMargin)};
     const Layout row{rowScale, QRectF(kMargin, lh + 2 * kMargin, W - 2 * kMargin, H - lh - 3 * kMargin)};
-    // Above is preferred when it costs little: the drawing then stays in the middle of the canvas.
-    const bool column = colScale > 1.25 * rowScale;
+    const bool column = legendBeside(colScale, rowScale);
     layouts.push_back(column ? col : row);
     for (const Layout& l : layouts) {
         scale_ = l.scale;
@@ -202,14 +211,10 @@ void PlaneView::fit()
         centre_ = b.center() - QPointF(mid.x() / scale_, (options_.yDown ? mid.y() : -mid.y()) / scale_);
         if (lw == 0) break;
         // Free when some corner of the legend's size covers no sample of the drawings.
-        bool free = false;
-        const double w = legend.width(), h = legend.height();
-        for (QPointF corner : {QPointF(10, 10), QPointF(W - w - 10, 10), QPointF(10, H - h - 10), QPointF(W - w - 10, H - h - 10)}) {
-            const QRectF box(corner, legend);
-            bool hit = false;
-            for (const QPointF& s : f.samples) hit = hit || box.contains(toScreen(s));
-            free = free || !hit;
-        }
+        const auto corners = legendCorners(W, H, legend);
+        const bool free = std::any_of(corners.begin(), corners.end(), [&](const QRectF& box) {
+            return std::none_of(f.samples.begin(), f.samples.end(), [&](const QPointF& s) { return box.contains(toScreen(s)); });
+        });
         if (free) break;
     }
     update();
@@ -248,10 +253,11 @@ QRectF PlaneView::visibleWorld() const
 QList<LegendEntry> PlaneView::legendEntries() const
 {
     QList<LegendEntry> entries = cgstep::legendEntries(drawings_);
-    if (options_.dragHandles && !handles_.empty())
-        entries.append({tr("a point you can drag"), cg::Shape::Markers, {}, true});
+    if (options_.dragHandles && !handles_.empty()) entries.append(dragEntry());
     return entries;
 }
+
+LegendEntry PlaneView::dragEntry() { return {tr("a point you can drag"), cg::Shape::Markers, {}, true}; }
 
 // The corner of the legend's size that covers fewest points of the drawing: top left first.
 QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
@@ -265,9 +271,7 @@ QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
     }
     QRectF best;
     int fewest = -1;
-    for (QPointF c : {QPointF(10, 10), QPointF(W - size.width() - 10, 10), QPointF(10, H - size.height() - 10),
-                      QPointF(W - size.width() - 10, H - size.height() - 10)}) {
-        const QRectF box(c, size);
+    for (const QRectF& box : legendCorners(W, H, size)) {
         int n = 0;
         for (const QPointF& p : pts) n += box.contains(p);
         if (fewest < 0 || n < fewest) fewest = n, best = box;

@@ -69,6 +69,7 @@ private:
 
     Fit fitFor(const cg::Step& step) const;
     QList<LegendEntry> legendEntries() const;
+    static LegendEntry dragEntry(); // the ring of a point that can be dragged
     QRectF chooseLegendCorner(const QSizeF& size) const;
     void zoomAbout(double factor, QPointF screen);
     void drawGrid(QPainter& p, LabelLayout& labels);

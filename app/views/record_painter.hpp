@@ -84,6 +84,9 @@ void drawHandleRing(QPainter& p, QPointF at, bool hot);
 // fit in `maxWidth` (one when none is given), and the legend drawn with its top left at `at`.
 // Each entry's text box goes to `labels` as fixed, so that nothing is placed over it.
 QFont legendFont(const QFont& viewFont);
+// A legend goes above the drawing, which then stays centred, unless a column beside it lets the
+// drawing be clearly larger (scales of the drawing with the legend beside it and above it).
+inline bool legendBeside(double columnScale, double rowScale) { return columnScale > 1.25 * rowScale; }
 QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, double maxWidth = 0);
 QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at, LabelLayout* labels,
                   double maxWidth = 0);

@@ -130,8 +130,7 @@ void SpaceView::fitToView(const QList<LegendEntry>& entries)
     const double col = std::min((W - lw - 3 * kMargin) / bw, (H - 2 * kMargin) / bh);
     const double row = std::min((W - 2 * kMargin) / bw, (H - lh - 3 * kMargin - 18) / bh);
     QRectF area;
-    // The legend above unless a column beside is clearly better: the scene then stays centred.
-    const bool column = col > 1.25 * row;
+    const bool column = legendBeside(col, row);
     legendWidth_ = column ? 0 : W - 2 * kMargin;
     if (column) {
         fit_ = std::max(col, 1.0);

@@ -26,6 +26,7 @@ std::string outcodeBits(std::uint8_t c)
 
 void recordWindowRegions(Recorder& rec, const Rect& w, Role codesRole)
 {
+    if (!rec.tracing()) return; // nine codes' strings, for a trace only
     rec.points("window", corners(w), Shape::Polygon, Role::Reference);
     // The edges' lines reach a little past the window: enough to show the nine regions.
     const double reach = 0.6 * std::max(w.width(), w.height()), ex = reach, ey = reach;
@@ -74,9 +75,10 @@ void endpointMarkers(Recorder& rec, const char* name, Vec2 p1, std::uint8_t c1, 
     rec.points(std::move(m));
 }
 
-// The OR and AND tests on the two codes, as decisions; returns the verdict.
+// The OR and AND tests on the two codes, as decisions (each on a step of its own the first
+// time, `segNo` counting from 1); returns the verdict.
 OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8_t c2, bool splitSteps,
-                         const std::string& id, const Rect& w, Vec2 p1, Vec2 p2)
+                         const std::string& segNo, const Rect& w, Vec2 p1, Vec2 p2)
 {
     const std::uint8_t orCode = c1 | c2, andCode = c1 & c2;
     const OutcodeVerdict v = orCode == 0    ? OutcodeVerdict::Inside
@@ -84,21 +86,19 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
                                             : OutcodeVerdict::Partial;
     if (!rec) return v;
     const Value seg = static_cast<std::int64_t>(segment);
-    if (splitSteps) {
-        rec->beginStep(id + ".or", "clip_or", {{"segment", std::to_string(segment + 1)}});
+    auto openStep = [&](const char* test, const char* kind) {
+        if (!splitSteps) return;
+        rec->beginStep("seg" + segNo + test, kind, {{"segment", segNo}});
         drawScene(*rec, w, p1, p2, Role::Subject);
         endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
-    }
+    };
+    openStep(".or", "clip_or");
     rec->decision(
         "or_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"or", outcodeBits(orCode)}},
         orCode == 0 ? "zero" : "nonzero");
     if (orCode == 0) return v;
-    if (splitSteps) {
-        rec->beginStep(id + ".and", "clip_and", {{"segment", std::to_string(segment + 1)}});
-        drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
-    }
+    openStep(".and", "clip_and");
     rec->decision(
         "and_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
@@ -133,8 +133,9 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     ClipResult r;
     const Vec2 given1 = p1, given2 = p2;
     std::uint8_t c1 = outcode(p1, w), c2 = outcode(p2, w);
-    const std::string id = "seg" + std::to_string(segment + 1);
-    const std::string segNo = std::to_string(segment + 1);
+    // The trace's names; a silent run builds no strings.
+    const std::string segNo = rec ? std::to_string(segment + 1) : std::string();
+    const std::string id = rec ? "seg" + segNo : std::string();
 
     // The region of each endpoint, its four bits in the order T B R L.
     if (rec) {
@@ -159,7 +160,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     }
 
     // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else undecided.
-    r.verdict = testCodes(rec, segment, c1, c2, true, id, w, p1, p2);
+    r.verdict = testCodes(rec, segment, c1, c2, true, segNo, w, p1, p2);
     if (rec) {
         rec->decision(
             "outcode",
@@ -219,7 +220,7 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
                            {"code", outcodeBits(c)}},
                           "moved");
         }
-        now = testCodes(rec, segment, c1, c2, false, id, w, p1, p2);
+        now = testCodes(rec, segment, c1, c2, false, segNo, w, p1, p2);
     }
 
     r.visible = now == OutcodeVerdict::Inside;

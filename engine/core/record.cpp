@@ -20,12 +20,12 @@ void Recorder::points(std::string name, std::span<const Vec2> pts, Shape shape, 
 
 void Recorder::scalar(std::string name, double value, std::string formula, std::string unit)
 {
-    add(ScalarRecord{std::move(name), value, std::move(formula), std::move(unit)});
+    if (tracing_) add(ScalarRecord{std::move(name), value, std::move(formula), std::move(unit)});
 }
 
 void Recorder::decision(std::string test, Inputs inputs, std::string outcome)
 {
-    add(DecisionRecord{std::move(test), std::move(inputs), std::move(outcome)});
+    if (tracing_) add(DecisionRecord{std::move(test), std::move(inputs), std::move(outcome)});
 }
 
 StepOptions& Recorder::options()

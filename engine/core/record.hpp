@@ -152,13 +152,13 @@ public:
     template <int N>
     void matrix(std::string name, const Mat<N>& m, Symbolic symbolic = {})
     {
-        add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), {}});
+        if (tracing_) add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), {}});
     }
     // A product of named factors, with its closed form where the lesson gives one.
     template <int N>
     void product(std::string name, const Mat<N>& m, std::vector<std::string> factors, Symbolic symbolic = {})
     {
-        add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
+        if (tracing_) add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
     }
     void points(std::string name, std::span<const Vec2> pts, Shape shape, Role role, int group = 0);
     void points(PointsRecord rec) { add(std::move(rec)); }

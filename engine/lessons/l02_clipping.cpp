@@ -63,7 +63,7 @@ void regionsStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 {
     rec.beginStep("regions");
     rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
-    if (rec.tracing()) recordWindowRegions(rec, sc.window, Role::Subject);
+    recordWindowRegions(rec, sc.window, Role::Subject);
 }
 
 // Each segment through the outcode tests and its cuts (the steps are clipSegment's own).

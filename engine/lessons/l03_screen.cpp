@@ -273,7 +273,7 @@ public:
               {p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")}};
         pictureStep(r);
         const auto m = viewportFromWindow(r.window, r.viewport);
-        if (!m || !(r.viewport.width() > 0) || !(r.viewport.height() > 0)) {
+        if (!m) {
             degenerateStep(r);
             return;
         }
@@ -303,9 +303,10 @@ public:
         const std::size_t k = static_cast<std::size_t>(std::atoi(step.id.c_str() + 4));
         if (k < 1 || k > zs->zooms.size()) return std::nullopt;
         const Rect v{p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")};
-        const Rect inWorld = windowFromViewportRect(zs->zooms[k - 1], v, r);
+        const auto inWorld = windowFromViewportRect(zs->zooms[k - 1], v, r);
+        if (!inWorld) return std::nullopt;
         zs->zooms.resize(k);
-        zs->zooms.push_back(inWorld);
+        zs->zooms.push_back(*inWorld);
         return "zoom" + std::to_string(k + 1);
     }
 };

@@ -40,7 +40,7 @@ struct Run {
 
     Run(Recorder& r, const Params& p)
         : rec(r), theta(p.at("theta")), phi(p.at("phi")), D(p.at("D")), d(p.at("d")),
-          S(p.at("S")), eye{theta, phi, D, d, S, 0.1 * d}, v(eye.v()), f(eyeFrame(v, theta, phi, D)),
+          S(p.at("S")), eye{theta, phi, D, d, S}, v(eye.v()), f(eyeFrame(v)),
           E(applyAll(h.vertices, v.T)), axisLength(std::max(2.0, 0.3 * D)) // long enough to see turn in the world view
     {}
     // The world, the house on both views, the eye and its line of sight.
@@ -61,16 +61,16 @@ struct Run {
                    final ? std::vector<std::string>{"Xe", "Ye", "Ze"} : std::vector<std::string>{"X" + p, "Y" + p, "Z" + p});
     }
     // The house's edges as the eye sees them, cut at the near plane, at screen distance d.
-    std::vector<Vec2> screenEdges() const { return projectSegments(h.edgePoints(E), d, 0.1 * d); }
+    std::vector<Vec2> screenEdges() const { return projectSegments(h.edgePoints(E), d, eye.near()); }
 };
 
 // §2.2.3.1, fig 2.11: the eye on the Z axis at (0, 0, D), facing the origin: θ = −90°,
 // φ = 0 make Xe = X, Ye = Y, Ze = D − Z. One vertex's ray shows the similar triangles.
 void centralStep(Run& r)
 {
-    const Viewer c{-90, 0, r.D, r.d, r.S, 0.1 * r.d};
+    const Viewer c{-90, 0, r.D, r.d, r.S};
     const ViewingTransform v = c.v();
-    const EyeFrame f = eyeFrame(v, -90, 0, r.D);
+    const EyeFrame f = eyeFrame(v);
     const Vec3 P = r.h.vertices[9], Pe = apply(P, v.T);
     const auto s = project(Pe, r.d);
     r.rec.beginStep("central");
@@ -222,8 +222,8 @@ void parallelStep(Run& r)
     recordScreenEdge(r.rec, r.S);
     recordWireframe(r.rec, "house", r.h, r.h.vertices, Role::Reference, nullptr);
     for (auto [name, k] : {std::pair{"perspective", 1.0}, std::pair{"farther", 4.0}}) {
-        const Viewer far{r.theta, r.phi, k * r.D, k * r.d, r.S, 0.1 * k * r.d};
-        r.rec.points(name, projectSegments(r.h.edgePoints(applyAll(r.h.vertices, far.v().T)), k * r.d, 0.1 * k * r.d),
+        const Viewer far{r.theta, r.phi, k * r.D, k * r.d, r.S};
+        r.rec.points(name, projectSegments(r.h.edgePoints(applyAll(r.h.vertices, far.v().T)), k * r.d, far.near()),
                      Shape::Segments, Role::Ghost);
     }
     std::vector<Vec2> par;

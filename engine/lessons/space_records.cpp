@@ -44,7 +44,7 @@ void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>
     if (!rec.tracing()) return;
     record3(rec, name, edgePoints, Shape::Segments, role);
     if (!viewer) return;
-    rec.points(name, projectSegments(applyAll(edgePoints, viewer->v().T), viewer->d, viewer->near), Shape::Segments,
+    rec.points(name, projectSegments(applyAll(edgePoints, viewer->v().T), viewer->d, viewer->near()), Shape::Segments,
                role);
 }
 

@@ -16,8 +16,9 @@ namespace cg {
 // An eye that draws the screen view: the viewing transform, d, and the near plane at which
 // edges that reach behind the eye are cut.
 struct Viewer {
-    double theta = 35, phi = 65, D = 25, d = 6, S = 2, near = 0.6; // near = d / 10
+    double theta = 35, phi = 65, D = 25, d = 6, S = 2;
     ViewingTransform v() const { return eyeFromWorld(theta, phi, D); }
+    double near() const { return 0.1 * d; } // Ze = d/10: nothing nearer the eye is drawn
 };
 
 // The options of a 3D step: the world view beside the screen view, which fits the screen's edge.

@@ -42,36 +42,36 @@ FixedPoint checkFixedPoint(Vec2 p, const Mat3& M)
     return {q, length(q - p) <= 1e-9 * (1 + length(p))};
 }
 
+namespace {
+
+// rotate(θ) with another bottom row: the products of §2.1.3 keep the rotation and differ there.
+Symbolic withBottomRow(Symbolic rotation, std::string x, std::string y)
+{
+    rotation[6] = std::move(x);
+    rotation[7] = std::move(y);
+    return rotation;
+}
+
+} // namespace
+
 Symbolic rotateAfterTranslateSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return byRows({
-        {c, s, "0"},
-        {minus + s, c, "0"},
-        {L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c, "1"},
-    });
+    return withBottomRow(rotateSymbolic(t), L + " " + c + " \u2212 " + M + " " + s, L + " " + s + " + " + M + " " + c);
 }
 
 Symbolic rotateAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return byRows({
-        {c, s, "0"},
-        {minus + s, c, "0"},
-        {L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L, L + " " + s + " + " + M + " " + c + " \u2212 " + M,
-         "1"},
-    });
+    return withBottomRow(rotateSymbolic(t), L + " " + c + " \u2212 " + M + " " + s + " \u2212 " + L,
+                         L + " " + s + " + " + M + " " + c + " \u2212 " + M);
 }
 
 Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const std::string& t)
 {
     const std::string c = "cos " + t, s = "sin " + t;
-    return byRows({
-        {c, s, "0"},
-        {minus + s, c, "0"},
-        {L + " \u2212 " + L + " " + c + " + " + M + " " + s, M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c,
-         "1"},
-    });
+    return withBottomRow(rotateSymbolic(t), L + " \u2212 " + L + " " + c + " + " + M + " " + s,
+                         M + " \u2212 " + L + " " + s + " \u2212 " + M + " " + c);
 }
 
 Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx,

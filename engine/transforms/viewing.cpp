@@ -59,16 +59,12 @@ Symbolic viewTSymbolic()
     });
 }
 
-EyeFrame eyeFrame(const ViewingTransform& v, double theta, double phi, double D)
+EyeFrame eyeFrame(const ViewingTransform& v)
 {
-    // T's 3×3 part R has orthonormal columns: the world direction of eye axis k is column k.
-    const Mat4& T = v.T;
-    EyeFrame f;
-    f.at = {D * sinDeg(phi) * cosDeg(theta), D * sinDeg(phi) * sinDeg(theta), D * cosDeg(phi)};
-    f.xAxis = {T(0, 0), T(1, 0), T(2, 0)};
-    f.yAxis = {T(0, 1), T(1, 1), T(2, 1)};
-    f.zAxis = {T(0, 2), T(1, 2), T(2, 2)};
-    return f;
+    // T1 moves the eye to the origin, so the eye is minus T1's translation; T's 3×3 part has
+    // orthonormal columns, and the world direction of eye axis k is column k.
+    const auto axes = frameAxes(v.T);
+    return {{-v.T1(3, 0), -v.T1(3, 1), -v.T1(3, 2)}, axes[0], axes[1], axes[2]};
 }
 
 std::array<Vec3, 3> frameAxes(const Mat4& C)

@@ -32,7 +32,7 @@ Symbolic viewTSymbolic();
 struct EyeFrame {
     Vec3 at, xAxis, yAxis, zAxis;
 };
-EyeFrame eyeFrame(const ViewingTransform& v, double thetaDeg, double phiDeg, double D);
+EyeFrame eyeFrame(const ViewingTransform& v);
 
 // The world directions of the axes a point's coordinates are measured along after C = T1·…·Tk:
 // axis j is column j of C's 3×3 part (fig 2.13's axes moving to the eye one matrix at a time).

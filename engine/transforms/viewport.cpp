@@ -10,7 +10,7 @@ namespace cg {
 
 std::optional<ViewportFromWindow> viewportFromWindow(const Rect& w, const Rect& v)
 {
-    if (!(w.width() > 0) || !(w.height() > 0)) return std::nullopt;
+    if (!(w.width() > 0) || !(w.height() > 0) || !(v.width() > 0) || !(v.height() > 0)) return std::nullopt;
     ViewportFromWindow m;
     m.S1 = v.width() / w.width();
     m.S2 = v.height() / w.height();
@@ -29,11 +29,13 @@ Mat3 uniformViewportFromWindow(const Rect& w, const Rect& v)
     return translate(-w.xmin, -w.ymin) * scale(s, s) * translate(v.xmin + padX, v.ymin + padY);
 }
 
-Rect windowFromViewportRect(const Rect& w, const Rect& v, const Rect& r)
+std::optional<Rect> windowFromViewportRect(const Rect& w, const Rect& v, const Rect& r)
 {
-    const double S1 = v.width() / w.width(), S2 = v.height() / w.height();
-    return {w.xmin + (r.xmin - v.xmin) / S1, w.ymin + (r.ymin - v.ymin) / S2, w.xmin + (r.xmax - v.xmin) / S1,
-            w.ymin + (r.ymax - v.ymin) / S2};
+    const auto m = viewportFromWindow(w, v);
+    if (!m) return std::nullopt;
+    // The mapping undone: x = Xwmin + (xv − Xvmin) / S1, and the same along y with S2.
+    return Rect{w.xmin + (r.xmin - v.xmin) / m->S1, w.ymin + (r.ymin - v.ymin) / m->S2, w.xmin + (r.xmax - v.xmin) / m->S1,
+                w.ymin + (r.ymax - v.ymin) / m->S2};
 }
 
 Mat3 flipY() { return scale(1, -1); }
