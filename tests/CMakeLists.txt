@@ -7,6 +7,8 @@ include(GoogleTest)
 add_executable(engine_tests
   angles_test.cpp
   clip_test.cpp
+  clip_robust_test.cpp
+  number_text_test.cpp
   nest_square_test.cpp
   lesson_programs_test.cpp
   program_test.cpp

@@ -2,6 +2,7 @@
 // fig 2.6's six cases worked by hand, awkward segments, and thousands of seeded random segments
 // against an independent parametric clip written here.
 #include "algorithms/clip.hpp"
+#include "liang_barsky.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>
@@ -12,33 +13,6 @@ namespace cg {
 namespace {
 
 const Rect kWindow{2, 2, 10, 8};
-
-// Liang–Barsky: the segment as p1 + t(p2 − p1), t kept where all four edges agree. Written
-// independently of clip.cpp, with the same rule that the edge itself is inside.
-struct Reference {
-    bool visible;
-    Vec2 a, b;
-};
-Reference parametricClip(Vec2 p1, Vec2 p2, const Rect& w)
-{
-    const double dx = p2.x - p1.x, dy = p2.y - p1.y;
-    const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {p1.x - w.xmin, w.xmax - p1.x, p1.y - w.ymin, w.ymax - p1.y};
-    double t0 = 0, t1 = 1;
-    for (int i = 0; i < 4; ++i) {
-        if (p[i] == 0) {
-            if (q[i] < 0) return {false, {}, {}};
-            continue;
-        }
-        const double t = q[i] / p[i];
-        if (p[i] < 0)
-            t0 = std::max(t0, t);
-        else
-            t1 = std::min(t1, t);
-    }
-    if (t0 > t1) return {false, {}, {}};
-    return {true, {p1.x + t0 * dx, p1.y + t0 * dy}, {p1.x + t1 * dx, p1.y + t1 * dy}};
-}
 
 void expectPoint(Vec2 got, Vec2 want, double tol = 1e-12)
 {
@@ -146,7 +120,7 @@ TEST(Clip, SeededRandomSegmentsAgreeWithParametricClip)
         default: break;
         }
         const ClipResult got = clipSegment(a, b, kWindow);
-        const Reference want = parametricClip(a, b, kWindow);
+        const LiangBarsky want = liangBarsky(a, b, kWindow);
         if (got.visible != want.visible) {
             // Only a touch of zero length may fall either way by rounding.
             const double len = want.visible ? std::hypot(want.b.x - want.a.x, want.b.y - want.a.y) : 0;

@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace cg {
@@ -126,38 +129,177 @@ const char* verdictName(OutcodeVerdict v)
     return "";
 }
 
+// Two endpoints, one cut on each axis: the loop's bound, which no input can pass.
+constexpr int kMaxCuts = 4;
+constexpr std::uint8_t kAxisY = kTop | kBottom, kAxisX = kRight | kLeft;
+
+// An endpoint moved onto the line of one window edge.
+struct Cut {
+    char edge = 'T';
+    std::uint8_t bit = kTop;
+    Vec2 at;
+    std::string formula; // in a trace only
+};
+
+// Where a–b meets the first edge that `code` (the moving endpoint's) names, in the order T B R L;
+// the formula reads from a = P1 to b = P2 whichever moves. The edge chosen has the other endpoint
+// on its inside, so the divisor is not zero.
+Cut cutAtEdge(Vec2 a, Vec2 b, std::uint8_t code, const Rect& w, bool withFormula)
+{
+    Cut c;
+    if (code & (kTop | kBottom)) {
+        const double y = code & kTop ? w.ymax : w.ymin;
+        c = {code & kTop ? 'T' : 'B', code & kTop ? kTop : kBottom, {a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}, {}};
+        if (withFormula) c.formula = cutFormula("x", a.x, b.x, y, a.y, b.y);
+    } else {
+        const double x = code & kRight ? w.xmax : w.xmin;
+        c = {code & kRight ? 'R' : 'L', code & kRight ? kRight : kLeft, {x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}, {}};
+        if (withFormula) c.formula = cutFormula("y", a.y, b.y, x, a.x, b.x);
+    }
+    return c;
+}
+
+std::uint8_t axisOf(std::uint8_t edgeBit) { return edgeBit & kAxisY ? kAxisY : kAxisX; }
+
+// What rounding did to a cut point, and what was done about it.
+struct Snap {
+    Vec2 at;
+    char edge = 0;      // the edge it was set onto; 0 when it needed none
+    double by = 0;      // how far outside rounding had left it
+};
+
+// An endpoint cut on an axis before lies on that axis's edge line and moves towards the other
+// endpoint, which is inside that edge: in exact arithmetic it stays within the axis's range. Past
+// it, either rounding did it (set the point onto the edge) or the other endpoint is past the same
+// edge and the AND test rejects the segment (leave it). So no endpoint is cut twice on one axis.
+Snap snapToCutAxes(Vec2 p, std::uint8_t code, std::uint8_t cutAxes, std::uint8_t otherCode, const Rect& w)
+{
+    Snap s{p};
+    const std::uint8_t stray = code & cutAxes & ~otherCode;
+    if (stray & kTop) s = {{p.x, w.ymax}, 'T', p.y - w.ymax};
+    if (stray & kBottom) s = {{p.x, w.ymin}, 'B', w.ymin - p.y};
+    if (stray & kRight) s = {{w.xmax, s.at.y}, 'R', p.x - w.xmax};
+    if (stray & kLeft) s = {{w.xmin, s.at.y}, 'L', w.xmin - p.x};
+    return s;
+}
+
+// When a cut point's code names an edge it is past by no more than rounding (a segment through a
+// corner), that edge and the distance: the step says why a point printed on the window is outside.
+std::optional<std::pair<char, double>> roundingOvershoot(Vec2 p, std::uint8_t code, const Rect& w, Vec2 a, Vec2 b)
+{
+    if (code == 0) return std::nullopt;
+    const double magnitude = std::max({std::abs(w.xmin), std::abs(w.xmax), std::abs(w.ymin), std::abs(w.ymax),
+                                       std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
+    const double hair = 16 * std::numeric_limits<double>::epsilon() * magnitude;
+    const std::pair<char, double> past = code & kTop      ? std::pair{'T', p.y - w.ymax}
+                                         : code & kBottom ? std::pair{'B', w.ymin - p.y}
+                                         : code & kRight  ? std::pair{'R', p.x - w.xmax}
+                                                          : std::pair{'L', w.xmin - p.x};
+    if (past.second > hair) return std::nullopt;
+    return past;
+}
+
+// What every step of one segment's walk shares.
+struct Walk {
+    Recorder& rec;
+    const Rect& w;
+    int segment;
+    std::string segNo, id;
+    Vec2 given1, given2;
+};
+
+// Cut k as a step: the kept part, the formula in numbers, the new code, and any snap.
+void cutStep(const Walk& t, int k, bool first, const Cut& cut, const Snap& snap, Vec2 p1, Vec2 p2, std::uint8_t c1,
+             std::uint8_t c2)
+{
+    Recorder& rec = t.rec;
+    const std::string ks = std::to_string(k), edge(1, cut.edge);
+    rec.beginStep(t.id + ".clip" + ks, "clip_edge",
+                  {{"segment", t.segNo}, {"edge", edge}, {"endpoint", first ? "1" : "2"}, {"k", ks}});
+    drawScene(rec, t.w, t.given1, t.given2, Role::Ghost);
+    // The part still kept: what this cut is about. One name for the kept part on every step, so
+    // that it keeps one colour from the cuts to the summary.
+    const std::array<Vec2, 2> kept = {p1, p2};
+    rec.points("clipped", kept, Shape::Polyline, Role::Subject);
+    endpointMarkers(rec, "endpoints", p1, c1, p2, c2, p1 != t.given1, p2 != t.given2);
+    const bool alongX = cut.edge == 'T' || cut.edge == 'B';
+    rec.scalar(alongX ? "x_new" : "y_new", alongX ? cut.at.x : cut.at.y, cut.formula);
+    const Vec2 q = first ? p1 : p2;
+    const std::int64_t endpoint = first ? 1 : 2;
+    rec.decision("intersect",
+                 {{"segment", static_cast<std::int64_t>(t.segment)},
+                  {"endpoint", endpoint},
+                  {"edge", edge},
+                  {"x", q.x},
+                  {"y", q.y},
+                  {"code", outcodeBits(first ? c1 : c2)}},
+                 "moved");
+    if (const auto hair = roundingOvershoot(q, first ? c1 : c2, t.w, t.given1, t.given2))
+        rec.decision("hair", {{"endpoint", endpoint}, {"edge", std::string(1, hair->first)}, {"by", scientificNumber(hair->second)}},
+                     "cut_again");
+    if (snap.edge)
+        rec.decision("snap",
+                     {{"endpoint", endpoint}, {"edge", std::string(1, snap.edge)}, {"by", scientificNumber(snap.by)}},
+                     "snapped");
+}
+
+// The last step of a segment: its visible part and what was cut away, or all of it discarded.
+void resultStep(const Walk& t, const ClipResult& r)
+{
+    t.rec.beginStep(t.id + ".result", "clip_result", {{"segment", t.segNo}});
+    // No ghost of the given segment here: the visible part and the parts cut away are all of it.
+    recordWindowRegions(t.rec, t.w, Role::Reference);
+    if (r.visible) {
+        // What the cuts took away, on either side of the visible part.
+        std::vector<Vec2> away;
+        if (t.given1 != r.a) away.insert(away.end(), {t.given1, r.a});
+        if (t.given2 != r.b) away.insert(away.end(), {r.b, t.given2});
+        if (!away.empty()) t.rec.points("cut_away", away, Shape::Segments, Role::Discarded);
+    } else {
+        const std::array<Vec2, 2> all = {t.given1, t.given2};
+        t.rec.points("discarded", all, Shape::Polyline, Role::Discarded);
+    }
+    t.rec.segment(
+        SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(t.segment)}}, r.visible, r.a, r.b});
+}
+
+// The region of each endpoint, its four bits in the order T B R L.
+void outcodesStep(const Walk& t, std::uint8_t c1, std::uint8_t c2)
+{
+    t.rec.beginStep(t.id + ".outcodes", "clip_outcodes", {{"segment", t.segNo}});
+    drawScene(t.rec, t.w, t.given1, t.given2, Role::Subject);
+    endpointMarkers(t.rec, "endpoints", t.given1, c1, t.given2, c2);
+    for (int e = 1; e <= 2; ++e) {
+        const Vec2 p = e == 1 ? t.given1 : t.given2;
+        const std::uint8_t c = e == 1 ? c1 : c2;
+        t.rec.decision("endpoint_code",
+                       {{"endpoint", static_cast<std::int64_t>(e)},
+                        {"x", p.x},
+                        {"y", p.y},
+                        {"T", bool(c & kTop)},
+                        {"B", bool(c & kBottom)},
+                        {"R", bool(c & kRight)},
+                        {"L", bool(c & kLeft)},
+                        {"code", outcodeBits(c)}},
+                       c == 0 ? "inside" : "outside");
+    }
+}
+
 } // namespace
 
 ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segment)
 {
     ClipResult r;
-    const Vec2 given1 = p1, given2 = p2;
     std::uint8_t c1 = outcode(p1, w), c2 = outcode(p2, w);
     // The trace's names; a silent run builds no strings.
-    const std::string segNo = rec ? std::to_string(segment + 1) : std::string();
-    const std::string id = rec ? "seg" + segNo : std::string();
-
-    // The region of each endpoint, its four bits in the order T B R L.
+    std::optional<Walk> t;
     if (rec) {
-        rec->beginGroup(id);
-        rec->beginStep(id + ".outcodes", "clip_outcodes", {{"segment", segNo}});
-        drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
-        for (int e = 1; e <= 2; ++e) {
-            const Vec2 p = e == 1 ? p1 : p2;
-            const std::uint8_t c = e == 1 ? c1 : c2;
-            rec->decision("endpoint_code",
-                          {{"endpoint", static_cast<std::int64_t>(e)},
-                           {"x", p.x},
-                           {"y", p.y},
-                           {"T", bool(c & kTop)},
-                           {"B", bool(c & kBottom)},
-                           {"R", bool(c & kRight)},
-                           {"L", bool(c & kLeft)},
-                           {"code", outcodeBits(c)}},
-                          c == 0 ? "inside" : "outside");
-        }
+        const std::string segNo = std::to_string(segment + 1);
+        t.emplace(Walk{*rec, w, segment, segNo, "seg" + segNo, p1, p2});
+        rec->beginGroup(t->id);
+        outcodesStep(*t, c1, c2);
     }
+    const std::string& segNo = t ? t->segNo : std::string();
 
     // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else undecided.
     r.verdict = testCodes(rec, segment, c1, c2, true, segNo, w, p1, p2);
@@ -169,80 +311,33 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     }
 
     // Cohen–Sutherland: move an outside endpoint onto the first edge its code names, retest.
+    // Each endpoint is cut at most once on each axis (see snapToCutAxes), so at most four cuts.
     OutcodeVerdict now = r.verdict;
-    while (now == OutcodeVerdict::Partial) {
+    std::uint8_t cutAxes1 = 0, cutAxes2 = 0;
+    while (now == OutcodeVerdict::Partial && r.intersections < kMaxCuts) {
         const bool first = c1 != 0;
         Vec2& p = first ? p1 : p2;
         std::uint8_t& c = first ? c1 : c2;
-        const Vec2 a = p1, b = p2; // before the move, for the formula
-        Vec2 q;
-        const char* edge = "";
-        std::string formula;
-        // The edge chosen has the other endpoint on its inside, so the divisor is not zero.
-        if (c & kTop) {
-            edge = "T";
-            q = {a.x + (b.x - a.x) * (w.ymax - a.y) / (b.y - a.y), w.ymax};
-            if (rec) formula = cutFormula("x", a.x, b.x, w.ymax, a.y, b.y);
-        } else if (c & kBottom) {
-            edge = "B";
-            q = {a.x + (b.x - a.x) * (w.ymin - a.y) / (b.y - a.y), w.ymin};
-            if (rec) formula = cutFormula("x", a.x, b.x, w.ymin, a.y, b.y);
-        } else if (c & kRight) {
-            edge = "R";
-            q = {w.xmax, a.y + (b.y - a.y) * (w.xmax - a.x) / (b.x - a.x)};
-            if (rec) formula = cutFormula("y", a.y, b.y, w.xmax, a.x, b.x);
-        } else {
-            edge = "L";
-            q = {w.xmin, a.y + (b.y - a.y) * (w.xmin - a.x) / (b.x - a.x)};
-            if (rec) formula = cutFormula("y", a.y, b.y, w.xmin, a.x, b.x);
-        }
-        p = q;
+        std::uint8_t& cutAxes = first ? cutAxes1 : cutAxes2;
+        const Cut cut = cutAtEdge(p1, p2, c, w, rec != nullptr);
+        cutAxes |= axisOf(cut.bit);
+        const Snap snap = snapToCutAxes(cut.at, outcode(cut.at, w), cutAxes, first ? c2 : c1, w);
+        p = snap.at;
         c = outcode(p, w);
         ++r.intersections;
-        if (rec) {
-            const std::string k = std::to_string(r.intersections);
-            rec->beginStep(id + ".clip" + k, "clip_edge",
-                           {{"segment", segNo}, {"edge", edge}, {"endpoint", first ? "1" : "2"}, {"k", k}});
-            drawScene(*rec, w, given1, given2, Role::Ghost);
-            // The part still kept: what this cut is about. One name for the kept part on every
-            // step, so that it keeps one colour from the cuts to the summary.
-            const std::array<Vec2, 2> kept = {p1, p2};
-            rec->points("clipped", kept, Shape::Polyline, Role::Subject);
-            endpointMarkers(*rec, "endpoints", p1, c1, p2, c2, p1 != given1, p2 != given2);
-            rec->scalar(edge[0] == 'T' || edge[0] == 'B' ? "x_new" : "y_new",
-                        edge[0] == 'T' || edge[0] == 'B' ? q.x : q.y, formula);
-            rec->decision("intersect",
-                          {{"segment", static_cast<std::int64_t>(segment)},
-                           {"endpoint", static_cast<std::int64_t>(first ? 1 : 2)},
-                           {"edge", std::string(edge)},
-                           {"x", q.x},
-                           {"y", q.y},
-                           {"code", outcodeBits(c)}},
-                          "moved");
-        }
+        if (t) cutStep(*t, r.intersections, first, cut, snap, p1, p2, c1, c2);
         now = testCodes(rec, segment, c1, c2, false, segNo, w, p1, p2);
     }
+    // Unreachable by snapToCutAxes's argument; kept so that no input can ever loop.
+    if (now == OutcodeVerdict::Partial) now = OutcodeVerdict::Outside;
 
     r.visible = now == OutcodeVerdict::Inside;
     if (r.visible) {
         r.a = p1;
         r.b = p2;
     }
-    if (rec) {
-        rec->beginStep(id + ".result", "clip_result", {{"segment", segNo}});
-        // No ghost of the given segment here: the visible part and the parts cut away are all of it.
-        recordWindowRegions(*rec, w, Role::Reference);
-        if (r.visible) {
-            // What the cuts took away, on either side of the visible part.
-            std::vector<Vec2> away;
-            if (given1 != r.a) away.insert(away.end(), {given1, r.a});
-            if (given2 != r.b) away.insert(away.end(), {r.b, given2});
-            if (!away.empty()) rec->points("cut_away", away, Shape::Segments, Role::Discarded);
-        } else {
-            const std::array<Vec2, 2> all = {given1, given2};
-            rec->points("discarded", all, Shape::Polyline, Role::Discarded);
-        }
-        rec->segment(SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(segment)}}, r.visible, r.a, r.b});
+    if (t) {
+        resultStep(*t, r);
         rec->endGroup();
     }
     return r;

@@ -33,4 +33,18 @@ std::string formulaTerm(double v)
     return s.rfind("\u2212", 0) == 0 ? "(" + s + ")" : s;
 }
 
+std::string scientificNumber(double v)
+{
+    if (v == 0 || !std::isfinite(v)) return formatNumber(v);
+    int e = static_cast<int>(std::floor(std::log10(std::abs(v))));
+    double m = std::round(v / std::pow(10.0, e) * 10) / 10;
+    if (std::abs(m) >= 10) m /= 10, ++e; // 9.96 rounds to 10: 1.0×10^(e+1)
+    std::string out = formatNumber(m, 1) + "\u00d710";
+    static const char* const superscript[10] = {"\u2070", "\u00b9", "\u00b2", "\u00b3", "\u2074",
+                                                "\u2075", "\u2076", "\u2077", "\u2078", "\u2079"};
+    if (e < 0) out += "\u207b";
+    for (char d : std::to_string(std::abs(e))) out += superscript[d - '0'];
+    return out;
+}
+
 } // namespace cg

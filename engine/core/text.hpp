@@ -13,5 +13,7 @@ std::string formatNumber(double v, int decimals = 4);
 // "2 − (−1)".
 std::string formulaNumber(double v);
 std::string formulaTerm(double v);
+// Two significant digits and a power of ten, for amounts too small for formatNumber: 5.6×10⁻¹⁷.
+std::string scientificNumber(double v);
 
 } // namespace cg
