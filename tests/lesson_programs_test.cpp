@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -33,6 +34,15 @@ std::vector<Setting> settings()
                 q[s.name] = v;
                 out.push_back({p, s.name + "_" + end, q});
             }
+        // The smallest number above 0, where a range allows it: a window 4.9e-324 wide once gave
+        // S1 = ∞ (a regression).
+        for (const ParamSpec& s : p->params()) {
+            const double tiny = std::numeric_limits<double>::denorm_min();
+            if (s.kind != ParamKind::Real || s.min > tiny || s.max < tiny) continue;
+            Params q = p->defaults();
+            q[s.name] = tiny;
+            out.push_back({p, s.name + "_tiny", q});
+        }
     }
     return out;
 }
@@ -177,6 +187,32 @@ TEST_P(EveryProgram, TracedAndSilentRunsReachTheSameAnswers)
         EXPECT_NE(std::find(candidates.begin(), candidates.end(), a.values), candidates.end())
             << "answer " << a.name << " is shown by no record";
     }
+}
+
+// Scenes at the limits a scene file may reach (SceneLimits) give finite records too.
+TEST(ExtremeScenes, ClippingAtTheCoordinateLimitStaysFinite)
+{
+    const double m = SceneLimits::maxCoordinate;
+    ClipScene sc{{-m, -m / 3, m / 2, m}, {{{-m, m}, {m, -m}}, {{-m, -m}, {m, m}}, {{m, m}, {m, -m}}, {{0, 0}, {m, 0.5}}}};
+    const LessonProgram* p = findLessonProgram("L02");
+    Recorder rec;
+    p->run({}, sc, rec);
+    for (const Step& s : rec.steps())
+        for (const Record& r : s.records) EXPECT_EQ(notFinite(r), "") << "step " << s.id;
+}
+
+TEST(ExtremeScenes, TheSmallestZoomWindowStaysFinite)
+{
+    // A zoom window just as large as hasExtent allows, in the house's middle.
+    const double e = SceneLimits::minRelativeExtent * 5;
+    ASSERT_TRUE(hasExtent(Rect{5, 4, 5 + e, 4 + e}));
+    ASSERT_FALSE(hasExtent(Rect{5, 4, 5 + e / 2, 4 + e}));
+    const LessonProgram* p = findLessonProgram("L03");
+    Recorder rec;
+    p->run(p->defaults(), ZoomScene{{{5, 4, 5 + e, 4 + e}}}, rec);
+    ASSERT_NE(test::findStep(rec.steps(), "zoom1"), nullptr);
+    for (const Step& s : rec.steps())
+        for (const Record& r : s.records) EXPECT_EQ(notFinite(r), "") << "step " << s.id;
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, EveryProgram, ::testing::ValuesIn(settings()), [](const auto& info) {

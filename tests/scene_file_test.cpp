@@ -87,6 +87,44 @@ TEST(SceneFile, GoodZoomScene)
     EXPECT_EQ(std::get<cg::ZoomScene>(*s).zooms.size(), 2u);
 }
 
+// Regressions: numbers a scene may not hold, though finite. 1e308 in a segment once gave a
+// clipped point null with visible: true, a window of ±1e308 null regions, and a zoom window
+// 1e-310 wide null everywhere.
+TEST(SceneFile, CoordinatesBeyondTheLimitAreRefused)
+{
+    EXPECT_EQ(refusal("{\"window\": [2, 2, 10, 8], \"segments\": [\n[1, 1e308, 3, 4]]}"),
+              "scene.json:2: segments[0][1]: is 1e+308, beyond \u00b11e12, the largest coordinate a scene may have");
+    EXPECT_EQ(refusal(R"({"window": [-1e308, -1e308, 1e308, 1e308], "segments": []})"),
+              "scene.json:1: window[0]: is -1e+308, beyond \u00b11e12, the largest coordinate a scene may have");
+    // At the limit itself: accepted.
+    EXPECT_EQ(refusal(R"({"window": [-1e12, -1e12, 1e12, 1e12], "segments": [[-1e12, 1e12, 1e12, -1e12]]})"), "");
+}
+
+TEST(SceneFile, RectanglesTooSmallForAMappingAreRefused)
+{
+    EXPECT_EQ(refusal(R"({"zooms": [[4, 3, 4.0000001, 8], [0, 0, 1e-310, 1e-310]]})", kZoom),
+              "scene.json:1: zooms[1]: is 1e-310 \u00d7 1e-310, too small: a width and a height of at least 1e-9, "
+              "or 1e-9 of its coordinates when they are larger than 1");
+    // 1e-9 of its size: a window near 1e6 needs a width of 1e-3.
+    EXPECT_NE(refusal(R"({"window": [1e6, 0, 1000000.0005, 1], "segments": []})"), "");
+    EXPECT_EQ(refusal(R"({"window": [1e6, 0, 1000000.002, 1], "segments": []})"), "");
+}
+
+TEST(SceneFile, TooManySegmentsOrZoomsAreRefused)
+{
+    auto many = [](const char* key, const char* entry, int n, const char* window) {
+        QByteArray t = QByteArray("{") + window + "\"" + key + "\": [";
+        for (int i = 0; i < n; ++i) t += QByteArray(i ? ", " : "") + entry;
+        return t + "]}";
+    };
+    const QByteArray ok = many("segments", "[1, 2, 3, 4]", 1000, "\"window\": [2, 2, 10, 8], ");
+    EXPECT_EQ(refusal(ok.constData()), "");
+    const QByteArray over = many("segments", "[1, 2, 3, 4]", 1001, "\"window\": [2, 2, 10, 8], ");
+    EXPECT_EQ(refusal(over.constData()), "scene.json:1: segments: has 1001 entries; a scene may have at most 1000");
+    const QByteArray zooms = many("zooms", "[4, 3, 10, 8]", 101, "");
+    EXPECT_EQ(refusal(zooms.constData(), kZoom), "scene.json:1: zooms: has 101 entries; a scene may have at most 100");
+}
+
 TEST(JsonLocate, PathsToLines)
 {
     const QByteArray t = "{\n \"a\": [1,\n  {\"b\": \"x\"},\n  [3, 4]],\n \"c\": {\"d\": 5}\n}";

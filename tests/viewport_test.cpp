@@ -54,6 +54,28 @@ TEST(Viewport, WindowWithoutExtentIsRefused)
 {
     EXPECT_FALSE(viewportFromWindow({3, 0, 3, 8}, {0, 0, 100, 100}));
     EXPECT_FALSE(viewportFromWindow({0, 5, 10, 2}, {0, 0, 100, 100}));
+    // Regression: 4.9e-324 wide once gave S1 = 100 / 4.9e-324 = ∞.
+    EXPECT_FALSE(viewportFromWindow({0, 0, 4.9e-324, 8}, {0, 0, 100, 100}));
+    EXPECT_FALSE(viewportFromWindow({0, 0, 10, 8}, {0, 0, 100, 1e-10}));
+    // 1e-9 of the coordinates' size: near 1000, a width of 1e-6 is the least.
+    EXPECT_FALSE(viewportFromWindow({1000, 0, 1000 + 0.9e-6, 8}, {0, 0, 100, 100}));
+    EXPECT_TRUE(viewportFromWindow({1000, 0, 1000 + 1.1e-6, 8}, {0, 0, 100, 100}));
+}
+
+TEST(Viewport, ZoomingInEndsAtTheSmallestWindow)
+{
+    // Each zoom keeps the middle fifth of the viewport: the window shrinks fivefold, to
+    // 0.2^12 = 4.1e-9 in twelve zooms; the thirteenth would be 8.2e-10 wide, below 1e-9.
+    const Rect v{0, 0, 100, 100};
+    Rect w{0, 0, 1, 1};
+    int zooms = 0;
+    while (const auto next = windowFromViewportRect(w, v, {40, 40, 60, 60})) {
+        w = *next;
+        ++zooms;
+        ASSERT_LT(zooms, 20);
+    }
+    EXPECT_EQ(zooms, 12);
+    EXPECT_NEAR(w.width(), 4.096e-9, 1e-15); // coordinates near 0.5 round at 1e-16
 }
 
 TEST(Viewport, FlipAndOriginByHand)

@@ -157,6 +157,18 @@
         <source>cannot be read: %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is %1 × %2, too small: a width and a height of at least 1e-9, or 1e-9 of its coordinates when they are larger than 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has %1 entries; a scene may have at most %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MainWindow</name>

@@ -157,6 +157,18 @@
         <source>cannot be read: %1</source>
         <translation>อ่านไฟล์ไม่ได้: %1</translation>
     </message>
+    <message>
+        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
+        <translation>มีค่า %1 เกิน ±1e12 ซึ่งเป็นพิกัดที่ใหญ่ที่สุดที่ฉากมีได้</translation>
+    </message>
+    <message>
+        <source>is %1 × %2, too small: a width and a height of at least 1e-9, or 1e-9 of its coordinates when they are larger than 1</source>
+        <translation>มีขนาด %1 × %2 เล็กเกินไป ความกว้างและความสูงต้องไม่น้อยกว่า 1e-9 หรือไม่น้อยกว่า 1e-9 เท่าของพิกัดเมื่อพิกัดมีค่าเกิน 1</translation>
+    </message>
+    <message>
+        <source>has %1 entries; a scene may have at most %2</source>
+        <translation>มี %1 รายการ แต่ฉากหนึ่งมีได้ไม่เกิน %2 รายการ</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MainWindow</name>

@@ -60,6 +60,10 @@ public:
             if (!a[i].isDouble()) return fail(at, SceneText::tr("is not a number")), std::nullopt;
             const double x = a[i].toDouble();
             if (!std::isfinite(x)) return fail(at, SceneText::tr("is not a finite number")), std::nullopt;
+            if (!cg::withinCoordinateLimit(x))
+                return fail(at, SceneText::tr("is %1, beyond \u00b11e12, the largest coordinate a scene may have")
+                                    .arg(x)),
+                       std::nullopt;
             out.push_back(x);
         }
         return out;
@@ -77,16 +81,29 @@ public:
         if (!(r.ymin < r.ymax))
             return fail(path, SceneText::tr("ymin (%1) must be less than ymax (%2)").arg(r.ymin).arg(r.ymax)),
                    std::nullopt;
+        if (!cg::hasExtent(r))
+            return fail(path, SceneText::tr("is %1 \u00d7 %2, too small: a width and a height of at least 1e-9, "
+                                            "or 1e-9 of its coordinates when they are larger than 1")
+                                  .arg(r.width())
+                                  .arg(r.height())),
+                   std::nullopt;
         return r;
     }
 
-    std::optional<QJsonArray> list(const QJsonObject& o, const QString& key)
+    // The list at `key`, of at most `most` entries.
+    std::optional<QJsonArray> list(const QJsonObject& o, const QString& key, std::size_t most)
     {
         const QJsonValue v = o.value(key);
         if (!v.isArray())
             return fail({key}, v.isUndefined() ? SceneText::tr("is missing") : SceneText::tr("must be a list")),
                    std::nullopt;
-        return v.toArray();
+        const QJsonArray a = v.toArray();
+        if (static_cast<std::size_t>(a.size()) > most)
+            return fail({key}, SceneText::tr("has %1 entries; a scene may have at most %2")
+                                   .arg(a.size())
+                                   .arg(static_cast<qulonglong>(most))),
+                   std::nullopt;
+        return a;
     }
 
     void fail(const JsonPath& path, const QString& message)
@@ -108,7 +125,7 @@ std::optional<cg::Scene> parseClip(SceneReader& r, const QJsonObject& root)
 {
     const auto window = r.rect(root.value(QLatin1String("window")), {QStringLiteral("window")});
     if (!window) return std::nullopt;
-    const auto segments = r.list(root, QStringLiteral("segments"));
+    const auto segments = r.list(root, QStringLiteral("segments"), cg::SceneLimits::maxSegments);
     if (!segments) return std::nullopt;
     cg::ClipScene s{*window, {}};
     for (int i = 0; i < segments->size(); ++i) {
@@ -122,7 +139,7 @@ std::optional<cg::Scene> parseClip(SceneReader& r, const QJsonObject& root)
 
 std::optional<cg::Scene> parseZoom(SceneReader& r, const QJsonObject& root)
 {
-    const auto zooms = r.list(root, QStringLiteral("zooms"));
+    const auto zooms = r.list(root, QStringLiteral("zooms"), cg::SceneLimits::maxZooms);
     if (!zooms) return std::nullopt;
     cg::ZoomScene s;
     for (int i = 0; i < zooms->size(); ++i) {

@@ -4,6 +4,7 @@
 
 #include "core/geometry.hpp"
 
+#include <cstddef>
 #include <string>
 #include <variant>
 #include <vector>
@@ -32,6 +33,24 @@ struct ZoomScene {
 };
 
 using Scene = std::variant<NoScene, ClipScene, ZoomScene>;
+
+// What a scene may hold. Inside these every lesson's numbers stay finite (a product of two
+// coordinate differences is at most about 4e24) and its walk stays a walk a class can follow;
+// a scene file past them is refused, naming the limit, and a drag stops at them.
+struct SceneLimits {
+    static constexpr double maxCoordinate = 1e12;    // |x|, |y| of every point
+    static constexpr double minRelativeExtent = 1e-9; // a rectangle's width and height, of max(1, |its coordinates|)
+    static constexpr std::size_t maxSegments = 1000;  // L02: about five steps each
+    static constexpr std::size_t maxZooms = 100;      // L03: one step each
+};
+
+// |v| ≤ SceneLimits::maxCoordinate (false for NaN).
+bool withinCoordinateLimit(double v);
+// The point moved the least way into the coordinate limit.
+Vec2 clampToCoordinateLimit(Vec2 p);
+// A rectangle with a width and a height no smaller than minRelativeExtent of its size, so that a
+// scale over it (S1 = viewport width / window width) stays finite and meaningful.
+bool hasExtent(const Rect& r);
 
 // A point of a scene the user can drag, by a stable id ("window.min", "segment.2.a").
 struct Handle {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 
@@ -145,7 +146,8 @@ public:
     bool moveHandle(Scene& scene, std::string_view id, Vec2 to) const override
     {
         auto* s = std::get_if<ClipScene>(&scene);
-        if (!s) return false;
+        if (!s || !std::isfinite(to.x) || !std::isfinite(to.y)) return false;
+        to = clampToCoordinateLimit(to);
         const std::string h(id);
         if (h.rfind("window.", 0) == 0 && h.size() == 11) {
             // A corner keeps the window a window: its sides stay at least a little apart.

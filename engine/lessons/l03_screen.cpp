@@ -61,7 +61,8 @@ void pictureStep(Run& r)
     r.rec.points("window", corners(r.window), Shape::Polygon, Role::Subject);
 }
 
-// A window or viewport with no width or height: S1 or S2 is 0 or a division by 0.
+// A window or viewport with no width or height (or less than hasExtent's): S1 or S2 is 0, a
+// division by 0, or too large to carry the picture.
 void degenerateStep(Run& r)
 {
     r.rec.beginStep("degenerate");
@@ -219,7 +220,7 @@ void zoomSelectStep(Run& r, const std::vector<Rect>& zooms)
 void zoomStep(Run& r, std::size_t k, const Rect& zoom)
 {
     const auto z = viewportFromWindow(zoom, r.viewport);
-    if (!z) return;
+    if (!z) return; // the scene reader and the rubber band let no such zoom window in
     r.rec.beginStep("zoom" + std::to_string(k + 1), "zoom", {{"level", std::to_string(k + 1)}});
     r.rec.options().frame = "zoom"; // every zoom fills the same viewport
     r.rec.options().rubberBand = true;
@@ -293,7 +294,12 @@ public:
     std::optional<std::string> rubberBand(Scene& scene, const Params& p, const Step& step, const Rect& r) const override
     {
         auto* zs = std::get_if<ZoomScene>(&scene);
-        if (!zs || !(r.width() > 0) || !(r.height() > 0)) return std::nullopt;
+        // What a scene file may not hold, a drag may not make (SceneLimits).
+        const auto allowed = [](const Rect& z) {
+            return hasExtent(z) && withinCoordinateLimit(z.xmin) && withinCoordinateLimit(z.ymin) &&
+                   withinCoordinateLimit(z.xmax) && withinCoordinateLimit(z.ymax);
+        };
+        if (!zs || !allowed(r)) return std::nullopt;
         if (step.kind == "picture" || step.kind == "zoom_select") {
             zs->zooms = {r};
             return "zoom1";
@@ -304,7 +310,7 @@ public:
         if (k < 1 || k > zs->zooms.size()) return std::nullopt;
         const Rect v{p.at("xvmin"), p.at("yvmin"), p.at("xvmax"), p.at("yvmax")};
         const auto inWorld = windowFromViewportRect(zs->zooms[k - 1], v, r);
-        if (!inWorld) return std::nullopt;
+        if (!inWorld || !allowed(*inWorld) || k >= SceneLimits::maxZooms) return std::nullopt;
         zs->zooms.resize(k);
         zs->zooms.push_back(*inWorld);
         return "zoom" + std::to_string(k + 1);

@@ -1,6 +1,7 @@
 #include "transforms/viewport.hpp"
 
 #include "core/angles.hpp"
+#include "core/scene.hpp"
 #include "transforms/transform2d.hpp"
 
 #include <algorithm>
@@ -10,7 +11,7 @@ namespace cg {
 
 std::optional<ViewportFromWindow> viewportFromWindow(const Rect& w, const Rect& v)
 {
-    if (!(w.width() > 0) || !(w.height() > 0) || !(v.width() > 0) || !(v.height() > 0)) return std::nullopt;
+    if (!hasExtent(w) || !hasExtent(v)) return std::nullopt;
     ViewportFromWindow m;
     m.S1 = v.width() / w.width();
     m.S2 = v.height() / w.height();
@@ -34,8 +35,11 @@ std::optional<Rect> windowFromViewportRect(const Rect& w, const Rect& v, const R
     const auto m = viewportFromWindow(w, v);
     if (!m) return std::nullopt;
     // The mapping undone: x = Xwmin + (xv − Xvmin) / S1, and the same along y with S2.
-    return Rect{w.xmin + (r.xmin - v.xmin) / m->S1, w.ymin + (r.ymin - v.ymin) / m->S2, w.xmin + (r.xmax - v.xmin) / m->S1,
-                w.ymin + (r.ymax - v.ymin) / m->S2};
+    const Rect z{w.xmin + (r.xmin - v.xmin) / m->S1, w.ymin + (r.ymin - v.ymin) / m->S2,
+                 w.xmin + (r.xmax - v.xmin) / m->S1, w.ymin + (r.ymax - v.ymin) / m->S2};
+    // A zoom window too small for a mapping of its own is no zoom window.
+    if (!hasExtent(z)) return std::nullopt;
+    return z;
 }
 
 Mat3 flipY() { return scale(1, -1); }

@@ -17,8 +17,8 @@ struct ViewportFromWindow {
     double S1 = 1, S2 = 1; // viewport extent over window extent, along x and along y
 };
 
-// Nothing when the window has no width or height (S1 or S2 would divide by zero), or the
-// viewport none (the whole picture would fall on a line).
+// Nothing when the window has no width or height (S1 or S2 would divide by zero or overflow),
+// or the viewport none (the whole picture would fall on a line): see hasExtent.
 std::optional<ViewportFromWindow> viewportFromWindow(const Rect& window, const Rect& viewport);
 
 // The same window with one scale s = min(S1, S2) for both axes, centred in `viewport`: the
@@ -27,7 +27,7 @@ Mat3 uniformViewportFromWindow(const Rect& window, const Rect& viewport);
 
 // A rectangle drawn on the viewport of zoom window `window`, back in world units (§2.1.4.4):
 // the next, smaller zoom window.
-// Nothing when that zoom window has no mapping (viewportFromWindow).
+// Nothing when `window` or the zoom window it gives has no mapping (viewportFromWindow).
 std::optional<Rect> windowFromViewportRect(const Rect& window, const Rect& viewport, const Rect& drawn);
 
 // F = diag(1, −1, 1): y down, as on the IBM PC's screen.
