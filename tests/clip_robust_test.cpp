@@ -67,8 +67,8 @@ double sizeOf(const Rect& w) { return std::max(w.width(), w.height()); }
 // coordinate involved, and the segments here reach about four window sizes from it.
 double toleranceFor(const Rect& w)
 {
-    const double magnitude = std::max({std::abs(w.xmin), std::abs(w.xmax), std::abs(w.ymin), std::abs(w.ymax)}) +
-                             4 * sizeOf(w);
+    const double magnitude =
+        std::max({std::abs(w.xmin), std::abs(w.xmax), std::abs(w.ymin), std::abs(w.ymax)}) + 4 * sizeOf(w);
     return 1e-12 * magnitude;
 }
 

@@ -74,35 +74,45 @@ void endpointMarkers(Recorder& rec, const char* name, Vec2 p1, std::uint8_t c1, 
     PointsRecord m{name, 2, {}, Shape::Markers, Role::Subject};
     m.points = {Vec3{p1.x, p1.y, 0}, Vec3{p2.x, p2.y, 0}};
     const std::string prime = "\u2032";
-    m.texts = {"P1" + (moved1 ? prime : "") + "  " + outcodeBits(c1), "P2" + (moved2 ? prime : "") + "  " + outcodeBits(c2)};
+    m.texts = {"P1" + (moved1 ? prime : "") + "  " + outcodeBits(c1),
+               "P2" + (moved2 ? prime : "") + "  " + outcodeBits(c2)};
     rec.points(std::move(m));
 }
 
+// What every step of one segment's walk shares.
+struct Walk {
+    Recorder& rec;
+    const Rect& w;
+    int segment;
+    std::string segNo, id;
+    Vec2 given1, given2;
+};
+
 // The OR and AND tests on the two codes, as decisions (each on a step of its own the first
-// time, `segNo` counting from 1); returns the verdict.
-OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8_t c2, bool splitSteps,
-                         const std::string& segNo, const Rect& w, Vec2 p1, Vec2 p2)
+// time); returns the verdict.
+OutcodeVerdict testCodes(const Walk* t, std::uint8_t c1, std::uint8_t c2, bool splitSteps, Vec2 p1, Vec2 p2)
 {
     const std::uint8_t orCode = c1 | c2, andCode = c1 & c2;
     const OutcodeVerdict v = orCode == 0    ? OutcodeVerdict::Inside
                              : andCode != 0 ? OutcodeVerdict::Outside
                                             : OutcodeVerdict::Partial;
-    if (!rec) return v;
-    const Value seg = static_cast<std::int64_t>(segment);
+    if (!t) return v;
+    Recorder& rec = t->rec;
+    const Value seg = static_cast<std::int64_t>(t->segment);
     auto openStep = [&](const char* test, const char* kind) {
         if (!splitSteps) return;
-        rec->beginStep("seg" + segNo + test, kind, {{"segment", segNo}});
-        drawScene(*rec, w, p1, p2, Role::Subject);
-        endpointMarkers(*rec, "endpoints", p1, c1, p2, c2);
+        rec.beginStep(t->id + test, kind, {{"segment", t->segNo}});
+        drawScene(rec, t->w, p1, p2, Role::Subject);
+        endpointMarkers(rec, "endpoints", p1, c1, p2, c2);
     };
     openStep(".or", "clip_or");
-    rec->decision(
+    rec.decision(
         "or_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"or", outcodeBits(orCode)}},
         orCode == 0 ? "zero" : "nonzero");
     if (orCode == 0) return v;
     openStep(".and", "clip_and");
-    rec->decision(
+    rec.decision(
         "and_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
         andCode != 0 ? "nonzero" : "zero");
@@ -114,9 +124,8 @@ OutcodeVerdict testCodes(Recorder* rec, int segment, std::uint8_t c1, std::uint8
 std::string cutFormula(const char* u, double u1, double u2, double bound, double v1, double v2)
 {
     const std::string m = " \u2212 ";
-    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaTerm(u1) +
-           ")\u00b7(" + formulaNumber(bound) + m + formulaTerm(v1) + ") / (" + formulaNumber(v2) + m +
-           formulaTerm(v1) + ")";
+    return std::string(u) + " = " + formulaNumber(u1) + " + (" + formulaNumber(u2) + m + formulaTerm(u1) + ")\u00b7(" +
+           formulaNumber(bound) + m + formulaTerm(v1) + ") / (" + formulaNumber(v2) + m + formulaTerm(v1) + ")";
 }
 
 const char* verdictName(OutcodeVerdict v)
@@ -138,25 +147,27 @@ struct Cut {
     char edge = 'T';
     std::uint8_t bit = kTop;
     Vec2 at;
-    std::string formula; // in a trace only
 };
 
-// Where a–b meets the first edge that `code` (the moving endpoint's) names, in the order T B R L;
-// the formula reads from a = P1 to b = P2 whichever moves. The edge chosen has the other endpoint
-// on its inside, so the divisor is not zero.
-Cut cutAtEdge(Vec2 a, Vec2 b, std::uint8_t code, const Rect& w, bool withFormula)
+// Where a–b meets the first edge that `code` (the moving endpoint's) names, in the order T B R L.
+// The edge chosen has the other endpoint on its inside, so the divisor is not zero.
+Cut cutAtEdge(Vec2 a, Vec2 b, std::uint8_t code, const Rect& w)
 {
-    Cut c;
     if (code & (kTop | kBottom)) {
         const double y = code & kTop ? w.ymax : w.ymin;
-        c = {code & kTop ? 'T' : 'B', code & kTop ? kTop : kBottom, {a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}, {}};
-        if (withFormula) c.formula = cutFormula("x", a.x, b.x, y, a.y, b.y);
-    } else {
-        const double x = code & kRight ? w.xmax : w.xmin;
-        c = {code & kRight ? 'R' : 'L', code & kRight ? kRight : kLeft, {x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}, {}};
-        if (withFormula) c.formula = cutFormula("y", a.y, b.y, x, a.x, b.x);
+        return {
+            code & kTop ? 'T' : 'B', code & kTop ? kTop : kBottom, {a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}};
     }
-    return c;
+    const double x = code & kRight ? w.xmax : w.xmin;
+    return {
+        code & kRight ? 'R' : 'L', code & kRight ? kRight : kLeft, {x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}};
+}
+
+// cutAtEdge's formula with the numbers in, read from a = P1 to b = P2 whichever moves.
+std::string cutFormulaFor(const Cut& c, Vec2 a, Vec2 b)
+{
+    if (c.edge == 'T' || c.edge == 'B') return cutFormula("x", a.x, b.x, c.at.y, a.y, b.y);
+    return cutFormula("y", a.y, b.y, c.at.x, a.x, b.x);
 }
 
 std::uint8_t axisOf(std::uint8_t edgeBit) { return edgeBit & kAxisY ? kAxisY : kAxisX; }
@@ -164,8 +175,9 @@ std::uint8_t axisOf(std::uint8_t edgeBit) { return edgeBit & kAxisY ? kAxisY : k
 // What rounding did to a cut point, and what was done about it.
 struct Snap {
     Vec2 at;
-    char edge = 0;      // the edge it was set onto; 0 when it needed none
-    double by = 0;      // how far outside rounding had left it
+    std::uint8_t code = 0; // the code before any snap
+    char edge = 0;         // the edge it was set onto; 0 when it needed none
+    double by = 0;         // how far outside rounding had left it
 };
 
 // An endpoint cut on an axis before lies on that axis's edge line and moves towards the other
@@ -174,12 +186,12 @@ struct Snap {
 // edge and the AND test rejects the segment (leave it). So no endpoint is cut twice on one axis.
 Snap snapToCutAxes(Vec2 p, std::uint8_t code, std::uint8_t cutAxes, std::uint8_t otherCode, const Rect& w)
 {
-    Snap s{p};
+    Snap s{p, code};
     const std::uint8_t stray = code & cutAxes & ~otherCode;
-    if (stray & kTop) s = {{p.x, w.ymax}, 'T', p.y - w.ymax};
-    if (stray & kBottom) s = {{p.x, w.ymin}, 'B', w.ymin - p.y};
-    if (stray & kRight) s = {{w.xmax, s.at.y}, 'R', p.x - w.xmax};
-    if (stray & kLeft) s = {{w.xmin, s.at.y}, 'L', w.xmin - p.x};
+    if (stray & kTop) s = {{p.x, w.ymax}, code, 'T', p.y - w.ymax};
+    if (stray & kBottom) s = {{p.x, w.ymin}, code, 'B', w.ymin - p.y};
+    if (stray & kRight) s = {{w.xmax, s.at.y}, code, 'R', p.x - w.xmax};
+    if (stray & kLeft) s = {{w.xmin, s.at.y}, code, 'L', w.xmin - p.x};
     return s;
 }
 
@@ -199,18 +211,9 @@ std::optional<std::pair<char, double>> roundingOvershoot(Vec2 p, std::uint8_t co
     return past;
 }
 
-// What every step of one segment's walk shares.
-struct Walk {
-    Recorder& rec;
-    const Rect& w;
-    int segment;
-    std::string segNo, id;
-    Vec2 given1, given2;
-};
-
 // Cut k as a step: the kept part, the formula in numbers, the new code, and any snap.
-void cutStep(const Walk& t, int k, bool first, const Cut& cut, const Snap& snap, Vec2 p1, Vec2 p2, std::uint8_t c1,
-             std::uint8_t c2)
+void cutStep(const Walk& t, int k, bool first, const Cut& cut, const Snap& snap, std::array<Vec2, 2> before, Vec2 p1,
+             Vec2 p2, std::uint8_t c1, std::uint8_t c2)
 {
     Recorder& rec = t.rec;
     const std::string ks = std::to_string(k), edge(1, cut.edge);
@@ -223,7 +226,7 @@ void cutStep(const Walk& t, int k, bool first, const Cut& cut, const Snap& snap,
     rec.points("clipped", kept, Shape::Polyline, Role::Subject);
     endpointMarkers(rec, "endpoints", p1, c1, p2, c2, p1 != t.given1, p2 != t.given2);
     const bool alongX = cut.edge == 'T' || cut.edge == 'B';
-    rec.scalar(alongX ? "x_new" : "y_new", alongX ? cut.at.x : cut.at.y, cut.formula);
+    rec.scalar(alongX ? "x_new" : "y_new", alongX ? cut.at.x : cut.at.y, cutFormulaFor(cut, before[0], before[1]));
     const Vec2 q = first ? p1 : p2;
     const std::int64_t endpoint = first ? 1 : 2;
     rec.decision("intersect",
@@ -235,8 +238,10 @@ void cutStep(const Walk& t, int k, bool first, const Cut& cut, const Snap& snap,
                   {"code", outcodeBits(first ? c1 : c2)}},
                  "moved");
     if (const auto hair = roundingOvershoot(q, first ? c1 : c2, t.w, t.given1, t.given2))
-        rec.decision("hair", {{"endpoint", endpoint}, {"edge", std::string(1, hair->first)}, {"by", scientificNumber(hair->second)}},
-                     "cut_again");
+        rec.decision(
+            "hair",
+            {{"endpoint", endpoint}, {"edge", std::string(1, hair->first)}, {"by", scientificNumber(hair->second)}},
+            "cut_again");
     if (snap.edge)
         rec.decision("snap",
                      {{"endpoint", endpoint}, {"edge", std::string(1, snap.edge)}, {"by", scientificNumber(snap.by)}},
@@ -259,8 +264,7 @@ void resultStep(const Walk& t, const ClipResult& r)
         const std::array<Vec2, 2> all = {t.given1, t.given2};
         t.rec.points("discarded", all, Shape::Polyline, Role::Discarded);
     }
-    t.rec.segment(
-        SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(t.segment)}}, r.visible, r.a, r.b});
+    t.rec.segment(SegmentRecord{"clipped", {{"segment", static_cast<std::int64_t>(t.segment)}}, r.visible, r.a, r.b});
 }
 
 // The region of each endpoint, its four bits in the order T B R L.
@@ -299,10 +303,10 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
         rec->beginGroup(t->id);
         outcodesStep(*t, c1, c2);
     }
-    const std::string& segNo = t ? t->segNo : std::string();
+    const Walk* walk = t ? &*t : nullptr;
 
     // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else undecided.
-    r.verdict = testCodes(rec, segment, c1, c2, true, segNo, w, p1, p2);
+    r.verdict = testCodes(walk, c1, c2, true, p1, p2);
     if (rec) {
         rec->decision(
             "outcode",
@@ -316,17 +320,19 @@ ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segme
     std::uint8_t cutAxes1 = 0, cutAxes2 = 0;
     while (now == OutcodeVerdict::Partial && r.intersections < kMaxCuts) {
         const bool first = c1 != 0;
-        Vec2& p = first ? p1 : p2;
-        std::uint8_t& c = first ? c1 : c2;
+        const std::array<Vec2, 2> before = {p1, p2};
+        const Cut cut = cutAtEdge(p1, p2, first ? c1 : c2, w);
         std::uint8_t& cutAxes = first ? cutAxes1 : cutAxes2;
-        const Cut cut = cutAtEdge(p1, p2, c, w, rec != nullptr);
         cutAxes |= axisOf(cut.bit);
         const Snap snap = snapToCutAxes(cut.at, outcode(cut.at, w), cutAxes, first ? c2 : c1, w);
-        p = snap.at;
-        c = outcode(p, w);
+        const std::uint8_t code = snap.edge ? outcode(snap.at, w) : snap.code;
+        if (first)
+            p1 = snap.at, c1 = code;
+        else
+            p2 = snap.at, c2 = code;
         ++r.intersections;
-        if (t) cutStep(*t, r.intersections, first, cut, snap, p1, p2, c1, c2);
-        now = testCodes(rec, segment, c1, c2, false, segNo, w, p1, p2);
+        if (t) cutStep(*t, r.intersections, first, cut, snap, before, p1, p2, c1, c2);
+        now = testCodes(walk, c1, c2, false, p1, p2);
     }
     // Unreachable by snapToCutAxes's argument; kept so that no input can ever loop.
     if (now == OutcodeVerdict::Partial) now = OutcodeVerdict::Outside;

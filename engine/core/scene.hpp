@@ -38,7 +38,7 @@ using Scene = std::variant<NoScene, ClipScene, ZoomScene>;
 // coordinate differences is at most about 4e24) and its walk stays a walk a class can follow;
 // a scene file past them is refused, naming the limit, and a drag stops at them.
 struct SceneLimits {
-    static constexpr double maxCoordinate = 1e12;    // |x|, |y| of every point
+    static constexpr double maxCoordinate = 1e12;     // |x|, |y| of every point
     static constexpr double minRelativeExtent = 1e-9; // a rectangle's width and height, of max(1, |its coordinates|)
     static constexpr std::size_t maxSegments = 1000;  // L02: about five steps each
     static constexpr std::size_t maxZooms = 100;      // L03: one step each
