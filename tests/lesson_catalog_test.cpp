@@ -258,9 +258,63 @@ TEST(LessonCatalog, FolderWithoutLessons)
     QTemporaryDir dir;
     const LessonCatalog c = loadLessonCatalog(dir.path());
     EXPECT_TRUE(c.lessons.empty());
-    EXPECT_EQ(c.problems.size(), 1);
+    ASSERT_EQ(c.problems.size(), 1);
+    EXPECT_EQ(c.problems[0].text(),
+              dir.path() + QStringLiteral(": holds no lesson folder (a folder with a lesson.json)"));
     const LessonCatalog none = loadLessonCatalog(dir.path() + QStringLiteral("/nowhere"));
-    EXPECT_EQ(none.problems.size(), 1);
+    ASSERT_EQ(none.problems.size(), 1);
+    EXPECT_EQ(none.problems[0].text(), dir.path() + QStringLiteral("/nowhere: no such folder"));
+    const LessonCatalog file = loadLessonCatalog(QStringLiteral(CGSTEP_SOURCE_DIR "/README.md"));
+    ASSERT_EQ(file.problems.size(), 1);
+    EXPECT_EQ(file.problems[0].text(), QStringLiteral(CGSTEP_SOURCE_DIR "/README.md: is not a folder"));
+}
+
+TEST(LessonCatalog, FolderWithoutLessonJsonIsAProblem)
+{
+    QTemporaryDir dir;
+    copyL01(dir.path(), QStringLiteral("L01"));
+    QDir().mkpath(dir.filePath(QStringLiteral("notes")));
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    ASSERT_EQ(c.lessons.size(), 1u);
+    ASSERT_EQ(c.problems.size(), 1) << all(c.problems);
+    EXPECT_EQ(c.problems[0].text(),
+              dir.path() + QStringLiteral("/notes/lesson.json: is missing (every lesson folder needs one)"));
+    ASSERT_EQ(c.refused.size(), 1u);
+    EXPECT_EQ(c.refused[0].folder, dir.path() + QStringLiteral("/notes"));
+    EXPECT_TRUE(c.refused[0].id.isEmpty());
+}
+
+TEST(LessonCatalog, RefusedLessonsAreRemembered)
+{
+    QTemporaryDir dir;
+    // One whose id is read, with two problems: its folder's name does not matter then...
+    const QString twice = copyL01(dir.path(), QStringLiteral("K01"));
+    QString en = readAll(twice + QStringLiteral("/en.md"));
+    writeAll(twice + QStringLiteral("/en.md"), en.replace(QStringLiteral("{#rotate}"), QStringLiteral("{#rotation}")));
+    // ...and one whose id cannot be read (a JSON syntax error): it goes by its folder's name.
+    const QString unread = copyL01(dir.path(), QStringLiteral("L01-transforms-2d"));
+    QString json = readAll(unread + QStringLiteral("/lesson.json"));
+    writeAll(unread + QStringLiteral("/lesson.json"),
+             json.replace(QStringLiteral("\"id\": \"L01\","), QStringLiteral("\"id\": \"L01\"")));
+    const LessonCatalog c = loadLessonCatalog(dir.path());
+    EXPECT_TRUE(c.lessons.empty());
+    ASSERT_EQ(c.refused.size(), 2u) << all(c.problems);
+    ASSERT_EQ(c.problems.size(), 3) << all(c.problems);
+    const RefusedLesson& read = c.refused[0];
+    EXPECT_EQ(read.id, QStringLiteral("L01"));
+    EXPECT_EQ(read.folder, twice);
+    EXPECT_EQ(read.problemCount, 2); // {#rotation} is no step, and then en.md has no {#rotate}
+    EXPECT_EQ(read.problem.text(), c.problems[0].text());
+    const RefusedLesson& notRead = c.refused[1];
+    EXPECT_TRUE(notRead.id.isEmpty());
+    EXPECT_EQ(notRead.folder, unread);
+    EXPECT_EQ(notRead.problemCount, 1);
+    EXPECT_EQ(notRead.problem.text(), unread + QStringLiteral("/lesson.json:3: JSON syntax: unterminated object"));
+    // By id when it was read, else by the folder's name: ID or ID-something.
+    EXPECT_EQ(c.findRefused(QStringLiteral("l01")), &read);
+    EXPECT_EQ(c.findRefused(QStringLiteral("K01")), nullptr);
+    EXPECT_EQ(c.findRefused(QStringLiteral("L01-transforms-2d")), &notRead);
+    EXPECT_EQ(c.findRefused(QStringLiteral("L01-trans")), nullptr);
 }
 
 } // namespace cgstep

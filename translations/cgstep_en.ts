@@ -98,6 +98,18 @@
         <source>the first line must be the lesson&apos;s title, &quot;# Title&quot;</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>is not a folder</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot be read (permission denied)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is missing (every lesson folder needs one)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SceneFile</name>

@@ -98,6 +98,18 @@
         <source>the first line must be the lesson&apos;s title, &quot;# Title&quot;</source>
         <translation>บรรทัดแรกต้องเป็นชื่อบทเรียนในรูป &quot;# ชื่อบทเรียน&quot;</translation>
     </message>
+    <message>
+        <source>is not a folder</source>
+        <translation>ไม่ใช่โฟลเดอร์</translation>
+    </message>
+    <message>
+        <source>cannot be read (permission denied)</source>
+        <translation>อ่านไม่ได้ (ไม่มีสิทธิ์อ่าน)</translation>
+    </message>
+    <message>
+        <source>is missing (every lesson folder needs one)</source>
+        <translation>ไม่มีไฟล์นี้ (ทุกโฟลเดอร์บทเรียนต้องมี)</translation>
+    </message>
 </context>
 <context>
     <name>SceneFile</name>

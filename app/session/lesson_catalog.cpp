@@ -7,6 +7,7 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -238,24 +239,54 @@ QStringList LessonCatalog::ids() const
     return out;
 }
 
+const RefusedLesson* LessonCatalog::findRefused(const QString& id) const
+{
+    for (const RefusedLesson& r : refused) {
+        const QString name = QFileInfo(r.folder).fileName();
+        if (r.id.isEmpty()
+                ? name.compare(id, Qt::CaseInsensitive) == 0 || name.startsWith(id + u'-', Qt::CaseInsensitive)
+                : r.id.compare(id, Qt::CaseInsensitive) == 0)
+            return &r;
+    }
+    return nullptr;
+}
+
+namespace {
+
+// Why `root` cannot be read as a folder of lessons, or nothing when it can.
+QString rootProblem(const QString& root)
+{
+    const QFileInfo info(root);
+    if (!info.exists()) return LoaderText::tr("no such folder");
+    if (!info.isDir()) return LoaderText::tr("is not a folder");
+    if (!QDir(root).isReadable()) return LoaderText::tr("cannot be read (permission denied)");
+    return {};
+}
+
+} // namespace
+
 LessonCatalog loadLessonCatalog(const QString& root)
 {
     LessonCatalog catalog;
-    QDir dir(root);
-    if (!dir.exists()) {
-        catalog.problems.append({root, 0, LoaderText::tr("no such folder")});
+    if (const QString problem = rootProblem(root); !problem.isEmpty()) {
+        catalog.problems.append({root, 0, problem});
         return catalog;
     }
+    const QDir dir(root);
     const QStringList folders = dir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
     for (const QString& name : folders) {
         const QString folder = dir.filePath(name);
-        if (!QFile::exists(QDir(folder).filePath(kLessonJson))) continue;
+        const qsizetype before = catalog.problems.size();
         Lesson lesson;
-        LessonReader reader(folder, catalog.problems);
-        if (!reader.read(lesson)) continue;
-        if (catalog.find(lesson.id)) {
+        if (!QFile::exists(QDir(folder).filePath(kLessonJson)))
+            catalog.problems.append(
+                {QDir(folder).filePath(kLessonJson), 0, LoaderText::tr("is missing (every lesson folder needs one)")});
+        else if (LessonReader(folder, catalog.problems).read(lesson) && catalog.find(lesson.id))
             catalog.problems.append({QDir(folder).filePath(kLessonJson), 0,
                                      LoaderText::tr("lesson %1 is already loaded from another folder").arg(lesson.id)});
+        if (catalog.problems.size() > before) {
+            catalog.refused.push_back(
+                {lesson.id, folder, catalog.problems[before], static_cast<int>(catalog.problems.size() - before)});
             continue;
         }
         catalog.lessons.push_back(std::move(lesson));

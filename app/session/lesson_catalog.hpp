@@ -1,6 +1,7 @@
 // The lessons found under a folder (the built-in :/lessons, or --lessons DIR): each one's
 // engine program, its words in every language and the parameters each step shows. A broken
-// lesson is left out with problems that name file and line; the others still load.
+// lesson is left out with problems that name file and line, and remembered as refused (so that
+// asking for it can say why); the others still load.
 #pragma once
 
 #include "core/program.hpp"
@@ -40,14 +41,27 @@ struct LessonProblem {
     QString text() const; // "file:line: message"
 };
 
+// A lesson folder that was left out: the id its lesson.json gives (empty when none could be
+// read), the folder, and its first problem of `problemCount`.
+struct RefusedLesson {
+    QString id;
+    QString folder;
+    LessonProblem problem;
+    int problemCount = 0;
+};
+
 struct LessonCatalog {
     std::vector<Lesson> lessons; // in lesson-id order
     QList<LessonProblem> problems;
+    std::vector<RefusedLesson> refused; // in folder-name order
     const Lesson* find(const QString& id) const;
+    // The refused lesson with this id; for one whose id could not be read, the folder named
+    // ID or ID-something ("L01-transforms-2d").
+    const RefusedLesson* findRefused(const QString& id) const;
     QStringList ids() const;
 };
 
-// Reads every folder of `root` that holds a lesson.json.
+// Reads every folder of `root`; a folder without a lesson.json is a problem.
 LessonCatalog loadLessonCatalog(const QString& root = QStringLiteral(":/lessons"));
 
 } // namespace cgstep
