@@ -3,6 +3,7 @@
 # cli; includes are rooted here ("views/plane_view.hpp").
 add_library(cgstep_app STATIC
   cli/cli.cpp
+  cli/cli_checks.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
   panels/matrix_grid.cpp

@@ -1,5 +1,6 @@
 #include "cli/cli.hpp"
 
+#include "cli/cli_checks.hpp"
 #include "cli/trace_json.hpp"
 #include "cli/trace_text.hpp"
 #include "session/language.hpp"
@@ -35,17 +36,28 @@ namespace {
 constexpr int kBadInput = 2;
 
 // Options that take a value, so that the command word can be found before Qt starts.
-const QStringList kValueOptions = {"--lessons", "--lang", "--lesson", "--step", "--set",
-                                   "--scene",   "--out",  "--size",   "--scale"};
+const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--step", "--set",
+                                       "--scene",   "--out",  "--size",   "--scale"};
 const QStringList kCommands = {"lessons", "trace", "export"};
 
 void printOut(const QString& s) { std::fputs(s.toUtf8().constData(), stdout); }
-void printErr(const QString& s) { std::fputs(s.toUtf8().constData(), stderr); }
+
+void printLine(const char* prefix, const QString& message)
+{
+    std::fputs((QLatin1String(prefix) + message + u'\n').toUtf8().constData(), stderr);
+}
 
 int fail(const QString& message)
 {
-    printErr(QStringLiteral("cgstep: ") + message + u'\n');
+    printLine("cgstep: ", message);
     return kBadInput;
+}
+
+LessonCatalog loadCatalog(const Options& o)
+{
+    LessonCatalog c = loadLessonCatalog(o.lessonsRoot());
+    for (const LessonProblem& p : c.problems) printLine("cgstep: ", p.text());
+    return c;
 }
 
 // The first argument that is neither an option nor an option's value.
@@ -54,7 +66,7 @@ QString commandWord(int argc, char** argv)
     for (int i = 1; i < argc; ++i) {
         const QString a = QString::fromLocal8Bit(argv[i]);
         if (a.startsWith(u'-')) {
-            if (kValueOptions.contains(a)) ++i;
+            if (kValueOptionNames.contains(a)) ++i;
             continue;
         }
         return a;
@@ -97,59 +109,6 @@ QString usage()
         "Errors in the input print one line and exit with code 2.\n");
 }
 
-struct Options {
-    QCommandLineParser parser;
-    QCommandLineOption lessons{QStringLiteral("lessons"), {}, QStringLiteral("DIR")};
-    QCommandLineOption lang{QStringLiteral("lang"), {}, QStringLiteral("LANG")};
-    QCommandLineOption lesson{QStringLiteral("lesson"), {}, QStringLiteral("ID")};
-    QCommandLineOption step{QStringLiteral("step"), {}, QStringLiteral("STEP")};
-    QCommandLineOption set{QStringLiteral("set"), {}, QStringLiteral("NAME=VALUE")};
-    QCommandLineOption scene{QStringLiteral("scene"), {}, QStringLiteral("FILE")};
-    QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
-    QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
-    QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
-    QCommandLineOption json{QStringLiteral("json")};
-    QCommandLineOption presentation{QStringLiteral("presentation")};
-    QCommandLineOption measure{QStringLiteral("measure-startup")};
-    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
-    QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};
-
-    Options()
-    {
-        parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-        parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, json, presentation, measure, help, version});
-    }
-};
-
-QString describeRange(const cg::ParamSpec& p)
-{
-    if (p.kind == cg::ParamKind::Choice) {
-        QStringList ids;
-        for (const auto& c : p.choices) ids << QString::fromStdString(c);
-        return QStringLiteral("one of %1").arg(ids.join(QStringLiteral(", ")));
-    }
-    if (p.kind == cg::ParamKind::Integer)
-        return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
-    return QStringLiteral("%1 to %2%3")
-        .arg(formatNumber(p.min), formatNumber(p.max),
-             p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
-}
-
-QStringList paramNames(const cg::LessonProgram& program)
-{
-    QStringList out;
-    for (const auto& p : program.params()) out << QString::fromStdString(p.name);
-    return out;
-}
-
-LessonCatalog loadCatalog(const Options& o)
-{
-    LessonCatalog c =
-        loadLessonCatalog(o.parser.isSet(o.lessons) ? o.parser.value(o.lessons) : QStringLiteral(":/lessons"));
-    for (const LessonProblem& p : c.problems) printErr(QStringLiteral("cgstep: ") + p.text() + u'\n');
-    return c;
-}
-
 // The step index for STEP (a number from 1 or an id), or −1 with *error set.
 int stepIndex(const LessonSession& s, const QString& step, QString* error)
 {
@@ -181,7 +140,6 @@ int runLessons(const Options& o)
 {
     const LessonCatalog catalog = loadCatalog(o);
     const QString lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
-    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
     for (const Lesson& l : catalog.lessons) printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
     return 0;
 }
@@ -211,15 +169,6 @@ int runTrace(const Options& o, const QStringList& args)
     return 0;
 }
 
-bool parseSize(const QString& s, QSize* size)
-{
-    static const QRegularExpression re(QStringLiteral("^(\\d{2,5})[xX](\\d{2,5})$"));
-    const auto m = re.match(s);
-    if (!m.hasMatch()) return false;
-    *size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
-    return size->width() >= 320 && size->height() >= 240 && size->width() <= 8000 && size->height() <= 8000;
-}
-
 void setUpApplicationLook(QApplication& app)
 {
     // A Latin family first and Thai ones after it, so that both scripts look the same everywhere.
@@ -230,45 +179,38 @@ void setUpApplicationLook(QApplication& app)
     app.setFont(f);
 }
 
-int runExport(QApplication& app, const Options& o, const QStringList& args)
+// The lessons `export` writes: one, or all of them.
+std::optional<std::vector<const Lesson*>> exportedLessons(const LessonCatalog& catalog, const QString& which,
+                                                          QString* error)
+{
+    std::vector<const Lesson*> lessons;
+    if (which != QLatin1String("all")) {
+        if (const Lesson* l = findLessonOrExplain(catalog, which, error)) return {{l}};
+        return std::nullopt;
+    }
+    for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
+    return lessons;
+}
+
+// `opt` holds the checked --out, --lang, --size, --scale and --presentation.
+int runExport(QApplication& app, const Options& o, const QStringList& args, const ExportOptions& opt)
 {
     setUpApplicationLook(app);
     if (args.size() < 2)
         return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
     if (args.size() > 2) return fail(QStringLiteral("export takes one lesson or 'all'; unexpected '%1'").arg(args[2]));
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
-    ExportOptions opt;
-    opt.outDir = o.parser.value(o.out);
-    opt.presentation = o.parser.isSet(o.presentation);
-    opt.lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
-    if (!Language::isKnown(opt.lang))
-        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
-    if (o.parser.isSet(o.size) && !parseSize(o.parser.value(o.size), &opt.size))
-        return fail(QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)")
-                        .arg(o.parser.value(o.size)));
-    if (o.parser.isSet(o.scale)) {
-        bool ok = false;
-        opt.scale = o.parser.value(o.scale).toDouble(&ok);
-        if (!ok || !(opt.scale >= 0.5 && opt.scale <= 4))
-            return fail(QStringLiteral("--scale '%1' is not a number from 0.5 to 4").arg(o.parser.value(o.scale)));
-    }
     const LessonCatalog catalog = loadCatalog(o);
-    std::vector<const Lesson*> lessons;
     QString error;
-    if (args[1] == QLatin1String("all")) {
-        for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
-    } else if (const Lesson* l = findLessonOrExplain(catalog, args[1], &error)) {
-        lessons.push_back(l);
-    } else {
-        return fail(error);
-    }
+    const auto lessons = exportedLessons(catalog, args[1], &error);
+    if (!lessons) return fail(error);
     std::optional<cg::Params> params;
     std::optional<cg::Scene> scene;
-    if (lessons.size() == 1) {
+    if (lessons->size() == 1) {
         // Only what is given: the lesson opens at its defaults, and each change runs it again.
-        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error)))
+        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons->front(), o.parser.values(o.set), &error)))
             return fail(error);
-        if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
+        if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons->front(), &error))) return fail(error);
     } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
         return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
     }
@@ -280,13 +222,13 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
     window.resize(opt.size);
     window.show();
     int total = 0;
-    for (const Lesson* l : lessons) {
+    for (const Lesson* l : *lessons) {
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
         if (scene) window.session()->setScene(*scene);
         QStringList warnings;
         const QStringList files = exportLessonSteps(window, *l, opt, &error, &warnings);
-        for (const QString& w : warnings) printErr(QStringLiteral("cgstep: warning: ") + w + u'\n');
+        for (const QString& w : warnings) printLine("cgstep: warning: ", w);
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
         printOut(QStringLiteral("%1: %2 screenshots in %3\n")
@@ -305,6 +247,31 @@ QString initialLanguage(const Options& o, QSettings* settings)
     return QLocale::system().language() == QLocale::Thai ? QStringLiteral("th") : QStringLiteral("en");
 }
 
+// What the window opens on: the lesson of --lesson, with --set and --scene checked against it.
+struct WindowStart {
+    const Lesson* lesson = nullptr;
+    std::optional<cg::Params> params;
+    std::optional<cg::Scene> scene;
+};
+
+std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& catalog, QString* error)
+{
+    WindowStart w;
+    if (o.parser.isSet(o.lesson))
+        w.lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), error);
+    else if (o.parser.isSet(o.set))
+        *error = QStringLiteral("--set needs --lesson ID to say whose parameters they are");
+    else if (o.parser.isSet(o.scene))
+        *error = QStringLiteral("--scene needs --lesson ID to say whose scene it is");
+    else if (o.parser.isSet(o.step))
+        *error = QStringLiteral("--step needs --lesson ID");
+    if (!error->isEmpty()) return std::nullopt;
+    if (w.lesson && o.parser.isSet(o.set) && !(w.params = parseSettings(*w.lesson, o.parser.values(o.set), error)))
+        return std::nullopt;
+    if (w.lesson && o.parser.isSet(o.scene) && !(w.scene = sceneOption(o, *w.lesson, error))) return std::nullopt;
+    return w;
+}
+
 int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
 {
     setUpApplicationLook(app);
@@ -316,31 +283,18 @@ int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
     else
         settings = std::make_unique<QSettings>();
     const QString lang = initialLanguage(o, settings.get());
-    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
-
+    if (!Language::isKnown(lang))
+        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
     QString error;
-    const Lesson* lesson = nullptr;
-    if (o.parser.isSet(o.lesson) && !(lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), &error)))
-        return fail(error);
-    std::optional<cg::Params> params;
-    if (o.parser.isSet(o.set)) {
-        if (!lesson) return fail(QStringLiteral("--set needs --lesson ID to say whose parameters they are"));
-        if (!(params = parseSettings(*lesson, o.parser.values(o.set), &error))) return fail(error);
-    }
-
-    std::optional<cg::Scene> scene;
-    if (o.parser.isSet(o.scene)) {
-        if (!lesson) return fail(QStringLiteral("--scene needs --lesson ID to say whose scene it is"));
-        if (!(scene = sceneOption(o, *lesson, &error))) return fail(error);
-    }
+    const auto start = windowStart(o, catalog, &error);
+    if (!start) return fail(error);
 
     Language::instance().set(lang);
     MainWindow window(&catalog, settings.get());
-    if (lesson) window.openLesson(lesson->id);
-    if (params) window.session()->setParams(*params);
-    if (scene) window.session()->setScene(*scene);
+    if (start->lesson) window.openLesson(start->lesson->id);
+    if (start->params) window.session()->setParams(*start->params);
+    if (start->scene) window.session()->setScene(*start->scene);
     if (o.parser.isSet(o.step)) {
-        if (!lesson) return fail(QStringLiteral("--step needs --lesson ID"));
         const int i = stepIndex(*window.session(), o.parser.value(o.step), &error);
         if (i < 0) return fail(error);
         window.session()->setStepIndex(i);
@@ -369,70 +323,18 @@ void quietOffscreenNoise(QtMsgType type, const QMessageLogContext& context, cons
         std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
 }
 
+// Qt warns on every start without XDG_RUNTIME_DIR (CI, ssh, cron); give it the folder it
+// would pick itself, so that stderr carries only what cgstep says.
+void giveQtARuntimeDir()
+{
+    if (!qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) return;
+    const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/runtime-" + QByteArray::number(getuid());
+    if (QDir().mkpath(QString::fromLocal8Bit(dir)) &&
+        QFile::setPermissions(QString::fromLocal8Bit(dir), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
+        qputenv("XDG_RUNTIME_DIR", dir);
+}
+
 } // namespace
-
-const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error)
-{
-    if (const Lesson* l = catalog.find(id)) return l;
-    *error = QStringLiteral("unknown lesson '%1' (lessons: %2)").arg(id, catalog.ids().join(QStringLiteral(", ")));
-    return nullptr;
-}
-
-std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error)
-{
-    const cg::LessonProgram& program = *lesson.program;
-    cg::Params given;
-    for (const QString& s : settings) {
-        const qsizetype eq = s.indexOf(u'=');
-        if (eq <= 0) {
-            *error = QStringLiteral("--set '%1' is not NAME=VALUE").arg(s);
-            return std::nullopt;
-        }
-        const QString name = s.left(eq).trimmed(), text = s.mid(eq + 1).trimmed();
-        const cg::ParamSpec* spec = program.param(name.toStdString());
-        if (!spec) {
-            *error = QStringLiteral("%1 has no parameter '%2' (parameters: %3)")
-                         .arg(lesson.id, name, paramNames(program).join(QStringLiteral(", ")));
-            return std::nullopt;
-        }
-        bool ok = false;
-        double v = text.toDouble(&ok); // C locale: a dot for decimals
-        if (spec->kind == cg::ParamKind::Choice) {
-            // A choice by its id ("hercules"); its index is accepted too.
-            const int i = program.choiceIndex(spec->name, text.toStdString());
-            if (i >= 0) v = i, ok = true;
-            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
-                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
-                             .arg(lesson.id, text, name, describeRange(*spec));
-                return std::nullopt;
-            }
-        }
-        if (!ok) {
-            *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
-                         .arg(lesson.id, text, name, describeRange(*spec));
-            return std::nullopt;
-        }
-        switch (program.check(spec->name, v)) {
-        case cg::ParamProblem::None: break;
-        case cg::ParamProblem::NotFinite:
-        case cg::ParamProblem::OutOfRange:
-        case cg::ParamProblem::NotAnInteger:
-        case cg::ParamProblem::Unknown:
-            *error = QStringLiteral("%1: %2 = %3 is out of range (accepted: %4)")
-                         .arg(lesson.id, name, text, describeRange(*spec));
-            return std::nullopt;
-        }
-        given[spec->name] = v;
-    }
-    const cg::Params all = program.withDefaults(given);
-    if (const auto o = program.breachedOrder(all)) {
-        *error = QStringLiteral("%1: %2 = %3 must be less than %4 = %5")
-                     .arg(lesson.id, QString::fromStdString(o->lower), formatNumber(all.at(o->lower)),
-                          QString::fromStdString(o->upper), formatNumber(all.at(o->upper)));
-        return std::nullopt;
-    }
-    return all;
-}
 
 int runMain(int argc, char** argv)
 {
@@ -458,8 +360,8 @@ int runMain(int argc, char** argv)
     if (!command.isEmpty() && !kCommands.contains(command))
         return fail(
             QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
-    if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
-        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang)));
+    ExportOptions exportOptions;
+    if (const QString refused = checkOptions(o, &exportOptions); !refused.isEmpty()) return fail(refused);
 
     // Without a window Qt must not look for a display: set before the application object exists.
     if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -469,14 +371,7 @@ int runMain(int argc, char** argv)
                                    "to write the screenshots instead: cgstep export L01 --out DIR"));
 
     previousHandler = qInstallMessageHandler(quietOffscreenNoise);
-    // Qt warns on every start without XDG_RUNTIME_DIR (CI, ssh, cron); give it the folder it
-    // would pick itself, so that stderr carries only what cgstep says.
-    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-        const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/runtime-" + QByteArray::number(getuid());
-        if (QDir().mkpath(QString::fromLocal8Bit(dir)) &&
-            QFile::setPermissions(QString::fromLocal8Bit(dir), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
-            qputenv("XDG_RUNTIME_DIR", dir);
-    }
+    giveQtARuntimeDir();
 
     std::unique_ptr<QCoreApplication> app;
     if (windowed || command == QLatin1String("export")) {
@@ -492,7 +387,8 @@ int runMain(int argc, char** argv)
     const QStringList args = o.parser.positionalArguments();
     if (command == QLatin1String("lessons")) return runLessons(o);
     if (command == QLatin1String("trace")) return runTrace(o, args);
-    if (command == QLatin1String("export")) return runExport(static_cast<QApplication&>(*app), o, args);
+    if (command == QLatin1String("export"))
+        return runExport(static_cast<QApplication&>(*app), o, args, exportOptions);
     return runWindow(static_cast<QApplication&>(*app), o, clock);
 }
 

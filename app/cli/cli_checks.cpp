@@ -1,0 +1,160 @@
+#include "cli/cli_checks.hpp"
+
+#include "cli/cli.hpp"
+#include "session/language.hpp"
+#include "session/number_format.hpp"
+
+#include <QRegularExpression>
+
+namespace cgstep {
+
+namespace {
+
+QString checkOut(const Options& o, ExportOptions* e)
+{
+    if (!o.parser.isSet(o.out)) return {};
+    e->outDir = o.parser.value(o.out);
+    return {};
+}
+
+QString checkSize(const Options& o, ExportOptions* e)
+{
+    if (!o.parser.isSet(o.size)) return {};
+    static const QRegularExpression re(QStringLiteral("^(\\d+)[xX](\\d+)$"));
+    const QString text = o.parser.value(o.size);
+    const auto m = re.match(text.trimmed());
+    const QString refused =
+        QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)").arg(text);
+    if (!m.hasMatch()) return refused;
+    const int w = m.captured(1).toInt(), h = m.captured(2).toInt(); // 0 when too long for an int
+    if (w < limits::kMinSize.width() || w > limits::kMaxSize.width() || h < limits::kMinSize.height() ||
+        h > limits::kMaxSize.height())
+        return refused;
+    e->size = QSize(w, h);
+    return {};
+}
+
+QString checkScale(const Options& o, ExportOptions* e)
+{
+    if (!o.parser.isSet(o.scale)) return {};
+    bool ok = false;
+    e->scale = o.parser.value(o.scale).toDouble(&ok);
+    if (!ok || !(e->scale >= limits::kMinScale && e->scale <= limits::kMaxScale))
+        return QStringLiteral("--scale '%1' is not a number from 0.5 to 4").arg(o.parser.value(o.scale));
+    return {};
+}
+
+} // namespace
+
+Options::Options()
+{
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    parser.addOptions(
+        {lessons, lang, lesson, step, set, scene, out, size, scale, json, presentation, measure, help, version});
+}
+
+QString Options::lessonsRoot() const
+{
+    return parser.isSet(lessons) ? parser.value(lessons) : QStringLiteral(":/lessons");
+}
+
+QString checkOptions(const Options& o, ExportOptions* e)
+{
+    if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
+        return QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang));
+    if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
+    e->presentation = o.parser.isSet(o.presentation);
+    for (auto check : {checkOut, checkSize, checkScale})
+        if (QString r = check(o, e); !r.isEmpty()) return r;
+    return {};
+}
+
+const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error)
+{
+    if (const Lesson* l = catalog.find(id)) return l;
+    *error = QStringLiteral("unknown lesson '%1' (lessons: %2)").arg(id, catalog.ids().join(QStringLiteral(", ")));
+    return nullptr;
+}
+
+namespace {
+
+QString describeRange(const cg::ParamSpec& p)
+{
+    if (p.kind == cg::ParamKind::Choice) {
+        QStringList ids;
+        for (const auto& c : p.choices) ids << QString::fromStdString(c);
+        return QStringLiteral("one of %1").arg(ids.join(QStringLiteral(", ")));
+    }
+    if (p.kind == cg::ParamKind::Integer)
+        return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
+    return QStringLiteral("%1 to %2%3")
+        .arg(formatNumber(p.min), formatNumber(p.max),
+             p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
+}
+
+QStringList paramNames(const cg::LessonProgram& program)
+{
+    QStringList out;
+    for (const auto& p : program.params()) out << QString::fromStdString(p.name);
+    return out;
+}
+
+} // namespace
+
+std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error)
+{
+    const cg::LessonProgram& program = *lesson.program;
+    cg::Params given;
+    for (const QString& s : settings) {
+        const qsizetype eq = s.indexOf(u'=');
+        if (eq <= 0) {
+            *error = QStringLiteral("--set '%1' is not NAME=VALUE").arg(s);
+            return std::nullopt;
+        }
+        const QString name = s.left(eq).trimmed(), text = s.mid(eq + 1).trimmed();
+        const cg::ParamSpec* spec = program.param(name.toStdString());
+        if (!spec) {
+            *error = QStringLiteral("%1 has no parameter '%2' (parameters: %3)")
+                         .arg(lesson.id, name, paramNames(program).join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+        bool ok = false;
+        double v = text.toDouble(&ok); // C locale: a dot for decimals
+        if (spec->kind == cg::ParamKind::Choice) {
+            // A choice by its id ("hercules"); its index is accepted too.
+            const int i = program.choiceIndex(spec->name, text.toStdString());
+            if (i >= 0) v = i, ok = true;
+            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
+                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
+                             .arg(lesson.id, text, name, describeRange(*spec));
+                return std::nullopt;
+            }
+        }
+        if (!ok) {
+            *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
+                         .arg(lesson.id, text, name, describeRange(*spec));
+            return std::nullopt;
+        }
+        switch (program.check(spec->name, v)) {
+        case cg::ParamProblem::None: break;
+        case cg::ParamProblem::NotFinite:
+        case cg::ParamProblem::OutOfRange:
+        case cg::ParamProblem::NotAnInteger:
+        case cg::ParamProblem::Unknown:
+            *error = QStringLiteral("%1: %2 = %3 is out of range (accepted: %4)")
+                         .arg(lesson.id, name, text, describeRange(*spec));
+            return std::nullopt;
+        }
+        given[spec->name] = v;
+    }
+    const cg::Params all = program.withDefaults(given);
+    if (const auto o = program.breachedOrder(all)) {
+        *error = QStringLiteral("%1: %2 = %3 must be less than %4 = %5")
+                     .arg(lesson.id, QString::fromStdString(o->lower), formatNumber(all.at(o->lower)),
+                          QString::fromStdString(o->upper), formatNumber(all.at(o->upper)));
+        return std::nullopt;
+    }
+    return all;
+}
+
+} // namespace cgstep

@@ -1,0 +1,46 @@
+// The command line's options and the checks of their values, all before any work starts. A
+// refusal is one line that names the value and what is accepted.
+#pragma once
+
+#include "session/lesson_catalog.hpp"
+#include "window/export.hpp"
+
+#include <QCommandLineParser>
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+namespace cgstep {
+
+struct Options {
+    QCommandLineParser parser;
+    QCommandLineOption lessons{QStringLiteral("lessons"), {}, QStringLiteral("DIR")};
+    QCommandLineOption lang{QStringLiteral("lang"), {}, QStringLiteral("LANG")};
+    QCommandLineOption lesson{QStringLiteral("lesson"), {}, QStringLiteral("ID")};
+    QCommandLineOption step{QStringLiteral("step"), {}, QStringLiteral("STEP")};
+    QCommandLineOption set{QStringLiteral("set"), {}, QStringLiteral("NAME=VALUE")};
+    QCommandLineOption scene{QStringLiteral("scene"), {}, QStringLiteral("FILE")};
+    QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
+    QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
+    QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
+    QCommandLineOption json{QStringLiteral("json")};
+    QCommandLineOption presentation{QStringLiteral("presentation")};
+    QCommandLineOption measure{QStringLiteral("measure-startup")};
+    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
+    QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};
+
+    Options();
+    QString lessonsRoot() const; // --lessons DIR, or the built-in :/lessons
+};
+
+// Limits of `export`: the window's size and the scale.
+namespace limits {
+constexpr QSize kMinSize{320, 240}, kMaxSize{8000, 8000};
+constexpr double kMinScale = 0.5, kMaxScale = 4;
+} // namespace limits
+
+// Checks every option's value that can be checked without a lesson (--lang, --out, --size and
+// --scale) and fills *exportOptions. Returns the refusal, or an empty string.
+QString checkOptions(const Options& o, ExportOptions* exportOptions);
+
+} // namespace cgstep
