@@ -1,5 +1,6 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
+#include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,13 +16,19 @@ struct Result {
     QString out, err;
 };
 
-Result cgstep(const QStringList& args)
+// How to run it: for the window, on the offscreen platform.
+struct How {
+    bool offscreen = false;
+};
+
+Result cgstep(const QStringList& args, const How& how = {})
 {
     QProcess p;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.remove(QStringLiteral("DISPLAY")); // the commands must never need one
     env.remove(QStringLiteral("WAYLAND_DISPLAY"));
     env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    if (how.offscreen) env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     p.setProcessEnvironment(env);
     p.start(QStringLiteral(CGSTEP_BINARY), args);
     EXPECT_TRUE(p.waitForFinished(60000)) << args.join(u' ').toStdString();
@@ -37,6 +44,16 @@ void expectRefused(const QStringList& args, const QStringList& mentions)
     EXPECT_EQ(r.code, 2) << what;
     EXPECT_EQ(r.err.count(u'\n'), 1) << what << "\n" << r.err.toStdString();
     for (const QString& m : mentions) EXPECT_TRUE(r.err.contains(m)) << what << ": " << r.err.toStdString();
+    EXPECT_TRUE(r.out.isEmpty()) << what;
+}
+
+// Bad input: exit code 2, nothing on stdout, and on stderr exactly `line` (with its newline).
+void expectLine(const QStringList& args, const QString& line, const How& how = {})
+{
+    const Result r = cgstep(args, how);
+    const std::string what = args.join(u' ').toStdString();
+    EXPECT_EQ(r.code, 2) << what;
+    EXPECT_EQ(r.err.toStdString(), line.toStdString()) << what;
     EXPECT_TRUE(r.out.isEmpty()) << what;
 }
 
@@ -109,15 +126,6 @@ TEST(Cli, ExportBadSize)
 }
 TEST(Cli, SceneForALessonWithoutOne) { expectRefused({"trace", "L01", "--scene", "s.json"}, {"L01", "scene"}); }
 TEST(Cli, WindowWithoutDisplaySaysSo) { expectRefused({}, {"display", "export"}); }
-
-TEST(Cli, BrokenLessonFolderIsReportedAndTheRestGoesOn)
-{
-    // A folder with no lessons at all: the problem is named, and listing still succeeds.
-    const Result r =
-        cgstep({QStringLiteral("lessons"), QStringLiteral("--lessons"), QStringLiteral("/nonexistent-folder")});
-    EXPECT_EQ(r.code, 0);
-    EXPECT_TRUE(r.err.contains(QStringLiteral("/nonexistent-folder"))) << r.err.toStdString();
-}
 
 namespace {
 
@@ -255,4 +263,143 @@ TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)
         }
     }
     EXPECT_GT(nulls, 0);
+}
+
+// --- Lesson folders (--lessons DIR): a run that needs a lesson fails on that lesson's problems.
+
+namespace {
+
+const QString kLessonSource = QStringLiteral(CGSTEP_SOURCE_DIR "/lessons");
+
+// A copy of a built-in lesson folder under `root`/`name`.
+QString copyLesson(const QString& from, const QString& root, const QString& name)
+{
+    const QString to = root + u'/' + name;
+    QDir().mkpath(to);
+    for (const QString& f : {QStringLiteral("lesson.json"), QStringLiteral("en.md"), QStringLiteral("th.md")})
+        EXPECT_TRUE(QFile::copy(kLessonSource + u'/' + from + u'/' + f, to + u'/' + f)) << f.toStdString();
+    return to;
+}
+
+// Replaces the first `from` in a file by `to`.
+void edit(const QString& path, const QString& from, const QString& to)
+{
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    QString text = QString::fromUtf8(f.readAll());
+    f.close();
+    const qsizetype at = text.indexOf(from);
+    ASSERT_GE(at, 0) << from.toStdString();
+    text.replace(at, from.size(), to);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    f.write(text.toUtf8());
+}
+
+} // namespace
+
+TEST(Cli, LessonsFolderThatDoesNotExist)
+{
+    const QString line = QStringLiteral(
+        "cgstep: --lessons '/nonexistent' does not exist (accepted: a folder that holds lesson folders)\n");
+    expectLine({"lessons", "--lessons", "/nonexistent"}, line);
+    expectLine({"trace", "L01", "--lessons", "/nonexistent"}, line);
+    expectLine({"export", "L01", "--out", "/tmp/unused", "--lessons", "/nonexistent"}, line);
+    expectLine({"--lessons", "/nonexistent"}, line, {.offscreen = true});
+}
+
+TEST(Cli, LessonsFolderThatIsAFile)
+{
+    expectLine({"lessons", "--lessons", CGSTEP_SOURCE_DIR "/README.md"},
+               QStringLiteral("cgstep: --lessons '" CGSTEP_SOURCE_DIR
+                              "/README.md' is not a folder (accepted: a folder that holds lesson folders)\n"));
+}
+
+TEST(Cli, LessonsFolderWithNoLessonFolder)
+{
+    QTemporaryDir dir;
+    const QString line =
+        QStringLiteral("cgstep: --lessons '%1' holds no lesson folder (a folder with a lesson.json)\n").arg(dir.path());
+    expectLine({"lessons", "--lessons", dir.path()}, line);
+    expectLine({"trace", "L01", "--lessons", dir.path()}, line);
+    expectLine({"export", "all", "--out", dir.path() + "/out", "--lessons", dir.path()}, line);
+    expectLine({"--lessons", dir.path()}, line, {.offscreen = true});
+}
+
+TEST(Cli, LessonsFolderWhoseOnlyLessonIsRefused)
+{
+    QTemporaryDir dir;
+    QDir().mkpath(dir.filePath("L01"));
+    expectLine(
+        {"lessons", "--lessons", dir.path()},
+        QStringLiteral("cgstep: --lessons '%1' has no lesson that loads (lessons refused: 1); the first problem: "
+                       "%1/L01/lesson.json: is missing (every lesson folder needs one)\n")
+            .arg(dir.path()));
+}
+
+TEST(Cli, BrokenLessonIsNamedFirstAndTheOthersStaySilent)
+{
+    QTemporaryDir dir;
+    const QString l01 =
+        copyLesson(QStringLiteral("L01-transforms-2d"), dir.path(), QStringLiteral("L01-transforms-2d"));
+    copyLesson(QStringLiteral("L02-clipping"), dir.path(), QStringLiteral("L02-clipping"));
+    edit(l01 + "/lesson.json", QStringLiteral("\"id\": \"L01\","), QStringLiteral("\"id\": \"L01\"")); // line 2
+    // The missing comma is noticed where the next field starts, line 3.
+    const QString refused =
+        QStringLiteral("lesson 'L01' is refused: %1/lesson.json:3: JSON syntax: unterminated object").arg(l01);
+    expectLine({"trace", "L01", "--lessons", dir.path()}, "cgstep: " + refused + "\n");
+    expectLine({"trace", "l01", "--json", "--lessons", dir.path()},
+               "cgstep: " + QString(refused).replace("'L01'", "'l01'") + "\n");
+    expectLine({"export", "L01", "--out", dir.path() + "/out", "--lessons", dir.path()}, "cgstep: " + refused + "\n");
+    // "all" needs every lesson; one whose id could not be read goes by its folder's name.
+    expectLine({"export", "all", "--out", dir.path() + "/out", "--lessons", dir.path()},
+               "cgstep: export all: " + QString(refused).replace("'L01'", "'L01-transforms-2d'") + "\n");
+    expectLine({"--lesson", "L01", "--lessons", dir.path()}, "cgstep: " + refused + "\n", {.offscreen = true});
+
+    // A run of another lesson says nothing of L01; the listing warns of it.
+    const Result other = cgstep({"trace", "L02", "--step", "1", "--lessons", dir.path()});
+    EXPECT_EQ(other.code, 0);
+    EXPECT_EQ(other.err.toStdString(), "");
+    const Result list = cgstep({"lessons", "--lessons", dir.path()});
+    EXPECT_EQ(list.code, 0);
+    EXPECT_TRUE(list.out.startsWith("L02  ")) << list.out.toStdString();
+    EXPECT_EQ(
+        list.err.toStdString(),
+        QStringLiteral("cgstep: warning: %1/lesson.json:3: JSON syntax: unterminated object\n").arg(l01).toStdString());
+}
+
+TEST(Cli, RefusedLessonWithSeveralProblemsCountsTheRest)
+{
+    QTemporaryDir dir;
+    const QString l01 = copyLesson(QStringLiteral("L01-transforms-2d"), dir.path(), QStringLiteral("L01"));
+    edit(l01 + "/th.md", QStringLiteral("{#rotate}"), QStringLiteral("{#rotation}"));
+    QFile th(l01 + "/th.md");
+    ASSERT_TRUE(th.open(QIODevice::ReadOnly));
+    int rotation = 0;
+    for (int n = 1; !th.atEnd(); ++n)
+        if (th.readLine().contains("{#rotation}")) rotation = n;
+    ASSERT_GT(rotation, 0);
+    // The unknown heading, then the Thai text that step rotate now lacks.
+    expectLine({"trace", "L01", "--lessons", dir.path()},
+               QStringLiteral("cgstep: lesson 'L01' is refused: %1/th.md:%2: {#rotation} is not a step of L01 "
+                              "(and 1 more; cgstep lessons --lessons '%3' lists them)\n")
+                   .arg(l01)
+                   .arg(rotation)
+                   .arg(dir.path()));
+}
+
+TEST(Cli, LessonFolderWithoutLessonJsonIsReported)
+{
+    QTemporaryDir dir;
+    copyLesson(QStringLiteral("L01-transforms-2d"), dir.path(), QStringLiteral("L01"));
+    QDir().mkpath(dir.filePath("L05"));
+    const Result list = cgstep({"lessons", "--lessons", dir.path()});
+    EXPECT_EQ(list.code, 0);
+    EXPECT_EQ(list.err.toStdString(),
+              QStringLiteral("cgstep: warning: %1/L05/lesson.json: is missing (every lesson folder needs one)\n")
+                  .arg(dir.path())
+                  .toStdString());
+    expectLine({"trace", "L05", "--lessons", dir.path()},
+               QStringLiteral("cgstep: lesson 'L05' is refused: %1/L05/lesson.json: is missing (every lesson folder "
+                              "needs one)\n")
+                   .arg(dir.path()));
 }

@@ -17,6 +17,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QFont>
 #include <QJsonDocument>
 #include <QLocale>
@@ -53,11 +54,9 @@ int fail(const QString& message)
     return kBadInput;
 }
 
-LessonCatalog loadCatalog(const Options& o)
+void warnAll(const QList<LessonProblem>& problems)
 {
-    LessonCatalog c = loadLessonCatalog(o.lessonsRoot());
-    for (const LessonProblem& p : c.problems) printLine("cgstep: ", p.text());
-    return c;
+    for (const LessonProblem& p : problems) printLine("cgstep: warning: ", p.text());
 }
 
 // The first argument that is neither an option nor an option's value.
@@ -136,21 +135,26 @@ std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QSt
     return readSceneFile(o.parser.value(o.scene), like, error);
 }
 
+// Listing is the command that reports a lesson folder's state: each refused lesson's problems
+// are warnings, and only a folder with no lesson at all is refused.
 int runLessons(const Options& o)
 {
-    const LessonCatalog catalog = loadCatalog(o);
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
+    if (catalog.lessons.empty()) return fail(noLessonText(catalog, o.lessonsRoot()));
+    warnAll(catalog.problems);
     const QString lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
     for (const Lesson& l : catalog.lessons) printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
     return 0;
 }
 
+// A run about one lesson fails on that lesson's problems and says nothing of the others'.
 int runTrace(const Options& o, const QStringList& args)
 {
     if (args.size() < 2) return fail(QStringLiteral("trace needs a lesson id, as in: cgstep trace L01 --json"));
-    if (args.size() > 2) return fail(QStringLiteral("trace takes one lesson; unexpected '%1'").arg(args[2]));
-    const LessonCatalog catalog = loadCatalog(o);
+    if (args.size() > 2) return fail(QStringLiteral("trace takes one lesson; unexpected %1").arg(quoted(args[2])));
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
-    const Lesson* lesson = findLessonOrExplain(catalog, args[1], &error);
+    const Lesson* lesson = findLessonOrExplain(catalog, args[1], o.lessonsRoot(), &error);
     if (!lesson) return fail(error);
     const auto params = parseSettings(*lesson, o.parser.values(o.set), &error);
     if (!params) return fail(error);
@@ -179,13 +183,23 @@ void setUpApplicationLook(QApplication& app)
     app.setFont(f);
 }
 
-// The lessons `export` writes: one, or all of them.
-std::optional<std::vector<const Lesson*>> exportedLessons(const LessonCatalog& catalog, const QString& which,
-                                                          QString* error)
+// The lessons `export` writes: one, or all of them; "all" needs every lesson folder to load.
+std::optional<std::vector<const Lesson*>> exportedLessons(const LessonCatalog& catalog, const Options& o,
+                                                          const QString& which, QString* error)
 {
     std::vector<const Lesson*> lessons;
     if (which != QLatin1String("all")) {
-        if (const Lesson* l = findLessonOrExplain(catalog, which, error)) return {{l}};
+        if (const Lesson* l = findLessonOrExplain(catalog, which, o.lessonsRoot(), error)) return {{l}};
+        return std::nullopt;
+    }
+    if (catalog.lessons.empty()) {
+        *error = noLessonText(catalog, o.lessonsRoot());
+        return std::nullopt;
+    }
+    if (!catalog.refused.empty()) {
+        const RefusedLesson& r = catalog.refused.front();
+        const QString id = r.id.isEmpty() ? QFileInfo(r.folder).fileName() : r.id;
+        *error = QStringLiteral("export all: ") + refusedLessonText(r, id, o.lessonsRoot());
         return std::nullopt;
     }
     for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
@@ -198,11 +212,12 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
     setUpApplicationLook(app);
     if (args.size() < 2)
         return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
-    if (args.size() > 2) return fail(QStringLiteral("export takes one lesson or 'all'; unexpected '%1'").arg(args[2]));
+    if (args.size() > 2)
+        return fail(QStringLiteral("export takes one lesson or 'all'; unexpected %1").arg(quoted(args[2])));
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
-    const LessonCatalog catalog = loadCatalog(o);
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
-    const auto lessons = exportedLessons(catalog, args[1], &error);
+    const auto lessons = exportedLessons(catalog, o, args[1], &error);
     if (!lessons) return fail(error);
     std::optional<cg::Params> params;
     std::optional<cg::Scene> scene;
@@ -257,8 +272,10 @@ struct WindowStart {
 std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& catalog, QString* error)
 {
     WindowStart w;
-    if (o.parser.isSet(o.lesson))
-        w.lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), error);
+    if (catalog.lessons.empty())
+        *error = noLessonText(catalog, o.lessonsRoot());
+    else if (o.parser.isSet(o.lesson))
+        w.lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), o.lessonsRoot(), error);
     else if (o.parser.isSet(o.set))
         *error = QStringLiteral("--set needs --lesson ID to say whose parameters they are");
     else if (o.parser.isSet(o.scene))
@@ -272,10 +289,11 @@ std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& ca
     return w;
 }
 
+// The window shows every lesson problem above the canvas; stderr has them as warnings.
 int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
 {
     setUpApplicationLook(app);
-    const LessonCatalog catalog = loadCatalog(o);
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     // Tests and lesson recorders point CGSTEP_SETTINGS at a file of their own.
     std::unique_ptr<QSettings> settings;
     if (const QString path = qEnvironmentVariable("CGSTEP_SETTINGS"); !path.isEmpty())
@@ -299,6 +317,7 @@ int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
         if (i < 0) return fail(error);
         window.session()->setStepIndex(i);
     }
+    warnAll(catalog.problems);
     window.showProblems(catalog.problems);
     if (o.parser.isSet(o.measure)) {
         QObject::connect(&window, &MainWindow::firstFramePainted, &app, [&clock] {
@@ -358,8 +377,8 @@ int runMain(int argc, char** argv)
         return 0;
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(
-            QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
+        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export; see cgstep --help)")
+                        .arg(quoted(command)));
     ExportOptions exportOptions;
     if (const QString refused = checkOptions(o, &exportOptions); !refused.isEmpty()) return fail(refused);
 

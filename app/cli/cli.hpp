@@ -20,7 +20,8 @@ struct Lesson;
 // nothing with *error set to one line naming the bad one and what is accepted.
 std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error);
 
-// The lesson with this id, or nothing with *error listing the ids there are.
-const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error);
+// The lesson with this id, or nothing with *error set: the lesson's first problem when it was
+// refused, else the ids there are. `root` is the folder the catalog was read from.
+const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, const QString& root, QString* error);
 
 } // namespace cgstep

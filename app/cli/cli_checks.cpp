@@ -4,11 +4,26 @@
 #include "session/language.hpp"
 #include "session/number_format.hpp"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QRegularExpression>
 
 namespace cgstep {
 
 namespace {
+
+const QString kFolderOfLessons = QStringLiteral("a folder that holds lesson folders");
+QString checkLessonsFolder(const Options& o)
+{
+    if (!o.parser.isSet(o.lessons)) return {};
+    const QString dir = o.parser.value(o.lessons);
+    const QFileInfo info(dir);
+    const QString fault = !info.exists()            ? QStringLiteral("does not exist")
+                          : !info.isDir()           ? QStringLiteral("is not a folder")
+                          : !QDir(dir).isReadable() ? QStringLiteral("cannot be read")
+                                                    : QString();
+    return fault.isEmpty() ? QString() : refusal(QStringLiteral("--lessons"), dir, fault, kFolderOfLessons);
+}
 
 QString checkOut(const Options& o, ExportOptions* e)
 {
@@ -58,8 +73,16 @@ QString Options::lessonsRoot() const
     return parser.isSet(lessons) ? parser.value(lessons) : QStringLiteral(":/lessons");
 }
 
+QString quoted(const QString& text) { return u'\'' + text + u'\''; }
+
+QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted)
+{
+    return QStringLiteral("%1 %2 %3 (accepted: %4)").arg(what, quoted(value), fault, accepted);
+}
+
 QString checkOptions(const Options& o, ExportOptions* e)
 {
+    if (QString r = checkLessonsFolder(o); !r.isEmpty()) return r;
     if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
         return QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang));
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
@@ -69,10 +92,36 @@ QString checkOptions(const Options& o, ExportOptions* e)
     return {};
 }
 
-const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error)
+QString refusedLessonText(const RefusedLesson& r, const QString& id, const QString& root)
+{
+    QString s = QStringLiteral("lesson %1 is refused: %2").arg(quoted(id), r.problem.text());
+    if (r.problemCount > 1)
+        s += QStringLiteral(" (and %1 more; cgstep lessons --lessons %2 lists them)")
+                 .arg(r.problemCount - 1)
+                 .arg(quoted(root));
+    return s;
+}
+
+QString noLessonText(const LessonCatalog& catalog, const QString& root)
+{
+    if (catalog.refused.empty()) // the folder's own problem: it holds no lesson folder
+        return QStringLiteral("--lessons %1 %2").arg(quoted(root), catalog.problems.value(0).message);
+    return QStringLiteral("--lessons %1 has no lesson that loads (lessons refused: %2); the first problem: %3")
+        .arg(quoted(root))
+        .arg(catalog.refused.size())
+        .arg(catalog.refused.front().problem.text());
+}
+
+const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, const QString& root, QString* error)
 {
     if (const Lesson* l = catalog.find(id)) return l;
-    *error = QStringLiteral("unknown lesson '%1' (lessons: %2)").arg(id, catalog.ids().join(QStringLiteral(", ")));
+    if (const RefusedLesson* r = catalog.findRefused(id))
+        *error = refusedLessonText(*r, id, root);
+    else if (catalog.lessons.empty())
+        *error = noLessonText(catalog, root);
+    else
+        *error =
+            QStringLiteral("unknown lesson %1 (lessons: %2)").arg(quoted(id), catalog.ids().join(QStringLiteral(", ")));
     return nullptr;
 }
 

@@ -39,8 +39,19 @@ constexpr QSize kMinSize{320, 240}, kMaxSize{8000, 8000};
 constexpr double kMinScale = 0.5, kMaxScale = 4;
 } // namespace limits
 
-// Checks every option's value that can be checked without a lesson (--lang, --out, --size and
-// --scale) and fills *exportOptions. Returns the refusal, or an empty string.
+// User text in a message: 'text'.
+QString quoted(const QString& text);
+// The one shape of a refused value: "WHAT 'VALUE' FAULT (accepted: ACCEPTED)".
+QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted);
+
+// Checks every option's value that can be checked without a lesson (--lang, --lessons, --out,
+// --size and --scale) and fills *exportOptions.
+// Returns the refusal, or an empty string.
 QString checkOptions(const Options& o, ExportOptions* exportOptions);
+
+// Refusals about the lessons: lesson `id` was refused (its first problem), the catalog has no
+// lesson at all, or `id` is unknown.
+QString refusedLessonText(const RefusedLesson& r, const QString& id, const QString& root);
+QString noLessonText(const LessonCatalog& catalog, const QString& root);
 
 } // namespace cgstep
