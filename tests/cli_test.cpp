@@ -403,3 +403,33 @@ TEST(Cli, LessonFolderWithoutLessonJsonIsReported)
                               "needs one)\n")
                    .arg(dir.path()));
 }
+
+// --- Values: checked before any work, so that Qt never speaks first.
+
+TEST(Cli, EmptyValuesAreRefusedFirst)
+{
+    expectLine({"trace", "L02", "--scene", ""}, "cgstep: --scene '' is empty (accepted: a JSON scene file)\n");
+    expectLine({"export", "L01", "--out", ""}, "cgstep: --out '' is empty (accepted: a folder for the PNG files)\n");
+    expectLine({"trace", "L01", "--lessons", ""},
+               "cgstep: --lessons '' is empty (accepted: a folder that holds lesson folders)\n");
+    expectLine({"lessons", "--lang", ""}, "cgstep: --lang '' is empty (accepted: th, en)\n");
+    expectLine({"trace", "L01", "--step", ""},
+               "cgstep: --step '' is empty (accepted: a step's number from 1, or its id)\n");
+    expectLine({"trace", "L01", "--step", " "},
+               "cgstep: --step ' ' is empty (accepted: a step's number from 1, or its id)\n");
+    expectLine({"export", "L01", "--out", "/tmp/unused", "--size", ""},
+               "cgstep: --size '' is empty (accepted: WIDTHxHEIGHT from 320x240 to 8000x8000)\n");
+    expectLine({"export", "L01", "--out", "/tmp/unused", "--scale", ""},
+               "cgstep: --scale '' is empty (accepted: 0.5 to 4)\n");
+    expectLine({"trace", "L01", "--set", ""}, "cgstep: --set '' is empty (accepted: NAME=VALUE)\n");
+    expectLine({"--lesson", ""}, "cgstep: --lesson '' is empty (accepted: a lesson id such as L01)\n",
+               {.offscreen = true});
+}
+
+TEST(Cli, OutThatIsAFile)
+{
+    expectLine({"export", "L01", "--out", CGSTEP_SOURCE_DIR "/README.md"},
+               "cgstep: --out '" CGSTEP_SOURCE_DIR
+               "/README.md' is not a folder (accepted: a folder for the PNG files, made when missing)\n");
+}
+

@@ -13,6 +13,42 @@ namespace cgstep {
 namespace {
 
 const QString kFolderOfLessons = QStringLiteral("a folder that holds lesson folders");
+const QString kSizeAccepted = QStringLiteral("WIDTHxHEIGHT from %1x%2 to %3x%4")
+                                  .arg(limits::kMinSize.width())
+                                  .arg(limits::kMinSize.height())
+                                  .arg(limits::kMaxSize.width())
+                                  .arg(limits::kMaxSize.height());
+const QString kScaleAccepted = QStringLiteral("%1 to %2").arg(limits::kMinScale).arg(limits::kMaxScale);
+const QString kLangAccepted = QStringLiteral("th, en");
+
+// What each value option accepts, for the message when it is given empty.
+struct ValueOption {
+    const QCommandLineOption Options::*option;
+    QString accepted;
+};
+const ValueOption kValueOptions[] = {
+    {&Options::lessons, kFolderOfLessons},
+    {&Options::lang, kLangAccepted},
+    {&Options::lesson, QStringLiteral("a lesson id such as L01")},
+    {&Options::step, QStringLiteral("a step's number from 1, or its id")},
+    {&Options::set, QStringLiteral("NAME=VALUE")},
+    {&Options::scene, QStringLiteral("a JSON scene file")},
+    {&Options::out, QStringLiteral("a folder for the PNG files")},
+    {&Options::size, kSizeAccepted},
+    {&Options::scale, kScaleAccepted},
+};
+
+QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
+
+QString checkEmptyValues(const Options& o)
+{
+    for (const ValueOption& v : kValueOptions)
+        for (const QString& value : o.parser.values(o.*v.option))
+            if (value.trimmed().isEmpty())
+                return refusal(optionName(o.*v.option), value, QStringLiteral("is empty"), v.accepted);
+    return {};
+}
+
 QString checkLessonsFolder(const Options& o)
 {
     if (!o.parser.isSet(o.lessons)) return {};
@@ -29,6 +65,10 @@ QString checkOut(const Options& o, ExportOptions* e)
 {
     if (!o.parser.isSet(o.out)) return {};
     e->outDir = o.parser.value(o.out);
+    const QFileInfo info(e->outDir);
+    if (info.exists() && !info.isDir())
+        return refusal(QStringLiteral("--out"), e->outDir, QStringLiteral("is not a folder"),
+                       QStringLiteral("a folder for the PNG files, made when missing"));
     return {};
 }
 
@@ -82,7 +122,8 @@ QString refusal(const QString& what, const QString& value, const QString& fault,
 
 QString checkOptions(const Options& o, ExportOptions* e)
 {
-    if (QString r = checkLessonsFolder(o); !r.isEmpty()) return r;
+    for (auto check : {checkEmptyValues, checkLessonsFolder})
+        if (QString r = check(o); !r.isEmpty()) return r;
     if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
         return QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang));
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);

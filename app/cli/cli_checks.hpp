@@ -44,8 +44,8 @@ QString quoted(const QString& text);
 // The one shape of a refused value: "WHAT 'VALUE' FAULT (accepted: ACCEPTED)".
 QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted);
 
-// Checks every option's value that can be checked without a lesson (--lang, --lessons, --out,
-// --size and --scale) and fills *exportOptions.
+// Checks every option's value that can be checked without a lesson (none empty, --lang,
+// --lessons, --out, --size and --scale) and fills *exportOptions.
 // Returns the refusal, or an empty string.
 QString checkOptions(const Options& o, ExportOptions* exportOptions);
 
