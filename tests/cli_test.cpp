@@ -16,9 +16,10 @@ struct Result {
     QString out, err;
 };
 
-// How to run it: for the window, on the offscreen platform.
+// How to run it: for the window, on the offscreen platform; stdout into a file (/dev/full).
 struct How {
     bool offscreen = false;
+    QString stdoutFile;
 };
 
 Result cgstep(const QStringList& args, const How& how = {})
@@ -30,6 +31,7 @@ Result cgstep(const QStringList& args, const How& how = {})
     env.remove(QStringLiteral("QT_QPA_PLATFORM"));
     if (how.offscreen) env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
     p.setProcessEnvironment(env);
+    if (!how.stdoutFile.isEmpty()) p.setStandardOutputFile(how.stdoutFile);
     p.start(QStringLiteral(CGSTEP_BINARY), args);
     EXPECT_TRUE(p.waitForFinished(60000)) << args.join(u' ').toStdString();
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
@@ -433,3 +435,14 @@ TEST(Cli, OutThatIsAFile)
                "/README.md' is not a folder (accepted: a folder for the PNG files, made when missing)\n");
 }
 
+TEST(Cli, OutputThatCannotBeWrittenFails)
+{
+    const QString line = QStringLiteral("cgstep: cannot write the output: No space left on device\n");
+    const How full{.stdoutFile = QStringLiteral("/dev/full")};
+    for (const QStringList& args : {QStringList{"trace", "L01"}, QStringList{"trace", "L01", "--json"},
+                                    QStringList{"lessons"}, QStringList{"--help"}, QStringList{"--version"}}) {
+        const Result r = cgstep(args, full);
+        EXPECT_EQ(r.code, 2) << args.join(u' ').toStdString();
+        EXPECT_EQ(r.err.toStdString(), line.toStdString()) << args.join(u' ').toStdString();
+    }
+}

@@ -25,8 +25,10 @@
 #include <QSettings>
 #include <QTimer>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <unistd.h>
 
@@ -41,7 +43,12 @@ const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--ste
                                        "--scene",   "--out",  "--size",   "--scale"};
 const QStringList kCommands = {"lessons", "trace", "export"};
 
-void printOut(const QString& s) { std::fputs(s.toUtf8().constData(), stdout); }
+int outputError = 0; // errno of the first write to stdout that failed
+
+void printOut(const QString& s)
+{
+    if (std::fputs(s.toUtf8().constData(), stdout) < 0 && outputError == 0) outputError = errno ? errno : EIO;
+}
 
 void printLine(const char* prefix, const QString& message)
 {
@@ -57,6 +64,15 @@ int fail(const QString& message)
 void warnAll(const QList<LessonProblem>& problems)
 {
     for (const LessonProblem& p : problems) printLine("cgstep: warning: ", p.text());
+}
+
+// A run that printed its output succeeds only when all of it reached stdout (not a full disk).
+int finishOutput(int code)
+{
+    if (std::fflush(stdout) != 0 && outputError == 0) outputError = errno ? errno : EIO;
+    if (code != 0 || (outputError == 0 && !std::ferror(stdout))) return code;
+    return fail(QStringLiteral("cannot write the output: %1")
+                    .arg(QString::fromLocal8Bit(std::strerror(outputError ? outputError : EIO))));
 }
 
 // The first argument that is neither an option nor an option's value.
@@ -105,7 +121,8 @@ QString usage()
         "A STEP is a step's number (from 1) or its id; a LESSON is an id such as L01.\n"
         "A scene FILE is JSON: for L02 {\"window\": [xmin, ymin, xmax, ymax], \"segments\": [[x1, y1, x2, y2], ...]},\n"
         "for L03 {\"zooms\": [[xmin, ymin, xmax, ymax], ...]}. A choice is given by its id (--set display=hercules).\n"
-        "Errors in the input print one line and exit with code 2.\n");
+        "Errors in the input print one line and exit with code 2, as does output that cannot be\n"
+        "written (a full disk).\n");
 }
 
 // The step index for STEP (a number from 1 or an id), or −1 with *error set.
@@ -370,11 +387,11 @@ int runMain(int argc, char** argv)
     if (!o.parser.parse(arguments)) return fail(o.parser.errorText() + QStringLiteral(" (see cgstep --help)"));
     if (o.parser.isSet(o.help)) {
         printOut(usage());
-        return 0;
+        return finishOutput(0);
     }
     if (o.parser.isSet(o.version)) {
         printOut(QStringLiteral("cgstep %1\n").arg(QStringLiteral(CGSTEP_VERSION)));
-        return 0;
+        return finishOutput(0);
     }
     if (!command.isEmpty() && !kCommands.contains(command))
         return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export; see cgstep --help)")
@@ -404,11 +421,11 @@ int runMain(int argc, char** argv)
     QCoreApplication::setApplicationVersion(QStringLiteral(CGSTEP_VERSION));
 
     const QStringList args = o.parser.positionalArguments();
-    if (command == QLatin1String("lessons")) return runLessons(o);
-    if (command == QLatin1String("trace")) return runTrace(o, args);
+    if (command == QLatin1String("lessons")) return finishOutput(runLessons(o));
+    if (command == QLatin1String("trace")) return finishOutput(runTrace(o, args));
     if (command == QLatin1String("export"))
-        return runExport(static_cast<QApplication&>(*app), o, args, exportOptions);
-    return runWindow(static_cast<QApplication&>(*app), o, clock);
+        return finishOutput(runExport(static_cast<QApplication&>(*app), o, args, exportOptions));
+    return finishOutput(runWindow(static_cast<QApplication&>(*app), o, clock));
 }
 
 } // namespace cgstep
