@@ -446,3 +446,25 @@ TEST(Cli, OutputThatCannotBeWrittenFails)
         EXPECT_EQ(r.err.toStdString(), line.toStdString()) << args.join(u' ').toStdString();
     }
 }
+
+TEST(Cli, UnknownStepNamesAFewIdsAndTheCount)
+{
+    expectLine({"trace", "L01", "--step", "nope"},
+               "cgstep: L01 has no step 'nope' (steps: 1 to 16, or one of their 16 ids: figure, scale, reflect_y, "
+               "reflect_x, rotate, …, nest_many)\n");
+    // 200 segments, each cut twice (left edge, then top): outcodes, or, and, clip1, clip2 and
+    // result; then the window, the regions and the summary. The list was 69 KB long.
+    QByteArray segments;
+    for (int i = 0; i < 200; ++i) segments += QByteArray(i ? ", " : "") + "[0, 4, 8, 12]";
+    const QString scene =
+        writeTemp(QStringLiteral("many.json"), R"({"window": [2, 2, 10, 8], "segments": [)" + segments + "]}");
+    expectLine({"trace", "L02", "--scene", scene, "--step", "nope"},
+               "cgstep: L02 has no step 'nope' (steps: 1 to 1203, or one of their 1203 ids: window, regions, "
+               "seg1.outcodes, seg1.or, seg1.and, …, summary)\n");
+    for (const char* lesson : {"L01", "L02", "L03", "L04", "L05", "L06", "L07"}) {
+        const Result r = cgstep({"trace", lesson, "--step", "nope"});
+        EXPECT_EQ(r.code, 2) << lesson;
+        EXPECT_EQ(r.err.count(u'\n'), 1) << lesson;
+        EXPECT_LT(r.err.size(), 300) << r.err.toStdString();
+    }
+}

@@ -130,12 +130,9 @@ int stepIndex(const LessonSession& s, const QString& step, QString* error)
 {
     const int i = s.indexOfStep(step);
     if (i < 0) {
-        QStringList ids;
-        for (const cg::Step& st : s.steps()) ids << QString::fromStdString(st.id);
-        *error = QStringLiteral("%1 has no step '%2' (steps: 1 to %3, or %4)")
-                     .arg(s.lesson()->id, step)
-                     .arg(s.stepCount())
-                     .arg(ids.join(QStringLiteral(", ")));
+        std::vector<QString> ids;
+        for (const cg::Step& st : s.steps()) ids.push_back(QString::fromStdString(st.id));
+        *error = QStringLiteral("%1 has no step %2 (steps: %3)").arg(s.lesson()->id, quoted(step), describeSteps(ids));
     }
     return i;
 }

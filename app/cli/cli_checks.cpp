@@ -247,4 +247,17 @@ std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList&
     return all;
 }
 
+QString describeSteps(const std::vector<QString>& ids)
+{
+    const qsizetype n = static_cast<qsizetype>(ids.size());
+    QStringList shown;
+    if (n <= 8) {
+        for (const QString& id : ids) shown << id;
+        return QStringLiteral("1 to %1, or an id: %2").arg(n).arg(shown.join(QStringLiteral(", ")));
+    }
+    for (qsizetype i = 0; i < 5; ++i) shown << ids[static_cast<std::size_t>(i)];
+    shown << QStringLiteral("…") << ids.back();
+    return QStringLiteral("1 to %1, or one of their %1 ids: %2").arg(n).arg(shown.join(QStringLiteral(", ")));
+}
+
 } // namespace cgstep

@@ -10,6 +10,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <vector>
+
 namespace cgstep {
 
 struct Options {
@@ -53,5 +55,8 @@ QString checkOptions(const Options& o, ExportOptions* exportOptions);
 // lesson at all, or `id` is unknown.
 QString refusedLessonText(const RefusedLesson& r, const QString& id, const QString& root);
 QString noLessonText(const LessonCatalog& catalog, const QString& root);
+
+// The steps in a message: "1 to 16, or an id: figure, scale, …" with a few ids and the count.
+QString describeSteps(const std::vector<QString>& ids);
 
 } // namespace cgstep
