@@ -468,3 +468,21 @@ TEST(Cli, UnknownStepNamesAFewIdsAndTheCount)
         EXPECT_LT(r.err.size(), 300) << r.err.toStdString();
     }
 }
+
+TEST(Cli, NonFiniteValuesGetOneMessage)
+{
+    for (const char* v : {"nan", "-nan", "NaN", "inf", "-inf", "Infinity", "1e999", "-1e999"})
+        expectLine({"trace", "L06", "--set", QStringLiteral("phi=%1").arg(QLatin1String(v))},
+                   QStringLiteral("cgstep: L06: phi = '%1' is not a finite number (accepted: 0 to 180 degrees)\n")
+                       .arg(QLatin1String(v)));
+    expectLine({"trace", "L06", "--set", "phi=abc"},
+               "cgstep: L06: phi = 'abc' is not a number (accepted: 0 to 180 degrees)\n");
+    expectLine({"trace", "L06", "--set", "phi=200"},
+               "cgstep: L06: phi = '200' is out of range (accepted: 0 to 180 degrees)\n");
+    for (const char* v : {"nan", "-nan", "inf", "1e999"})
+        expectLine(
+            {"export", "L01", "--out", "/tmp/unused", "--scale", v},
+            QStringLiteral("cgstep: --scale '%1' is not a finite number (accepted: 0.5 to 4)\n").arg(QLatin1String(v)));
+    expectLine({"export", "L01", "--out", "/tmp/unused", "--scale", "two"},
+               "cgstep: --scale 'two' is not a number (accepted: 0.5 to 4)\n");
+}

@@ -316,7 +316,8 @@ int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
         settings = std::make_unique<QSettings>();
     const QString lang = initialLanguage(o, settings.get());
     if (!Language::isKnown(lang))
-        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
+        return fail(
+            QStringLiteral("the settings' language %1 is not one of cgstep's (accepted: th, en)").arg(quoted(lang)));
     QString error;
     const auto start = windowStart(o, catalog, &error);
     if (!start) return fail(error);

@@ -8,6 +8,8 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
+#include <cmath>
+
 namespace cgstep {
 
 namespace {
@@ -78,13 +80,12 @@ QString checkSize(const Options& o, ExportOptions* e)
     static const QRegularExpression re(QStringLiteral("^(\\d+)[xX](\\d+)$"));
     const QString text = o.parser.value(o.size);
     const auto m = re.match(text.trimmed());
-    const QString refused =
-        QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)").arg(text);
-    if (!m.hasMatch()) return refused;
+    if (!m.hasMatch())
+        return refusal(QStringLiteral("--size"), text, QStringLiteral("is not WIDTHxHEIGHT in pixels"), kSizeAccepted);
     const int w = m.captured(1).toInt(), h = m.captured(2).toInt(); // 0 when too long for an int
     if (w < limits::kMinSize.width() || w > limits::kMaxSize.width() || h < limits::kMinSize.height() ||
         h > limits::kMaxSize.height())
-        return refused;
+        return refusal(QStringLiteral("--size"), text, QStringLiteral("is out of range"), kSizeAccepted);
     e->size = QSize(w, h);
     return {};
 }
@@ -92,10 +93,11 @@ QString checkSize(const Options& o, ExportOptions* e)
 QString checkScale(const Options& o, ExportOptions* e)
 {
     if (!o.parser.isSet(o.scale)) return {};
-    bool ok = false;
-    e->scale = o.parser.value(o.scale).toDouble(&ok);
-    if (!ok || !(e->scale >= limits::kMinScale && e->scale <= limits::kMaxScale))
-        return QStringLiteral("--scale '%1' is not a number from 0.5 to 4").arg(o.parser.value(o.scale));
+    const QString text = o.parser.value(o.scale);
+    const NumberText t = readNumber(text, &e->scale);
+    if (t != NumberText::Finite) return refusal(QStringLiteral("--scale"), text, numberFault(t), kScaleAccepted);
+    if (!(e->scale >= limits::kMinScale && e->scale <= limits::kMaxScale))
+        return refusal(QStringLiteral("--scale"), text, QStringLiteral("is out of range"), kScaleAccepted);
     return {};
 }
 
@@ -120,12 +122,32 @@ QString refusal(const QString& what, const QString& value, const QString& fault,
     return QStringLiteral("%1 %2 %3 (accepted: %4)").arg(what, quoted(value), fault, accepted);
 }
 
+NumberText readNumber(const QString& text, double* value)
+{
+    static const QRegularExpression number(QStringLiteral("^[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?$"));
+    static const QRegularExpression notFinite(QStringLiteral("^[+-]?(nan|inf|infinity)$"),
+                                              QRegularExpression::CaseInsensitiveOption);
+    const QString t = text.trimmed();
+    if (notFinite.match(t).hasMatch()) return NumberText::NotFinite;
+    if (!number.match(t).hasMatch()) return NumberText::NotANumber;
+    const double v = t.toDouble(); // C locale; infinite past a double's range, 0 below it
+    if (!std::isfinite(v)) return NumberText::NotFinite;
+    *value = v;
+    return NumberText::Finite;
+}
+
+QString numberFault(NumberText t)
+{
+    return t == NumberText::NotFinite ? QStringLiteral("is not a finite number") : QStringLiteral("is not a number");
+}
+
 QString checkOptions(const Options& o, ExportOptions* e)
 {
     for (auto check : {checkEmptyValues, checkLessonsFolder})
         if (QString r = check(o); !r.isEmpty()) return r;
     if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
-        return QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang));
+        return refusal(QStringLiteral("--lang"), o.parser.value(o.lang), QStringLiteral("is not a language of cgstep"),
+                       kLangAccepted);
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
     e->presentation = o.parser.isSet(o.presentation);
     for (auto check : {checkOut, checkSize, checkScale})
@@ -182,11 +204,35 @@ QString describeRange(const cg::ParamSpec& p)
              p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
 }
 
-QStringList paramNames(const cg::LessonProgram& program)
+QString paramNames(const cg::LessonProgram& program)
 {
     QStringList out;
     for (const auto& p : program.params()) out << QString::fromStdString(p.name);
-    return out;
+    return out.join(QStringLiteral(", "));
+}
+
+// Why `text` is no value of `spec` ("is not a number"), or empty with *value set.
+QString valueFault(const cg::LessonProgram& program, const cg::ParamSpec& spec, const QString& text, double* value)
+{
+    if (spec.kind == cg::ParamKind::Choice) {
+        // A choice by its id ("hercules"); its index is accepted too.
+        const int i = program.choiceIndex(spec.name, text.toStdString());
+        double v = i;
+        if ((i < 0 && readNumber(text, &v) != NumberText::Finite) ||
+            program.check(spec.name, v) != cg::ParamProblem::None)
+            return QStringLiteral("is not a choice");
+        *value = v;
+        return {};
+    }
+    if (const NumberText t = readNumber(text, value); t != NumberText::Finite) return numberFault(t);
+    switch (program.check(spec.name, *value)) {
+    case cg::ParamProblem::None: return {};
+    case cg::ParamProblem::NotAnInteger: return QStringLiteral("is not a whole number");
+    case cg::ParamProblem::NotFinite: return numberFault(NumberText::NotFinite);
+    case cg::ParamProblem::OutOfRange:
+    case cg::ParamProblem::Unknown: break;
+    }
+    return QStringLiteral("is out of range");
 }
 
 } // namespace
@@ -198,41 +244,20 @@ std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList&
     for (const QString& s : settings) {
         const qsizetype eq = s.indexOf(u'=');
         if (eq <= 0) {
-            *error = QStringLiteral("--set '%1' is not NAME=VALUE").arg(s);
+            *error = refusal(QStringLiteral("--set"), s, QStringLiteral("is not NAME=VALUE"),
+                             QStringLiteral("NAME=VALUE, NAME one of %1").arg(paramNames(program)));
             return std::nullopt;
         }
         const QString name = s.left(eq).trimmed(), text = s.mid(eq + 1).trimmed();
         const cg::ParamSpec* spec = program.param(name.toStdString());
         if (!spec) {
-            *error = QStringLiteral("%1 has no parameter '%2' (parameters: %3)")
-                         .arg(lesson.id, name, paramNames(program).join(QStringLiteral(", ")));
+            *error = QStringLiteral("%1 has no parameter %2 (parameters: %3)")
+                         .arg(lesson.id, quoted(name), paramNames(program));
             return std::nullopt;
         }
-        bool ok = false;
-        double v = text.toDouble(&ok); // C locale: a dot for decimals
-        if (spec->kind == cg::ParamKind::Choice) {
-            // A choice by its id ("hercules"); its index is accepted too.
-            const int i = program.choiceIndex(spec->name, text.toStdString());
-            if (i >= 0) v = i, ok = true;
-            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
-                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
-                             .arg(lesson.id, text, name, describeRange(*spec));
-                return std::nullopt;
-            }
-        }
-        if (!ok) {
-            *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
-                         .arg(lesson.id, text, name, describeRange(*spec));
-            return std::nullopt;
-        }
-        switch (program.check(spec->name, v)) {
-        case cg::ParamProblem::None: break;
-        case cg::ParamProblem::NotFinite:
-        case cg::ParamProblem::OutOfRange:
-        case cg::ParamProblem::NotAnInteger:
-        case cg::ParamProblem::Unknown:
-            *error = QStringLiteral("%1: %2 = %3 is out of range (accepted: %4)")
-                         .arg(lesson.id, name, text, describeRange(*spec));
+        double v = 0;
+        if (const QString fault = valueFault(program, *spec, text, &v); !fault.isEmpty()) {
+            *error = refusal(QStringLiteral("%1: %2 =").arg(lesson.id, name), text, fault, describeRange(*spec));
             return std::nullopt;
         }
         given[spec->name] = v;

@@ -1,5 +1,6 @@
 // The command line's options and the checks of their values, all before any work starts. A
-// refusal is one line that names the value and what is accepted.
+// refusal is one line that names the value and what is accepted; the same fault reads the
+// same for every option ("--scale 'nan' is not a finite number (accepted: 0.5 to 4)").
 #pragma once
 
 #include "session/lesson_catalog.hpp"
@@ -45,6 +46,12 @@ constexpr double kMinScale = 0.5, kMaxScale = 4;
 QString quoted(const QString& text);
 // The one shape of a refused value: "WHAT 'VALUE' FAULT (accepted: ACCEPTED)".
 QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted);
+
+enum class NumberText { Finite, NotFinite, NotANumber };
+// A C-locale number ("2.5", "-1e3"); nan, inf and what overflows a double are NotFinite.
+NumberText readNumber(const QString& text, double* value);
+// The fault of a number that is not Finite: "is not a number" or "is not a finite number".
+QString numberFault(NumberText t);
 
 // Checks every option's value that can be checked without a lesson (none empty, --lang,
 // --lessons, --out, --size and --scale) and fills *exportOptions.
