@@ -486,3 +486,20 @@ TEST(Cli, NonFiniteValuesGetOneMessage)
     expectLine({"export", "L01", "--out", "/tmp/unused", "--scale", "two"},
                "cgstep: --scale 'two' is not a number (accepted: 0.5 to 4)\n");
 }
+
+TEST(Cli, ControlCharactersAreShownVisibly)
+{
+    expectLine({"trace", "L0\x1b[31m1\n"},
+               "cgstep: unknown lesson 'L0\\x1b[31m1\\n' (lessons: L01, L02, L03, L04, L05, L06, L07)\n");
+    expectLine({"trace", "L01", "--set", "th\001eta=5"},
+               "cgstep: L01 has no parameter 'th\\x01eta' (parameters: theta, sx, sy, L, M, mu, count)\n");
+    expectLine({"trace", "L01", "--set", "theta=5\x1b[2J"},
+               "cgstep: L01: theta = '5\\x1b[2J' is not a number (accepted: −360 to 360 degrees)\n");
+    expectLine({"trace", "L01", "--step", "a\tb\rc"},
+               "cgstep: L01 has no step 'a\\tb\\rc' (steps: 1 to 16, or one of their 16 ids: figure, scale, reflect_y, "
+               "reflect_x, rotate, …, nest_many)\n");
+    // A file name: the scene reader's own message, shown visibly.
+    expectLine({"trace", "L02", "--scene", "/no/such\nfile.json"},
+               "cgstep: /no/such\\nfile.json: cannot be read: No such file or directory\n");
+    expectLine({"trace", "L01", "--col\x1bour"}, "cgstep: Unknown option 'col\\x1bour'. (see cgstep --help)\n");
+}

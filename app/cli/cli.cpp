@@ -50,9 +50,10 @@ void printOut(const QString& s)
     if (std::fputs(s.toUtf8().constData(), stdout) < 0 && outputError == 0) outputError = errno ? errno : EIO;
 }
 
+// One line on stderr; control characters in it are shown visibly.
 void printLine(const char* prefix, const QString& message)
 {
-    std::fputs((QLatin1String(prefix) + message + u'\n').toUtf8().constData(), stderr);
+    std::fputs((QLatin1String(prefix) + visible(message) + u'\n').toUtf8().constData(), stderr);
 }
 
 int fail(const QString& message)

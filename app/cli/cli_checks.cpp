@@ -14,6 +14,7 @@ namespace cgstep {
 
 namespace {
 
+constexpr qsizetype kQuotedLength = 120;
 const QString kFolderOfLessons = QStringLiteral("a folder that holds lesson folders");
 const QString kSizeAccepted = QStringLiteral("WIDTHxHEIGHT from %1x%2 to %3x%4")
                                   .arg(limits::kMinSize.width())
@@ -41,6 +42,21 @@ const ValueOption kValueOptions[] = {
 };
 
 QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
+
+QString escape(char16_t c)
+{
+    switch (c) {
+    case u'\n': return QStringLiteral("\\n");
+    case u'\r': return QStringLiteral("\\r");
+    case u'\t': return QStringLiteral("\\t");
+    default: break;
+    }
+    if (c < 0x20 || (c >= 0x7f && c <= 0x9f)) return QStringLiteral("\\x%1").arg(int(c), 2, 16, QLatin1Char('0'));
+    // Line and paragraph separators, and the bidirectional overrides that reorder what follows.
+    if (c == 0x2028 || c == 0x2029 || (c >= 0x202a && c <= 0x202e) || (c >= 0x2066 && c <= 0x2069))
+        return QStringLiteral("\\u%1").arg(int(c), 4, 16, QLatin1Char('0'));
+    return {};
+}
 
 QString checkEmptyValues(const Options& o)
 {
@@ -115,7 +131,26 @@ QString Options::lessonsRoot() const
     return parser.isSet(lessons) ? parser.value(lessons) : QStringLiteral(":/lessons");
 }
 
-QString quoted(const QString& text) { return u'\'' + text + u'\''; }
+QString visible(const QString& text)
+{
+    QString out;
+    out.reserve(text.size());
+    for (const QChar c : text) {
+        const QString e = escape(c.unicode());
+        if (e.isEmpty())
+            out += c;
+        else
+            out += e;
+    }
+    return out;
+}
+
+QString quoted(const QString& text)
+{
+    QString shown = visible(text);
+    if (shown.size() > kQuotedLength) shown = shown.left(kQuotedLength - 1) + u'…';
+    return u'\'' + shown + u'\'';
+}
 
 QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted)
 {

@@ -42,7 +42,10 @@ constexpr QSize kMinSize{320, 240}, kMaxSize{8000, 8000};
 constexpr double kMinScale = 0.5, kMaxScale = 4;
 } // namespace limits
 
-// User text in a message: 'text'.
+// Text shown with its control characters visible (\n, \t, \x1b, \u2028), so that a message
+// stays one line and sends no terminal escape.
+QString visible(const QString& text);
+// User text in a message: 'text', visible, and cut to its first 120 characters.
 QString quoted(const QString& text);
 // The one shape of a refused value: "WHAT 'VALUE' FAULT (accepted: ACCEPTED)".
 QString refusal(const QString& what, const QString& value, const QString& fault, const QString& accepted);
