@@ -420,7 +420,7 @@ TEST(Cli, EmptyValuesAreRefusedFirst)
     expectLine({"trace", "L01", "--step", " "},
                "cgstep: --step ' ' is empty (accepted: a step's number from 1, or its id)\n");
     expectLine({"export", "L01", "--out", "/tmp/unused", "--size", ""},
-               "cgstep: --size '' is empty (accepted: WIDTHxHEIGHT from 320x240 to 8000x8000)\n");
+               "cgstep: --size '' is empty (accepted: WIDTHxHEIGHT from 320x240 to 3840x2160)\n");
     expectLine({"export", "L01", "--out", "/tmp/unused", "--scale", ""},
                "cgstep: --scale '' is empty (accepted: 0.5 to 4)\n");
     expectLine({"trace", "L01", "--set", ""}, "cgstep: --set '' is empty (accepted: NAME=VALUE)\n");

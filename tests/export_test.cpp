@@ -100,3 +100,50 @@ TEST(Export, AllLessonsInOneFolderSortInLessonAndStepOrder)
               files.indexOf(QStringLiteral("L02-01-window.png")));
     for (const QString& f : files) EXPECT_GT(distinctColours(QImage(dir.filePath(f))), 20) << f.toStdString();
 }
+
+namespace {
+
+// An export refused before it starts: exit code 2, stderr exactly `line`, nothing written.
+void expectExportRefused(const QStringList& extra, const QString& line)
+{
+    QTemporaryDir dir;
+    QProcess p;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.remove(QStringLiteral("DISPLAY"));
+    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
+    p.setProcessEnvironment(env);
+    p.start(QStringLiteral(CGSTEP_BINARY),
+            QStringList{QStringLiteral("export"), QStringLiteral("L01"), QStringLiteral("--out"), dir.filePath("out")} +
+                extra);
+    ASSERT_TRUE(p.waitForFinished(60000));
+    EXPECT_EQ(p.exitCode(), 2) << extra.join(u' ').toStdString();
+    EXPECT_EQ(p.readAllStandardError().toStdString(), line.toStdString());
+    EXPECT_TRUE(p.readAllStandardOutput().isEmpty());
+    EXPECT_FALSE(QDir(dir.filePath("out")).exists());
+}
+
+} // namespace
+
+// The window from 320x240 to 3840x2160, the scale from 0.5 to 4, the image at most 8192 a side.
+TEST(Export, ImageLimits)
+{
+    const QString sizes = QStringLiteral("(accepted: WIDTHxHEIGHT from 320x240 to 3840x2160)\n");
+    expectExportRefused({"--size", "8000x8000", "--scale", "4"}, "cgstep: --size '8000x8000' is out of range " + sizes);
+    expectExportRefused({"--size", "3841x2160"}, "cgstep: --size '3841x2160' is out of range " + sizes);
+    expectExportRefused({"--size", "1920x2161"}, "cgstep: --size '1920x2161' is out of range " + sizes);
+    expectExportRefused({"--size", "319x240"}, "cgstep: --size '319x240' is out of range " + sizes);
+    expectExportRefused({"--size", "99999999999x99999999999"},
+                        "cgstep: --size '99999999999x99999999999' is out of range " + sizes);
+    expectExportRefused({"--size", "big"}, "cgstep: --size 'big' is not WIDTHxHEIGHT in pixels " + sizes);
+    expectExportRefused({"--scale", "0.25"}, "cgstep: --scale '0.25' is out of range (accepted: 0.5 to 4)\n");
+    expectExportRefused({"--scale", "4.5"}, "cgstep: --scale '4.5' is out of range (accepted: 0.5 to 4)\n");
+    expectExportRefused({"--size", "3840x2160", "--scale", "4"},
+                        "cgstep: --size 3840x2160 at --scale 4: the image would be 15360×8640 pixels; at most 8192 on "
+                        "each side\n");
+    expectExportRefused({"--size", "2049x1000", "--scale", "4"},
+                        "cgstep: --size 2049x1000 at --scale 4: the image would be 8196×4000 pixels; at most 8192 on "
+                        "each side\n");
+    expectExportRefused({"--size", "1000x2160", "--scale", "3.8"},
+                        "cgstep: --size 1000x2160 at --scale 3.8: the image would be 3800×8208 pixels; at most 8192 on "
+                        "each side\n");
+}

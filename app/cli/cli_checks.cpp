@@ -117,6 +117,20 @@ QString checkScale(const Options& o, ExportOptions* e)
     return {};
 }
 
+// The image is the window's size times the scale, as MainWindow::grabImage makes it.
+QString checkImage(const ExportOptions& e)
+{
+    const QSize image = (QSizeF(e.size) * e.scale).toSize();
+    if (image.width() <= limits::kMaxImageSide && image.height() <= limits::kMaxImageSide) return {};
+    return QStringLiteral("--size %1x%2 at --scale %3: the image would be %4×%5 pixels; at most %6 on each side")
+        .arg(e.size.width())
+        .arg(e.size.height())
+        .arg(e.scale)
+        .arg(image.width())
+        .arg(image.height())
+        .arg(limits::kMaxImageSide);
+}
+
 } // namespace
 
 Options::Options()
@@ -187,7 +201,7 @@ QString checkOptions(const Options& o, ExportOptions* e)
     e->presentation = o.parser.isSet(o.presentation);
     for (auto check : {checkOut, checkSize, checkScale})
         if (QString r = check(o, e); !r.isEmpty()) return r;
-    return {};
+    return checkImage(*e);
 }
 
 QString refusedLessonText(const RefusedLesson& r, const QString& id, const QString& root)

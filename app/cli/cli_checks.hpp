@@ -36,10 +36,11 @@ struct Options {
     QString lessonsRoot() const; // --lessons DIR, or the built-in :/lessons
 };
 
-// Limits of `export`: the window's size and the scale.
+// Limits of `export`: the window's size, the scale, and the image written (size × scale).
 namespace limits {
-constexpr QSize kMinSize{320, 240}, kMaxSize{8000, 8000};
+constexpr QSize kMinSize{320, 240}, kMaxSize{3840, 2160};
 constexpr double kMinScale = 0.5, kMaxScale = 4;
+constexpr int kMaxImageSide = 8192;
 } // namespace limits
 
 // Text shown with its control characters visible (\n, \t, \x1b, \u2028), so that a message
@@ -57,7 +58,7 @@ NumberText readNumber(const QString& text, double* value);
 QString numberFault(NumberText t);
 
 // Checks every option's value that can be checked without a lesson (none empty, --lang,
-// --lessons, --out, --size and --scale) and fills *exportOptions.
+// --lessons, --out, --size and --scale with the image they make) and fills *exportOptions.
 // Returns the refusal, or an empty string.
 QString checkOptions(const Options& o, ExportOptions* exportOptions);
 
