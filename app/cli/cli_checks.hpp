@@ -1,6 +1,7 @@
-// The command line's options and the checks of their values, all before any work starts. A
-// refusal is one line that names the value and what is accepted; the same fault reads the
-// same for every option ("--scale 'nan' is not a finite number (accepted: 0.5 to 4)").
+// The command line's options and the checks of their values: those that need no lesson before
+// Qt starts, --set against the lesson's parameters. A refusal is one line that names the value
+// and what is accepted; the same fault reads the same for every option ("--scale 'nan' is not
+// a finite number (accepted: 0.5 to 4)").
 #pragma once
 
 #include "session/lesson_catalog.hpp"
@@ -62,12 +63,14 @@ QString numberFault(NumberText t);
 // Returns the refusal, or an empty string.
 QString checkOptions(const Options& o, ExportOptions* exportOptions);
 
-// Refusals about the lessons: lesson `id` was refused (its first problem), the catalog has no
-// lesson at all, or `id` is unknown.
+// Refusals about the lesson folder: lesson `id` was refused (its first problem and how many
+// more), or the catalog has no lesson at all (see findLessonOrExplain in cli.hpp).
 QString refusedLessonText(const RefusedLesson& r, const QString& id, const QString& root);
 QString noLessonText(const LessonCatalog& catalog, const QString& root);
 
-// The steps in a message: "1 to 16, or an id: figure, scale, …" with a few ids and the count.
+// The steps in a message: all ids when eight or fewer, else the count, the first five and the
+// last ("1 to 16, or one of their 16 ids: figure, scale, reflect_y, reflect_x, rotate, …,
+// nest_many").
 QString describeSteps(const std::vector<QString>& ids);
 
 } // namespace cgstep
