@@ -1,5 +1,6 @@
 #include "cli/cli.hpp"
 
+#include "cli/cli_checks.hpp"
 #include "cli/trace_json.hpp"
 #include "cli/trace_text.hpp"
 #include "session/language.hpp"
@@ -16,6 +17,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QFont>
 #include <QJsonDocument>
 #include <QLocale>
@@ -23,8 +25,10 @@
 #include <QSettings>
 #include <QTimer>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <unistd.h>
 
@@ -35,17 +39,41 @@ namespace {
 constexpr int kBadInput = 2;
 
 // Options that take a value, so that the command word can be found before Qt starts.
-const QStringList kValueOptions = {"--lessons", "--lang", "--lesson", "--step", "--set",
-                                   "--scene",   "--out",  "--size",   "--scale"};
+const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--step", "--set",
+                                       "--scene",   "--out",  "--size",   "--scale"};
 const QStringList kCommands = {"lessons", "trace", "export"};
 
-void printOut(const QString& s) { std::fputs(s.toUtf8().constData(), stdout); }
-void printErr(const QString& s) { std::fputs(s.toUtf8().constData(), stderr); }
+int outputError = 0; // errno of the first write to stdout that failed
+
+void printOut(const QString& s)
+{
+    if (std::fputs(s.toUtf8().constData(), stdout) < 0 && outputError == 0) outputError = errno ? errno : EIO;
+}
+
+// One line on stderr; control characters in it are shown visibly.
+void printLine(const char* prefix, const QString& message)
+{
+    std::fputs((QLatin1String(prefix) + visible(message) + u'\n').toUtf8().constData(), stderr);
+}
 
 int fail(const QString& message)
 {
-    printErr(QStringLiteral("cgstep: ") + message + u'\n');
+    printLine("cgstep: ", message);
     return kBadInput;
+}
+
+void warnAll(const QList<LessonProblem>& problems)
+{
+    for (const LessonProblem& p : problems) printLine("cgstep: warning: ", p.text());
+}
+
+// A run that printed its output succeeds only when all of it reached stdout (not a full disk).
+int finishOutput(int code)
+{
+    if (std::fflush(stdout) != 0 && outputError == 0) outputError = errno ? errno : EIO;
+    if (code != 0 || (outputError == 0 && !std::ferror(stdout))) return code;
+    return fail(QStringLiteral("cannot write the output: %1")
+                    .arg(QString::fromLocal8Bit(std::strerror(outputError ? outputError : EIO))));
 }
 
 // The first argument that is neither an option nor an option's value.
@@ -54,7 +82,7 @@ QString commandWord(int argc, char** argv)
     for (int i = 1; i < argc; ++i) {
         const QString a = QString::fromLocal8Bit(argv[i]);
         if (a.startsWith(u'-')) {
-            if (kValueOptions.contains(a)) ++i;
+            if (kValueOptionNames.contains(a)) ++i;
             continue;
         }
         return a;
@@ -80,10 +108,12 @@ QString usage()
         "      List the lessons: id and title.\n"
         "  cgstep trace LESSON [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
         "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
-        "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale 2]\n"
+        "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale N]\n"
         "                [--presentation] [--set NAME=VALUE]... [--scene FILE]\n"
         "      Write one PNG of the whole window per step, named in step order; a warning on\n"
-        "      stderr for each step whose screenshot would cut something off.\n"
+        "      stderr for each step whose screenshot would cut something off. --size is the\n"
+        "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
+        "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
         "\n"
         "Options:\n"
         "  --lessons DIR       read the lessons from DIR instead of the built-in ones\n"
@@ -94,60 +124,8 @@ QString usage()
         "A STEP is a step's number (from 1) or its id; a LESSON is an id such as L01.\n"
         "A scene FILE is JSON: for L02 {\"window\": [xmin, ymin, xmax, ymax], \"segments\": [[x1, y1, x2, y2], ...]},\n"
         "for L03 {\"zooms\": [[xmin, ymin, xmax, ymax], ...]}. A choice is given by its id (--set display=hercules).\n"
-        "Errors in the input print one line and exit with code 2.\n");
-}
-
-struct Options {
-    QCommandLineParser parser;
-    QCommandLineOption lessons{QStringLiteral("lessons"), {}, QStringLiteral("DIR")};
-    QCommandLineOption lang{QStringLiteral("lang"), {}, QStringLiteral("LANG")};
-    QCommandLineOption lesson{QStringLiteral("lesson"), {}, QStringLiteral("ID")};
-    QCommandLineOption step{QStringLiteral("step"), {}, QStringLiteral("STEP")};
-    QCommandLineOption set{QStringLiteral("set"), {}, QStringLiteral("NAME=VALUE")};
-    QCommandLineOption scene{QStringLiteral("scene"), {}, QStringLiteral("FILE")};
-    QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
-    QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
-    QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
-    QCommandLineOption json{QStringLiteral("json")};
-    QCommandLineOption presentation{QStringLiteral("presentation")};
-    QCommandLineOption measure{QStringLiteral("measure-startup")};
-    QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
-    QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};
-
-    Options()
-    {
-        parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-        parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, json, presentation, measure, help, version});
-    }
-};
-
-QString describeRange(const cg::ParamSpec& p)
-{
-    if (p.kind == cg::ParamKind::Choice) {
-        QStringList ids;
-        for (const auto& c : p.choices) ids << QString::fromStdString(c);
-        return QStringLiteral("one of %1").arg(ids.join(QStringLiteral(", ")));
-    }
-    if (p.kind == cg::ParamKind::Integer)
-        return QStringLiteral("whole numbers from %1 to %2").arg(formatNumber(p.min), formatNumber(p.max));
-    return QStringLiteral("%1 to %2%3")
-        .arg(formatNumber(p.min), formatNumber(p.max),
-             p.kind == cg::ParamKind::Angle ? QStringLiteral(" degrees") : QString());
-}
-
-QStringList paramNames(const cg::LessonProgram& program)
-{
-    QStringList out;
-    for (const auto& p : program.params()) out << QString::fromStdString(p.name);
-    return out;
-}
-
-LessonCatalog loadCatalog(const Options& o)
-{
-    LessonCatalog c =
-        loadLessonCatalog(o.parser.isSet(o.lessons) ? o.parser.value(o.lessons) : QStringLiteral(":/lessons"));
-    for (const LessonProblem& p : c.problems) printErr(QStringLiteral("cgstep: ") + p.text() + u'\n');
-    return c;
+        "Errors in the input print one line and exit with code 2, as does output that cannot be\n"
+        "written (a full disk).\n");
 }
 
 // The step index for STEP (a number from 1 or an id), or −1 with *error set.
@@ -155,12 +133,9 @@ int stepIndex(const LessonSession& s, const QString& step, QString* error)
 {
     const int i = s.indexOfStep(step);
     if (i < 0) {
-        QStringList ids;
-        for (const cg::Step& st : s.steps()) ids << QString::fromStdString(st.id);
-        *error = QStringLiteral("%1 has no step '%2' (steps: 1 to %3, or %4)")
-                     .arg(s.lesson()->id, step)
-                     .arg(s.stepCount())
-                     .arg(ids.join(QStringLiteral(", ")));
+        std::vector<QString> ids;
+        for (const cg::Step& st : s.steps()) ids.push_back(QString::fromStdString(st.id));
+        *error = QStringLiteral("%1 has no step %2 (steps: %3)").arg(s.lesson()->id, quoted(step), describeSteps(ids));
     }
     return i;
 }
@@ -177,22 +152,26 @@ std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QSt
     return readSceneFile(o.parser.value(o.scene), like, error);
 }
 
+// Listing is the command that reports a lesson folder's state: each refused lesson's problems
+// are warnings, and only a folder with no lesson at all is refused.
 int runLessons(const Options& o)
 {
-    const LessonCatalog catalog = loadCatalog(o);
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
+    if (catalog.lessons.empty()) return fail(noLessonText(catalog, o.lessonsRoot()));
+    warnAll(catalog.problems);
     const QString lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
-    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
     for (const Lesson& l : catalog.lessons) printOut(QStringLiteral("%1  %2\n").arg(l.id, l.title(lang)));
     return 0;
 }
 
+// A run about one lesson fails on that lesson's problems and says nothing of the others'.
 int runTrace(const Options& o, const QStringList& args)
 {
     if (args.size() < 2) return fail(QStringLiteral("trace needs a lesson id, as in: cgstep trace L01 --json"));
-    if (args.size() > 2) return fail(QStringLiteral("trace takes one lesson; unexpected '%1'").arg(args[2]));
-    const LessonCatalog catalog = loadCatalog(o);
+    if (args.size() > 2) return fail(QStringLiteral("trace takes one lesson; unexpected %1").arg(quoted(args[2])));
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
-    const Lesson* lesson = findLessonOrExplain(catalog, args[1], &error);
+    const Lesson* lesson = findLessonOrExplain(catalog, args[1], o.lessonsRoot(), &error);
     if (!lesson) return fail(error);
     const auto params = parseSettings(*lesson, o.parser.values(o.set), &error);
     if (!params) return fail(error);
@@ -211,15 +190,6 @@ int runTrace(const Options& o, const QStringList& args)
     return 0;
 }
 
-bool parseSize(const QString& s, QSize* size)
-{
-    static const QRegularExpression re(QStringLiteral("^(\\d{2,5})[xX](\\d{2,5})$"));
-    const auto m = re.match(s);
-    if (!m.hasMatch()) return false;
-    *size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
-    return size->width() >= 320 && size->height() >= 240 && size->width() <= 8000 && size->height() <= 8000;
-}
-
 void setUpApplicationLook(QApplication& app)
 {
     // A Latin family first and Thai ones after it, so that both scripts look the same everywhere.
@@ -230,45 +200,49 @@ void setUpApplicationLook(QApplication& app)
     app.setFont(f);
 }
 
-int runExport(QApplication& app, const Options& o, const QStringList& args)
+// The lessons `export` writes: one, or all of them; "all" needs every lesson folder to load.
+std::optional<std::vector<const Lesson*>> exportedLessons(const LessonCatalog& catalog, const Options& o,
+                                                          const QString& which, QString* error)
+{
+    std::vector<const Lesson*> lessons;
+    if (which != QLatin1String("all")) {
+        if (const Lesson* l = findLessonOrExplain(catalog, which, o.lessonsRoot(), error)) return {{l}};
+        return std::nullopt;
+    }
+    if (catalog.lessons.empty()) {
+        *error = noLessonText(catalog, o.lessonsRoot());
+        return std::nullopt;
+    }
+    if (!catalog.refused.empty()) {
+        const RefusedLesson& r = catalog.refused.front();
+        const QString id = r.id.isEmpty() ? QFileInfo(r.folder).fileName() : r.id;
+        *error = QStringLiteral("export all: ") + refusedLessonText(r, id, o.lessonsRoot());
+        return std::nullopt;
+    }
+    for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
+    return lessons;
+}
+
+// `opt` holds the checked --out, --lang, --size, --scale and --presentation.
+int runExport(QApplication& app, const Options& o, const QStringList& args, const ExportOptions& opt)
 {
     setUpApplicationLook(app);
     if (args.size() < 2)
         return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
-    if (args.size() > 2) return fail(QStringLiteral("export takes one lesson or 'all'; unexpected '%1'").arg(args[2]));
+    if (args.size() > 2)
+        return fail(QStringLiteral("export takes one lesson or 'all'; unexpected %1").arg(quoted(args[2])));
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
-    ExportOptions opt;
-    opt.outDir = o.parser.value(o.out);
-    opt.presentation = o.parser.isSet(o.presentation);
-    opt.lang = o.parser.isSet(o.lang) ? o.parser.value(o.lang) : QStringLiteral("en");
-    if (!Language::isKnown(opt.lang))
-        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(opt.lang));
-    if (o.parser.isSet(o.size) && !parseSize(o.parser.value(o.size), &opt.size))
-        return fail(QStringLiteral("--size '%1' is not WIDTHxHEIGHT in pixels (accepted: 320x240 to 8000x8000)")
-                        .arg(o.parser.value(o.size)));
-    if (o.parser.isSet(o.scale)) {
-        bool ok = false;
-        opt.scale = o.parser.value(o.scale).toDouble(&ok);
-        if (!ok || !(opt.scale >= 0.5 && opt.scale <= 4))
-            return fail(QStringLiteral("--scale '%1' is not a number from 0.5 to 4").arg(o.parser.value(o.scale)));
-    }
-    const LessonCatalog catalog = loadCatalog(o);
-    std::vector<const Lesson*> lessons;
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
-    if (args[1] == QLatin1String("all")) {
-        for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
-    } else if (const Lesson* l = findLessonOrExplain(catalog, args[1], &error)) {
-        lessons.push_back(l);
-    } else {
-        return fail(error);
-    }
+    const auto lessons = exportedLessons(catalog, o, args[1], &error);
+    if (!lessons) return fail(error);
     std::optional<cg::Params> params;
     std::optional<cg::Scene> scene;
-    if (lessons.size() == 1) {
+    if (lessons->size() == 1) {
         // Only what is given: the lesson opens at its defaults, and each change runs it again.
-        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons.front(), o.parser.values(o.set), &error)))
+        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons->front(), o.parser.values(o.set), &error)))
             return fail(error);
-        if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons.front(), &error))) return fail(error);
+        if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons->front(), &error))) return fail(error);
     } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
         return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
     }
@@ -280,13 +254,13 @@ int runExport(QApplication& app, const Options& o, const QStringList& args)
     window.resize(opt.size);
     window.show();
     int total = 0;
-    for (const Lesson* l : lessons) {
+    for (const Lesson* l : *lessons) {
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
         if (scene) window.session()->setScene(*scene);
         QStringList warnings;
         const QStringList files = exportLessonSteps(window, *l, opt, &error, &warnings);
-        for (const QString& w : warnings) printErr(QStringLiteral("cgstep: warning: ") + w + u'\n');
+        for (const QString& w : warnings) printLine("cgstep: warning: ", w);
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
         printOut(QStringLiteral("%1: %2 screenshots in %3\n")
@@ -305,10 +279,38 @@ QString initialLanguage(const Options& o, QSettings* settings)
     return QLocale::system().language() == QLocale::Thai ? QStringLiteral("th") : QStringLiteral("en");
 }
 
+// What the window opens on: the lesson of --lesson, with --set and --scene checked against it.
+struct WindowStart {
+    const Lesson* lesson = nullptr;
+    std::optional<cg::Params> params;
+    std::optional<cg::Scene> scene;
+};
+
+std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& catalog, QString* error)
+{
+    WindowStart w;
+    if (catalog.lessons.empty())
+        *error = noLessonText(catalog, o.lessonsRoot());
+    else if (o.parser.isSet(o.lesson))
+        w.lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), o.lessonsRoot(), error);
+    else if (o.parser.isSet(o.set))
+        *error = QStringLiteral("--set needs --lesson ID to say whose parameters they are");
+    else if (o.parser.isSet(o.scene))
+        *error = QStringLiteral("--scene needs --lesson ID to say whose scene it is");
+    else if (o.parser.isSet(o.step))
+        *error = QStringLiteral("--step needs --lesson ID");
+    if (!error->isEmpty()) return std::nullopt;
+    if (w.lesson && o.parser.isSet(o.set) && !(w.params = parseSettings(*w.lesson, o.parser.values(o.set), error)))
+        return std::nullopt;
+    if (w.lesson && o.parser.isSet(o.scene) && !(w.scene = sceneOption(o, *w.lesson, error))) return std::nullopt;
+    return w;
+}
+
+// The window shows every lesson problem above the canvas; stderr has them as warnings.
 int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
 {
     setUpApplicationLook(app);
-    const LessonCatalog catalog = loadCatalog(o);
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     // Tests and lesson recorders point CGSTEP_SETTINGS at a file of their own.
     std::unique_ptr<QSettings> settings;
     if (const QString path = qEnvironmentVariable("CGSTEP_SETTINGS"); !path.isEmpty())
@@ -316,35 +318,24 @@ int runWindow(QApplication& app, const Options& o, const QElapsedTimer& clock)
     else
         settings = std::make_unique<QSettings>();
     const QString lang = initialLanguage(o, settings.get());
-    if (!Language::isKnown(lang)) return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(lang));
-
+    if (!Language::isKnown(lang))
+        return fail(
+            QStringLiteral("the settings' language %1 is not one of cgstep's (accepted: th, en)").arg(quoted(lang)));
     QString error;
-    const Lesson* lesson = nullptr;
-    if (o.parser.isSet(o.lesson) && !(lesson = findLessonOrExplain(catalog, o.parser.value(o.lesson), &error)))
-        return fail(error);
-    std::optional<cg::Params> params;
-    if (o.parser.isSet(o.set)) {
-        if (!lesson) return fail(QStringLiteral("--set needs --lesson ID to say whose parameters they are"));
-        if (!(params = parseSettings(*lesson, o.parser.values(o.set), &error))) return fail(error);
-    }
-
-    std::optional<cg::Scene> scene;
-    if (o.parser.isSet(o.scene)) {
-        if (!lesson) return fail(QStringLiteral("--scene needs --lesson ID to say whose scene it is"));
-        if (!(scene = sceneOption(o, *lesson, &error))) return fail(error);
-    }
+    const auto start = windowStart(o, catalog, &error);
+    if (!start) return fail(error);
 
     Language::instance().set(lang);
     MainWindow window(&catalog, settings.get());
-    if (lesson) window.openLesson(lesson->id);
-    if (params) window.session()->setParams(*params);
-    if (scene) window.session()->setScene(*scene);
+    if (start->lesson) window.openLesson(start->lesson->id);
+    if (start->params) window.session()->setParams(*start->params);
+    if (start->scene) window.session()->setScene(*start->scene);
     if (o.parser.isSet(o.step)) {
-        if (!lesson) return fail(QStringLiteral("--step needs --lesson ID"));
         const int i = stepIndex(*window.session(), o.parser.value(o.step), &error);
         if (i < 0) return fail(error);
         window.session()->setStepIndex(i);
     }
+    warnAll(catalog.problems);
     window.showProblems(catalog.problems);
     if (o.parser.isSet(o.measure)) {
         QObject::connect(&window, &MainWindow::firstFramePainted, &app, [&clock] {
@@ -369,70 +360,18 @@ void quietOffscreenNoise(QtMsgType type, const QMessageLogContext& context, cons
         std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
 }
 
+// Qt warns on every start without XDG_RUNTIME_DIR (CI, ssh, cron); give it the folder it
+// would pick itself, so that stderr carries only what cgstep says.
+void giveQtARuntimeDir()
+{
+    if (!qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) return;
+    const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/runtime-" + QByteArray::number(getuid());
+    if (QDir().mkpath(QString::fromLocal8Bit(dir)) &&
+        QFile::setPermissions(QString::fromLocal8Bit(dir), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
+        qputenv("XDG_RUNTIME_DIR", dir);
+}
+
 } // namespace
-
-const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, QString* error)
-{
-    if (const Lesson* l = catalog.find(id)) return l;
-    *error = QStringLiteral("unknown lesson '%1' (lessons: %2)").arg(id, catalog.ids().join(QStringLiteral(", ")));
-    return nullptr;
-}
-
-std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error)
-{
-    const cg::LessonProgram& program = *lesson.program;
-    cg::Params given;
-    for (const QString& s : settings) {
-        const qsizetype eq = s.indexOf(u'=');
-        if (eq <= 0) {
-            *error = QStringLiteral("--set '%1' is not NAME=VALUE").arg(s);
-            return std::nullopt;
-        }
-        const QString name = s.left(eq).trimmed(), text = s.mid(eq + 1).trimmed();
-        const cg::ParamSpec* spec = program.param(name.toStdString());
-        if (!spec) {
-            *error = QStringLiteral("%1 has no parameter '%2' (parameters: %3)")
-                         .arg(lesson.id, name, paramNames(program).join(QStringLiteral(", ")));
-            return std::nullopt;
-        }
-        bool ok = false;
-        double v = text.toDouble(&ok); // C locale: a dot for decimals
-        if (spec->kind == cg::ParamKind::Choice) {
-            // A choice by its id ("hercules"); its index is accepted too.
-            const int i = program.choiceIndex(spec->name, text.toStdString());
-            if (i >= 0) v = i, ok = true;
-            if (!ok || program.check(spec->name, v) != cg::ParamProblem::None) {
-                *error = QStringLiteral("%1: '%2' for parameter '%3' is not a choice (accepted: %4)")
-                             .arg(lesson.id, text, name, describeRange(*spec));
-                return std::nullopt;
-            }
-        }
-        if (!ok) {
-            *error = QStringLiteral("%1: '%2' for parameter '%3' is not a number (accepted: %4)")
-                         .arg(lesson.id, text, name, describeRange(*spec));
-            return std::nullopt;
-        }
-        switch (program.check(spec->name, v)) {
-        case cg::ParamProblem::None: break;
-        case cg::ParamProblem::NotFinite:
-        case cg::ParamProblem::OutOfRange:
-        case cg::ParamProblem::NotAnInteger:
-        case cg::ParamProblem::Unknown:
-            *error = QStringLiteral("%1: %2 = %3 is out of range (accepted: %4)")
-                         .arg(lesson.id, name, text, describeRange(*spec));
-            return std::nullopt;
-        }
-        given[spec->name] = v;
-    }
-    const cg::Params all = program.withDefaults(given);
-    if (const auto o = program.breachedOrder(all)) {
-        *error = QStringLiteral("%1: %2 = %3 must be less than %4 = %5")
-                     .arg(lesson.id, QString::fromStdString(o->lower), formatNumber(all.at(o->lower)),
-                          QString::fromStdString(o->upper), formatNumber(all.at(o->upper)));
-        return std::nullopt;
-    }
-    return all;
-}
 
 int runMain(int argc, char** argv)
 {
@@ -449,17 +388,17 @@ int runMain(int argc, char** argv)
     if (!o.parser.parse(arguments)) return fail(o.parser.errorText() + QStringLiteral(" (see cgstep --help)"));
     if (o.parser.isSet(o.help)) {
         printOut(usage());
-        return 0;
+        return finishOutput(0);
     }
     if (o.parser.isSet(o.version)) {
         printOut(QStringLiteral("cgstep %1\n").arg(QStringLiteral(CGSTEP_VERSION)));
-        return 0;
+        return finishOutput(0);
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(
-            QStringLiteral("unknown command '%1' (commands: lessons, trace, export; see cgstep --help)").arg(command));
-    if (o.parser.isSet(o.lang) && !Language::isKnown(o.parser.value(o.lang)))
-        return fail(QStringLiteral("unknown language '%1' (accepted: th, en)").arg(o.parser.value(o.lang)));
+        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export; see cgstep --help)")
+                        .arg(quoted(command)));
+    ExportOptions exportOptions;
+    if (const QString refused = checkOptions(o, &exportOptions); !refused.isEmpty()) return fail(refused);
 
     // Without a window Qt must not look for a display: set before the application object exists.
     if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -469,14 +408,7 @@ int runMain(int argc, char** argv)
                                    "to write the screenshots instead: cgstep export L01 --out DIR"));
 
     previousHandler = qInstallMessageHandler(quietOffscreenNoise);
-    // Qt warns on every start without XDG_RUNTIME_DIR (CI, ssh, cron); give it the folder it
-    // would pick itself, so that stderr carries only what cgstep says.
-    if (qEnvironmentVariableIsEmpty("XDG_RUNTIME_DIR")) {
-        const QByteArray dir = QDir::tempPath().toLocal8Bit() + "/runtime-" + QByteArray::number(getuid());
-        if (QDir().mkpath(QString::fromLocal8Bit(dir)) &&
-            QFile::setPermissions(QString::fromLocal8Bit(dir), QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner))
-            qputenv("XDG_RUNTIME_DIR", dir);
-    }
+    giveQtARuntimeDir();
 
     std::unique_ptr<QCoreApplication> app;
     if (windowed || command == QLatin1String("export")) {
@@ -490,10 +422,11 @@ int runMain(int argc, char** argv)
     QCoreApplication::setApplicationVersion(QStringLiteral(CGSTEP_VERSION));
 
     const QStringList args = o.parser.positionalArguments();
-    if (command == QLatin1String("lessons")) return runLessons(o);
-    if (command == QLatin1String("trace")) return runTrace(o, args);
-    if (command == QLatin1String("export")) return runExport(static_cast<QApplication&>(*app), o, args);
-    return runWindow(static_cast<QApplication&>(*app), o, clock);
+    if (command == QLatin1String("lessons")) return finishOutput(runLessons(o));
+    if (command == QLatin1String("trace")) return finishOutput(runTrace(o, args));
+    if (command == QLatin1String("export"))
+        return finishOutput(runExport(static_cast<QApplication&>(*app), o, args, exportOptions));
+    return finishOutput(runWindow(static_cast<QApplication&>(*app), o, clock));
 }
 
 } // namespace cgstep
