@@ -125,6 +125,14 @@ TEST(SceneFile, TooManySegmentsOrZoomsAreRefused)
     EXPECT_EQ(refusal(zooms.constData(), kZoom), "scene.json:1: zooms: has 101 entries; a scene may have at most 100");
 }
 
+// Regression: a scene file is read no further than a scene can need (/dev/zero never ends).
+TEST(SceneFile, AFileThatNeverEndsIsRefused)
+{
+    QString error;
+    EXPECT_FALSE(readSceneFile(QStringLiteral("/dev/zero"), kClip, &error));
+    EXPECT_EQ(error.toStdString(), "/dev/zero: is larger than 4 MB, the most a scene file may be");
+}
+
 TEST(JsonLocate, PathsToLines)
 {
     const QByteArray t = "{\n \"a\": [1,\n  {\"b\": \"x\"},\n  [3, 4]],\n \"c\": {\"d\": 5}\n}";

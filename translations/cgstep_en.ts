@@ -181,6 +181,10 @@
         <source>has %1 entries; a scene may have at most %2</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>is larger than 4 MB, the most a scene file may be</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MainWindow</name>

@@ -181,6 +181,10 @@
         <source>has %1 entries; a scene may have at most %2</source>
         <translation>มี %1 รายการ แต่ฉากหนึ่งมีได้ไม่เกิน %2 รายการ</translation>
     </message>
+    <message>
+        <source>is larger than 4 MB, the most a scene file may be</source>
+        <translation>มีขนาดเกิน 4 MB ซึ่งเป็นขนาดที่ใหญ่ที่สุดที่ไฟล์ฉากมีได้</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MainWindow</name>

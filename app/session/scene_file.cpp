@@ -177,7 +177,14 @@ std::optional<cg::Scene> readSceneFile(const QString& path, const cg::Scene& lik
         *error = QStringLiteral("%1: %2").arg(path, SceneText::tr("cannot be read: %1").arg(f.errorString()));
         return std::nullopt;
     }
-    return parseScene(f.readAll(), like, path, error);
+    // Read no more than a scene can need: 1000 segments are about 100 KB (and /dev/zero never ends).
+    constexpr qint64 kMostBytes = 4 << 20;
+    const QByteArray text = f.read(kMostBytes + 1);
+    if (text.size() > kMostBytes) {
+        *error = QStringLiteral("%1: %2").arg(path, SceneText::tr("is larger than 4 MB, the most a scene file may be"));
+        return std::nullopt;
+    }
+    return parseScene(text, like, path, error);
 }
 
 QByteArray sceneToJson(const cg::Scene& scene)
