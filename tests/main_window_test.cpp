@@ -19,6 +19,7 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QSettings>
+#include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -148,6 +149,35 @@ TEST_F(WindowFixture, ParameterChangeRedrawsOnTheSameStep)
     // A step that does not use θ shows no θ control.
     s->setStepIndex(s->indexOfStep(QStringLiteral("reflect_y")));
     EXPECT_EQ(window->paramPanel()->spinBox(QStringLiteral("theta")), nullptr);
+}
+
+// Found by the soak test: on L07's precision step, K1 typed past K2 and Enter make the run
+// degenerate, a step of another kind with other parameters; the panel rebuilt its rows at once
+// and deleted the spin box inside its own key event (a crash), or the slider inside its signal.
+TEST_F(WindowFixture, AParameterThatChangesTheStepsKindKeepsItsWidgetAlive)
+{
+    go(QStringLiteral("L07"), QStringLiteral("precision"));
+    LessonSession* s = window->session();
+    QDoubleSpinBox* k1 = window->paramPanel()->spinBox(QStringLiteral("K1"));
+    ASSERT_NE(k1, nullptr);
+    k1->setFocus();
+    k1->selectAll();
+    QTest::keyClicks(k1, QStringLiteral("28.3"));
+    QTest::keyClick(k1, Qt::Key_Return);
+    QCoreApplication::processEvents();
+    EXPECT_EQ(s->param(QStringLiteral("K1")), 28.3);
+    EXPECT_EQ(s->step()->kind, "degenerate");
+    // Back to a range, by the K1 slider of the degenerate step: the precision step again.
+    s->setStepIndex(s->indexOfStep(QStringLiteral("degenerate")));
+    QDoubleSpinBox* again = window->paramPanel()->spinBox(QStringLiteral("K1"));
+    ASSERT_NE(again, nullptr);
+    auto* slider = again->parentWidget()->findChild<QSlider*>();
+    ASSERT_NE(slider, nullptr);
+    slider->setValue(slider->minimum());
+    QCoreApplication::processEvents();
+    EXPECT_EQ(s->param(QStringLiteral("K1")), 0.1);
+    EXPECT_NE(s->step()->kind, "degenerate");
+    EXPECT_NE(window->paramPanel()->spinBox(QStringLiteral("K1")), nullptr);
 }
 
 TEST(WindowSettings, LessonStepAndLanguageAreRemembered)

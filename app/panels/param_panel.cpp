@@ -90,7 +90,20 @@ void ParamPanel::refresh()
 
 void ParamPanel::rebuild(const QStringList& names)
 {
-    while (form_->rowCount() > 0) form_->removeRow(0);
+    // The old rows go later, not now: the change that rebuilds the panel may come from one of
+    // their own widgets (Enter in a spin box that turns the step into another kind), and Qt
+    // still uses that widget after its signal returns.
+    while (form_->rowCount() > 0) {
+        const QFormLayout::TakeRowResult row = form_->takeRow(0);
+        for (QLayoutItem* item : {row.labelItem, row.fieldItem}) {
+            if (!item) continue;
+            if (QWidget* w = item->widget()) {
+                w->hide();
+                w->deleteLater();
+            }
+            delete item;
+        }
+    }
     rows_.clear();
     shown_ = names;
     const Lesson* lesson = session_->lesson();
