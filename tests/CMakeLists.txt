@@ -20,14 +20,20 @@ target_include_directories(engine_tests PRIVATE support)
 gtest_discover_tests(engine_tests DISCOVERY_TIMEOUT 30)
 
 # Everything from the Qt side: a main that starts a QApplication on the offscreen platform.
+# cgstep_qt_tests(name sources... [TIMEOUT seconds]): TIMEOUT bounds each case in CTest.
 function(cgstep_qt_tests name)
-  add_executable(${name} ${ARGN} qt_test_main.cpp)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "TIMEOUT" "")
+  set(extra)
+  if(arg_TIMEOUT)
+    set(extra TIMEOUT ${arg_TIMEOUT})
+  endif()
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS} qt_test_main.cpp)
   target_link_libraries(${name} PRIVATE cgstep_app GTest::gtest Qt6::Test)
   target_include_directories(${name} PRIVATE support)
   target_compile_definitions(${name} PRIVATE
     CGSTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CGSTEP_BINARY="$<TARGET_FILE:cgstep>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" ${extra})
 endfunction()
 
 cgstep_qt_tests(lessons_tests lesson_catalog_test.cpp lesson_text_test.cpp scene_file_test.cpp)
@@ -37,3 +43,5 @@ cgstep_qt_tests(layout_tests layout_test.cpp)
 cgstep_qt_tests(views_tests views_test.cpp)
 cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp)
 add_dependencies(cli_tests cgstep)
+# The window driven by seeded random actions; a hang is ended by the test's watchdog, else here.
+cgstep_qt_tests(soak_tests soak_test.cpp TIMEOUT 300)
