@@ -878,6 +878,29 @@ TEST_F(Soak, EverythingMixedSeed7)
     soak(7, 200, {Area::Steps, Area::Params, Area::Drags, Area::Scenes, Area::Language, Area::Layout}, {});
 }
 
+// Found by the soak test: after a pan, the canvas keeps its scale when a scene is opened, and
+// with a scene millions of units wide each paint took seconds, its dashed and dotted lines
+// stroked along their whole length off the canvas; now only the part on the canvas is.
+TEST_F(Soak, ALongDashedLineOffTheCanvasPaintsQuickly)
+{
+    go(QStringLiteral("L02"), QStringLiteral("summary"));
+    PlaneView* plane = window->planeView();
+    QTest::mousePress(plane, Qt::RightButton, {}, QPoint(100, 100));
+    QTest::mouseMove(plane, QPoint(120, 110));
+    QTest::mouseRelease(plane, Qt::RightButton, {}, QPoint(120, 110));
+    ASSERT_EQ(window->loadScene(
+                  writeFile("{\"window\": [0, 0, 4, 4], \"segments\": [[-1e7, 1, 1e7, 3], [-1e7, -1e7, 1e7, 1e7]]}")),
+              QString());
+    for (const char* step : {"summary", "seg1.result", "seg2.result"}) {
+        window->session()->setStepIndex(window->session()->indexOfStep(QString::fromLatin1(step)));
+        settle();
+        QElapsedTimer t;
+        t.start();
+        plane->grab();
+        EXPECT_LT(t.elapsed(), 500) << step;
+    }
+}
+
 // Known bugs, disabled by name until they are fixed (run them with
 // --gtest_also_run_disabled_tests, under `ulimit -v` while the first two still loop: each pass
 // of the loop adds a step until memory runs out).

@@ -45,17 +45,60 @@ void RecordPainter::marker(QPainter& p, QPointF at, const Style& s)
     const double r = s.marker;
     switch (s.glyph) {
     case 1: p.drawRect(QRectF(at.x() - r * 0.9, at.y() - r * 0.9, 1.8 * r, 1.8 * r)); break;
-    case 2: p.drawPolygon(QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.2, 0), at + QPointF(0, r * 1.2), at + QPointF(-r * 1.2, 0)}); break;
-    case 3: p.drawPolygon(QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.1, r * 0.8), at + QPointF(-r * 1.1, r * 0.8)}); break;
+    case 2:
+        p.drawPolygon(QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.2, 0), at + QPointF(0, r * 1.2),
+                                at + QPointF(-r * 1.2, 0)});
+        break;
+    case 3:
+        p.drawPolygon(
+            QPolygonF{at + QPointF(0, -r * 1.2), at + QPointF(r * 1.1, r * 0.8), at + QPointF(-r * 1.1, r * 0.8)});
+        break;
     default: p.drawEllipse(at, r, r); break;
     }
     p.restore();
 }
 
+// The painter's device in its drawing coordinates, with room for pens and round caps.
+QRectF RecordPainter::room() const
+{
+    const QPaintDevice* d = p_.device();
+    const QRectF all = p_.worldTransform().inverted().mapRect(QRectF(0, 0, d->width(), d->height()));
+    return all.adjusted(-32, -32, 32, 32);
+}
+
+// Only the part of the line near the device is stroked: a dashed pen strokes the whole length,
+// off the device too, and a line a million pixels long (a scene far out, a point just in front
+// of the eye) took seconds to paint. The dashes keep their phase, as if the whole line were drawn.
 void RecordPainter::line(const QLineF& l)
 {
-    p_.drawLine(l);
-    if (important_) labels_.avoid(l);
+    const QRectF r = room();
+    double t0 = 0, t1 = 1; // Liang–Barsky: the parameters of l inside r
+    const double d[4] = {-l.dx(), l.dx(), -l.dy(), l.dy()};
+    const double q[4] = {l.x1() - r.left(), r.right() - l.x1(), l.y1() - r.top(), r.bottom() - l.y1()};
+    for (int i = 0; i < 4; ++i) {
+        if (d[i] == 0) {
+            if (q[i] < 0) return; // parallel to this edge and outside it
+            continue;
+        }
+        const double t = q[i] / d[i];
+        if (d[i] < 0)
+            t0 = std::max(t0, t);
+        else
+            t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return;
+    const QLineF part(l.pointAt(t0), l.pointAt(t1));
+    if (t0 > 0 && p_.pen().style() != Qt::SolidLine) {
+        const QPen whole = p_.pen();
+        QPen pen = whole;
+        pen.setDashOffset(whole.dashOffset() + t0 * l.length() / (whole.widthF() > 0 ? whole.widthF() : 1.0));
+        p_.setPen(pen);
+        p_.drawLine(part);
+        p_.setPen(whole);
+    } else {
+        p_.drawLine(part);
+    }
+    if (important_) labels_.avoid(part);
 }
 
 void RecordPainter::outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst)
@@ -65,14 +108,23 @@ void RecordPainter::outline(const std::vector<cg::Vec3>& pts, const Style& s, bo
     QPolygonF poly;
     bool whole = proj_.fills();
     for (const auto& q : pts)
-        if (auto a = proj_.point(q)) poly << *a;
-        else whole = false;
+        if (auto a = proj_.point(q))
+            poly << *a;
+        else
+            whole = false;
     p_.setPen(s.pen());
     if (whole) {
         p_.setBrush(s.fill);
-        p_.drawPolygon(poly);
-        if (important_)
-            for (qsizetype i = 0; i < poly.size(); ++i) labels_.avoid(QLineF(poly[i], poly[(i + 1) % poly.size()]));
+        if (room().contains(poly.boundingRect())) {
+            p_.drawPolygon(poly);
+            if (important_)
+                for (qsizetype i = 0; i < poly.size(); ++i) labels_.avoid(QLineF(poly[i], poly[(i + 1) % poly.size()]));
+        } else { // reaching far off the device: the fill, then the edges only where they are seen
+            p_.setPen(Qt::NoPen);
+            p_.drawPolygon(poly);
+            p_.setPen(s.pen());
+            for (qsizetype i = 0; i < poly.size(); ++i) line(QLineF(poly[i], poly[(i + 1) % poly.size()]));
+        }
     } else {
         for (std::size_t i = 0; i < pts.size(); ++i)
             if (auto l = proj_.line(pts[i], pts[(i + 1) % pts.size()])) line(*l);
@@ -101,7 +153,8 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
         thin.fill = Qt::transparent;
         if (r.role != cg::Role::Subject && pts.size() > 2 * g) thin.width = std::min(s.width, 1.8);
         for (std::size_t i = 0; i + g <= pts.size(); i += g)
-            outline(std::vector<cg::Vec3>(pts.begin() + static_cast<long>(i), pts.begin() + static_cast<long>(i + g)), thin, false);
+            outline(std::vector<cg::Vec3>(pts.begin() + static_cast<long>(i), pts.begin() + static_cast<long>(i + g)),
+                    thin, false);
         break;
     }
     case cg::Shape::Polyline:
@@ -260,7 +313,8 @@ LegendGrid legendGrid(const QList<LegendEntry>& entries, const QFont& f, double 
     g.line = std::max(fm.height() + 3, 18.0);
     const int n = static_cast<int>(entries.size());
     if (maxWidth > 0)
-        g.columns = std::clamp(static_cast<int>((maxWidth - 2 * kInset + kColumnGap) / (g.entryWidth + kColumnGap)), 1, n);
+        g.columns =
+            std::clamp(static_cast<int>((maxWidth - 2 * kInset + kColumnGap) / (g.entryWidth + kColumnGap)), 1, n);
     g.rows = (n + g.columns - 1) / g.columns;
     g.columns = (n + g.rows - 1) / g.rows; // as few columns as that many rows need
     g.size = {2 * kInset + g.columns * g.entryWidth + (g.columns - 1) * kColumnGap, g.line * g.rows + 8};
@@ -273,8 +327,8 @@ QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, doub
     return legendGrid(entries, legendFont(viewFont), maxWidth).size;
 }
 
-QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at, LabelLayout* labels,
-                  double maxWidth)
+QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at,
+                  LabelLayout* labels, double maxWidth)
 {
     if (entries.isEmpty()) return {};
     const QFont font = legendFont(viewFont);
@@ -300,7 +354,8 @@ QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& 
         } else {
             RecordPainter::swatch(p, e.shape, e.style, swatchBox);
         }
-        const QRectF text(x + kSwatch + kSwatchGap, y + (g.line - fm.height()) / 2, fm.horizontalAdvance(e.label) + 2, fm.height());
+        const QRectF text(x + kSwatch + kSwatchGap, y + (g.line - fm.height()) / 2, fm.horizontalAdvance(e.label) + 2,
+                          fm.height());
         p.setPen(QColor(0x20, 0x20, 0x20));
         // Not clipped to its box: a Thai tone mark stacked over a vowel reaches above the font's height.
         p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter | Qt::TextDontClip, e.label);

@@ -43,8 +43,7 @@ class RecordPainter {
 public:
     RecordPainter(QPainter& p, const Projection& proj, LabelLayout& labels, const QFont& font, TextFor text)
         : p_(p), proj_(proj), labels_(labels), font_(font), text_(std::move(text))
-    {
-    }
+    {}
     void draw(const cg::PointsRecord& r, const Style& s);
     // All of them, references under the others and the subject on top.
     void drawAll(const std::vector<Drawing>& drawings);
@@ -57,6 +56,7 @@ public:
 private:
     void outline(const std::vector<cg::Vec3>& pts, const Style& s, bool markFirst);
     void line(const QLineF& l); // drawn, and kept clear of labels when it matters
+    QRectF room() const;        // where a drawing can be seen, in the painter's coordinates
     void markers(const cg::PointsRecord& r, const Style& s);
     void labels(const cg::PointsRecord& r, const Style& s);
 
@@ -88,7 +88,7 @@ QFont legendFont(const QFont& viewFont);
 // drawing be clearly larger (scales of the drawing with the legend beside it and above it).
 inline bool legendBeside(double columnScale, double rowScale) { return columnScale > 1.25 * rowScale; }
 QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, double maxWidth = 0);
-QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at, LabelLayout* labels,
-                  double maxWidth = 0);
+QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& entries, QPointF at,
+                  LabelLayout* labels, double maxWidth = 0);
 
 } // namespace cgstep
