@@ -188,26 +188,6 @@ std::vector<std::string> nonFinite(const cg::Step& step, bool screenMayLackPoint
     return out;
 }
 
-// Whether a segment of the scene passes through a corner of its window: the case the clipper
-// loops on today (issue 8, item 1), kept out of the random walk until it is fixed.
-bool throughACorner(const cg::Scene& scene)
-{
-    const auto* s = std::get_if<cg::ClipScene>(&scene);
-    if (!s) return false;
-    const cg::Rect& w = s->window;
-    const double tol = 1e-9 * std::max({1.0, w.width(), w.height()});
-    const cg::Vec2 corners[] = {{w.xmin, w.ymin}, {w.xmax, w.ymin}, {w.xmax, w.ymax}, {w.xmin, w.ymax}};
-    for (const auto& seg : s->segments) {
-        const double dx = seg.b.x - seg.a.x, dy = seg.b.y - seg.a.y, len2 = dx * dx + dy * dy;
-        for (const cg::Vec2& c : corners) {
-            const double t =
-                len2 > 0 ? std::clamp(((c.x - seg.a.x) * dx + (c.y - seg.a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-            if (std::hypot(seg.a.x + t * dx - c.x, seg.a.y + t * dy - c.y) <= tol) return true;
-        }
-    }
-    return false;
-}
-
 QByteArray rectJson(const cg::Rect& r)
 {
     return QByteArray::fromStdString("[" + num(r.xmin) + ", " + num(r.ymin) + ", " + num(r.xmax) + ", " + num(r.ymax) +
@@ -529,14 +509,7 @@ Action Soak::planeDrag()
     for (int k = 1 + pick(4); k > 0; --k) {
         const QPoint to =
             chance(0.15) ? from + QPoint(pick(9) - 4, pick(9) - 4) : pointIn(r, 40); // small, or anywhere, even outside
-        bool safe = true;
-        for (const cg::Handle& h : near) {
-            cg::Scene copy = s->scene();
-            const QPointF w = plane->toWorld(to);
-            s->lesson()->program->moveHandle(copy, h.id, {w.x(), w.y()});
-            safe = safe && !throughACorner(copy);
-        }
-        if (safe) path.push_back(to);
+        path.push_back(to);
     }
     if (path.empty()) path.push_back(from);
     what += std::string(button == Qt::RightButton ? " (right button)" : "") + " from " + std::to_string(from.x()) +
@@ -620,8 +593,7 @@ cg::Scene Soak::randomScene()
         case 3: seg.a.y = seg.b.y = c.window.ymin; break; // along an edge
         default: break;
         }
-        cg::ClipScene one{c.window, {seg}};
-        if (!throughACorner(one)) c.segments.push_back(seg);
+        c.segments.push_back(seg);
     }
     return c;
 }
@@ -901,13 +873,11 @@ TEST_F(Soak, ALongDashedLineOffTheCanvasPaintsQuickly)
     }
 }
 
-// Known bugs, disabled by name until they are fixed (run them with
-// --gtest_also_run_disabled_tests, under `ulimit -v` while the first two still loop: each pass
-// of the loop adds a step until memory runs out).
+// Regressions of issue 8, once known bugs.
 
 // Issue 8, item 1: a segment exactly through a corner of a window with non-integer coordinates
-// makes the clipper loop for ever, opened from a file.
-TEST_F(Soak, DISABLED_ASceneWithASegmentThroughAWindowCornerOpens)
+// made the clipper loop for ever, opened from a file.
+TEST_F(Soak, ASceneWithASegmentThroughAWindowCornerOpens)
 {
     go(QStringLiteral("L02"), QStringLiteral("window"));
     soakOne("open the scene of issue 8, item 1", [this] {
@@ -918,7 +888,7 @@ TEST_F(Soak, DISABLED_ASceneWithASegmentThroughAWindowCornerOpens)
 }
 
 // The same segment made by a drag of its end (the session's moveHandle, as the canvas calls it).
-TEST_F(Soak, DISABLED_DraggingASegmentThroughAWindowCornerEnds)
+TEST_F(Soak, DraggingASegmentThroughAWindowCornerEnds)
 {
     go(QStringLiteral("L02"), QStringLiteral("window"));
     const QString path = writeFile("{\"window\": [0.3, 0.3, 0.9, 0.9], \"segments\": [[-0.06, 1.02, 2, 2]]}");
@@ -928,9 +898,9 @@ TEST_F(Soak, DISABLED_DraggingASegmentThroughAWindowCornerEnds)
     });
 }
 
-// Issue 8, item 2: scenes that give numbers that are not finite, which are opened today; each
-// must be refused (the scene kept) or give finite numbers on every step.
-TEST_F(Soak, DISABLED_ExtremeScenesAreRefusedOrStayFinite)
+// Issue 8, item 2: scenes that gave numbers that are not finite are refused (SceneLimits), and
+// the scene on screen is kept.
+TEST_F(Soak, ExtremeScenesAreRefusedOrStayFinite)
 {
     const std::pair<const char*, QByteArray> scenes[] = {
         {"L02", "{\"window\": [0, 0, 4, 4], \"segments\": [[1e308, 1, -1e308, 2]]}"},
@@ -941,7 +911,8 @@ TEST_F(Soak, DISABLED_ExtremeScenesAreRefusedOrStayFinite)
         go(QString::fromLatin1(lesson), QStringLiteral("1"));
         soakOne(std::string("open ") + lesson + " scene " + text.toStdString(), [this, text] {
             const cg::Scene before = window->session()->scene();
-            if (!window->loadScene(writeFile(text)).isEmpty()) EXPECT_TRUE(window->session()->scene() == before);
+            EXPECT_FALSE(window->loadScene(writeFile(text)).isEmpty());
+            EXPECT_TRUE(window->session()->scene() == before);
         });
     }
 }
