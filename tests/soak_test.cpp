@@ -873,6 +873,33 @@ TEST_F(Soak, ALongDashedLineOffTheCanvasPaintsQuickly)
     }
 }
 
+// Regression: a line reaching more than 10⁶ pixels off the canvas was drawn with each end moved
+// into ±10⁶ on its own, which turned it. Slope 2 from (1, 1): it must pass where y = 2x − 1.
+TEST_F(Soak, ALineReachingFarOffTheCanvasKeepsItsSlope)
+{
+    go(QStringLiteral("L02"), QStringLiteral("window"));
+    PlaneView* plane = window->planeView();
+    QTest::mousePress(plane, Qt::RightButton, {}, QPoint(100, 100)); // a pan: no refit for the new scene
+    QTest::mouseMove(plane, QPoint(101, 100));
+    QTest::mouseRelease(plane, Qt::RightButton, {}, QPoint(101, 100));
+    ASSERT_EQ(window->loadScene(writeFile("{\"window\": [0, 0, 4, 4], \"segments\": [[1, 1, 1e9, 1999999999]]}")),
+              QString());
+    window->session()->setStepIndex(window->session()->indexOfStep(QStringLiteral("seg1.outcodes")));
+    settle();
+    const QImage shot = plane->grab().toImage();
+    // The world point on the line at the canvas's middle height, and some orange near it.
+    const double yMid = plane->toWorld(QPoint(plane->width() / 2, plane->height() / 3)).y();
+    const QPointF at = plane->toScreen({(yMid + 1) / 2, yMid});
+    ASSERT_TRUE(shot.rect().adjusted(4, 4, -4, -4).contains(at.toPoint())) << at.x() << "," << at.y();
+    bool drawn = false;
+    for (int dx = -3; dx <= 3; ++dx)
+        for (int dy = -3; dy <= 3; ++dy) {
+            const QColor c = shot.pixelColor(at.toPoint() + QPoint(dx, dy));
+            drawn = drawn || c.red() > c.blue() + 60;
+        }
+    EXPECT_TRUE(drawn) << "no line at " << at.x() << "," << at.y();
+}
+
 // Regressions of issue 8, once known bugs.
 
 // Issue 8, item 1: a segment exactly through a corner of a window with non-integer coordinates

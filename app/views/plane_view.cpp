@@ -2,6 +2,8 @@
 
 #include "session/number_format.hpp"
 
+#include "algorithms/clip.hpp"
+
 #include <QEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -89,9 +91,14 @@ public:
         const QPointF s = v_.toScreen({p.x, p.y});
         return QPointF(std::clamp(s.x(), -1e6, 1e6), std::clamp(s.y(), -1e6, 1e6));
     }
+    // A line is cut to the same sane square, not its ends moved one coordinate at a time, which
+    // would turn a line reaching far off the canvas.
     std::optional<QLineF> line(const cg::Vec3& a, const cg::Vec3& b) const override
     {
-        return QLineF(*point(a), *point(b));
+        const QPointF s = v_.toScreen({a.x, a.y}), t = v_.toScreen({b.x, b.y});
+        const cg::ClipResult c = cg::clipSegment({s.x(), s.y()}, {t.x(), t.y()}, {-1e6, -1e6, 1e6, 1e6});
+        if (!c.visible) return std::nullopt;
+        return QLineF(c.a.x, c.a.y, c.b.x, c.b.y);
     }
 
 private:

@@ -2,6 +2,8 @@
 
 #include "session/number_format.hpp"
 
+#include "algorithms/clip.hpp"
+
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
@@ -72,26 +74,16 @@ QRectF RecordPainter::room() const
 void RecordPainter::line(const QLineF& l)
 {
     const QRectF r = room();
-    double t0 = 0, t1 = 1; // Liang–Barsky: the parameters of l inside r
-    const double d[4] = {-l.dx(), l.dx(), -l.dy(), l.dy()};
-    const double q[4] = {l.x1() - r.left(), r.right() - l.x1(), l.y1() - r.top(), r.bottom() - l.y1()};
-    for (int i = 0; i < 4; ++i) {
-        if (d[i] == 0) {
-            if (q[i] < 0) return; // parallel to this edge and outside it
-            continue;
-        }
-        const double t = q[i] / d[i];
-        if (d[i] < 0)
-            t0 = std::max(t0, t);
-        else
-            t1 = std::min(t1, t);
-    }
-    if (t0 > t1) return;
-    const QLineF part(l.pointAt(t0), l.pointAt(t1));
-    if (t0 > 0 && p_.pen().style() != Qt::SolidLine) {
+    // L02's clipper, in device coordinates: the edges count as inside either way.
+    const cg::ClipResult c =
+        cg::clipSegment({l.x1(), l.y1()}, {l.x2(), l.y2()}, {r.left(), r.top(), r.right(), r.bottom()});
+    if (!c.visible) return;
+    const QLineF part(c.a.x, c.a.y, c.b.x, c.b.y);
+    const double skipped = QLineF(l.p1(), part.p1()).length();
+    if (skipped > 0 && p_.pen().style() != Qt::SolidLine) {
         const QPen whole = p_.pen();
         QPen pen = whole;
-        pen.setDashOffset(whole.dashOffset() + t0 * l.length() / (whole.widthF() > 0 ? whole.widthF() : 1.0));
+        pen.setDashOffset(whole.dashOffset() + skipped / (whole.widthF() > 0 ? whole.widthF() : 1.0));
         p_.setPen(pen);
         p_.drawLine(part);
         p_.setPen(whole);
