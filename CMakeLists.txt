@@ -15,6 +15,15 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(CGSTEP_BUILD_TESTS "Build the tests and benchmarks" ON)
+option(CGSTEP_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang only; the fuzz preset)" OFF)
+if(CGSTEP_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CGSTEP_BUILD_FUZZERS needs clang for libFuzzer (cmake --preset fuzz)")
+  endif()
+  # Coverage for libFuzzer and the sanitizers on all of our code; fuzz/ links libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # The engine first: it must build and link with no Qt at all.
 add_subdirectory(engine)
@@ -29,4 +38,7 @@ if(CGSTEP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
   add_subdirectory(bench)
+endif()
+if(CGSTEP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

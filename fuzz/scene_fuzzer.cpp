@@ -1,0 +1,29 @@
+// The scene reader: every input is read as an L02 scene (window and segments) and as an L03
+// scene (zooms). A refusal must say why; an accepted scene must read back the same from what
+// Save scene… writes.
+#include "fuzz_common.hpp"
+#include "session/scene_file.hpp"
+
+#include <cstddef>
+#include <cstdint>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+    static const cg::Scene likes[] = {fuzz::defaultScene("L02"), fuzz::defaultScene("L03")};
+    // A copy, as readSceneFile's readAll() gives: the reader may rely on the trailing NUL.
+    const QByteArray text(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size));
+    for (const cg::Scene& like : likes) {
+        QString error;
+        const auto scene = cgstep::parseScene(text, like, QStringLiteral("fuzz.json"), &error);
+        if (!scene) {
+            fuzz::check(!error.isEmpty(), "a refused scene has a message");
+            continue;
+        }
+        fuzz::check(scene->index() == like.index(), "the scene is of the lesson's kind");
+        QString again;
+        const auto back = cgstep::parseScene(cgstep::sceneToJson(*scene), like, QStringLiteral("saved.json"), &again);
+        fuzz::check(back.has_value(), "a saved scene reads back");
+        fuzz::check(back && *back == *scene, "a saved scene reads back the same");
+    }
+    return 0;
+}
