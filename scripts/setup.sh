@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
-# Installs the Debian packages of packages.txt that are not installed yet (nothing else).
+# Installs the Debian packages of a list (packages.txt, or the file given) that are not installed yet.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-mapfile -t wanted < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' packages.txt)
+list="${1:-packages.txt}"
+mapfile -t wanted < <(sed -e 's/#.*//' -e '/^[[:space:]]*$/d' "$list")
 missing=()
 for p in "${wanted[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 if [ ${#missing[@]} -eq 0 ]; then
-  echo "setup: all ${#wanted[@]} packages are installed"
+  echo "setup: all ${#wanted[@]} packages of $list are installed"
   exit 0
 fi
 
