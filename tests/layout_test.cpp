@@ -22,13 +22,14 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
 
 namespace cgstep {
 
 namespace {
 
 struct Screen {
-    const char* lesson;
+    std::string lesson; // owned by the parameter: a qstrdup() copy leaked
     QSize size;
     const char* lang;
 };
@@ -38,7 +39,7 @@ std::vector<Screen> screens(std::initializer_list<const char*> langs = {"en", "t
     std::vector<Screen> out;
     for (const Lesson& l : builtInCatalog().lessons)
         for (QSize size : {QSize(1440, 900), QSize(1920, 1080)})
-            for (const char* lang : langs) out.push_back({qstrdup(qPrintable(l.id)), size, lang});
+            for (const char* lang : langs) out.push_back({l.id.toStdString(), size, lang});
     return out;
 }
 
@@ -80,7 +81,7 @@ protected:
         window = std::make_unique<MainWindow>(&builtInCatalog(), nullptr);
         window->resize(GetParam().size);
         window->show();
-        ASSERT_TRUE(window->openLesson(QString::fromLatin1(GetParam().lesson)));
+        ASSERT_TRUE(window->openLesson(QString::fromStdString(GetParam().lesson)));
         for (int i = 0; i < 3; ++i) QCoreApplication::processEvents();
     }
     void TearDown() override
@@ -153,7 +154,7 @@ TEST_P(ThaiScreen, ShowsNoEnglish)
 
 std::string screenName(const ::testing::TestParamInfo<Screen>& info)
 {
-    return std::string(info.param.lesson) + "_" + std::to_string(info.param.size.width()) + "_" + info.param.lang;
+    return info.param.lesson + "_" + std::to_string(info.param.size.width()) + "_" + info.param.lang;
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, EveryScreen, ::testing::ValuesIn(screens()), screenName);
