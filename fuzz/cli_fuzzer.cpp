@@ -65,8 +65,5 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     const int code = cgstep::runMain(static_cast<int>(args.size()), argv.data());
     fuzz::check(chdir(home.constData()) == 0, "back from the working folder");
     fuzz::check(code == 0 || code == 2, "exit code 0, or 2 for bad input");
-    // runMain chains its message handler to the one before it: without this, the second run's
-    // handler would call itself.
-    qInstallMessageHandler(nullptr);
     return 0;
 }

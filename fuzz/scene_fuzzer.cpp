@@ -1,6 +1,7 @@
 // The scene reader: every input is read as an L02 scene (window and segments) and as an L03
 // scene (zooms). A refusal must say why; an accepted scene must read back the same from what
-// Save scene… writes.
+// Save scene… writes; and the lesson run on it (its clipper, its zooms) ends with every number
+// finite, traced and silent alike.
 #include "fuzz_common.hpp"
 #include "session/scene_file.hpp"
 
@@ -24,6 +25,13 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         const auto back = cgstep::parseScene(cgstep::sceneToJson(*scene), like, QStringLiteral("saved.json"), &again);
         fuzz::check(back.has_value(), "a saved scene reads back");
         fuzz::check(back && *back == *scene, "a saved scene reads back the same");
+        const cg::LessonProgram* program = cg::findLessonProgram(std::holds_alternative<cg::ClipScene>(like) ? "L02" : "L03");
+        cg::Recorder traced, silent = cg::Recorder::silent();
+        program->run(program->defaults(), *scene, traced);
+        program->run(program->defaults(), *scene, silent);
+        fuzz::check(traced.answers() == silent.answers(), "traced and silent runs agree");
+        for (const cg::Step& s : traced.steps())
+            for (const cg::Record& r : s.records) fuzz::check(fuzz::allFinite(r), "every number is finite");
     }
     return 0;
 }

@@ -407,7 +407,9 @@ int runMain(int argc, char** argv)
         return fail(QStringLiteral("no display to open a window on (DISPLAY is not set); "
                                    "to write the screenshots instead: cgstep export L01 --out DIR"));
 
-    previousHandler = qInstallMessageHandler(quietOffscreenNoise);
+    // Once per process: a second install would chain the handler to itself (in-process callers).
+    static const bool quiet = (previousHandler = qInstallMessageHandler(quietOffscreenNoise), true);
+    (void)quiet;
     giveQtARuntimeDir();
 
     std::unique_ptr<QCoreApplication> app;

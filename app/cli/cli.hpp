@@ -13,7 +13,7 @@ namespace cgstep {
 
 int runMain(int argc, char** argv);
 
-class LessonCatalog;
+struct LessonCatalog;
 struct Lesson;
 
 // Parses "NAME=VALUE" settings against a lesson's parameters. Returns the parameters, or
