@@ -46,4 +46,5 @@ cgstep_qt_tests(views_tests views_test.cpp)
 cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp)
 add_dependencies(cli_tests cgstep)
 # The window driven by seeded random actions; a hang is ended by the test's watchdog, else here.
-cgstep_qt_tests(soak_tests soak_test.cpp TIMEOUT 300)
+cgstep_qt_tests(soak_tests soak/soak_test.cpp soak/soak_fixture.cpp soak/soak_actions.cpp
+  soak/soak_scene_actions.cpp soak/soak_checks.cpp TIMEOUT 300)
