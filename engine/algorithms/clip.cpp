@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -289,21 +290,26 @@ void outcodesStep(const Walk& t, std::uint8_t c1, std::uint8_t c2)
     }
 }
 
+// A traced segment's walk begun: its group and its first step, the endpoints' codes.
+[[gnu::noinline]] std::unique_ptr<Walk> beginWalk(Recorder& rec, const Rect& w, int segment, Vec2 p1, Vec2 p2,
+                                                  std::uint8_t c1, std::uint8_t c2)
+{
+    const std::string segNo = std::to_string(segment + 1);
+    auto t = std::make_unique<Walk>(Walk{rec, w, segment, segNo, "seg" + segNo, p1, p2});
+    rec.beginGroup(t->id);
+    outcodesStep(*t, c1, c2);
+    return t;
+}
+
 } // namespace
 
 ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segment)
 {
     ClipResult r;
     std::uint8_t c1 = outcode(p1, w), c2 = outcode(p2, w);
-    // The trace's names; a silent run builds no strings.
-    std::optional<Walk> t;
-    if (rec) {
-        const std::string segNo = std::to_string(segment + 1);
-        t.emplace(Walk{*rec, w, segment, segNo, "seg" + segNo, p1, p2});
-        rec->beginGroup(t->id);
-        outcodesStep(*t, c1, c2);
-    }
-    const Walk* walk = t ? &*t : nullptr;
+    // The trace's names, on the heap: a silent run builds no strings and keeps its frame small.
+    const std::unique_ptr<Walk> t = rec ? beginWalk(*rec, w, segment, p1, p2, c1, c2) : nullptr;
+    const Walk* walk = t.get();
 
     // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else undecided.
     r.verdict = testCodes(walk, c1, c2, true, p1, p2);
