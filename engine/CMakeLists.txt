@@ -8,6 +8,7 @@ add_library(cgstep_engine STATIC
   algorithms/nest_square.cpp
   core/program.cpp
   core/record.cpp
+  core/face.cpp
   core/scene.cpp
   transforms/spherical.cpp
   core/text.cpp

@@ -1,7 +1,7 @@
-// The scene reader: every input is read as an L02 scene (window and segments) and as an L03
-// scene (zooms). A refusal must say why; an accepted scene must read back the same from what
-// Save scene… writes; and the lesson run on it (its clipper, its zooms) ends with every number
-// finite, traced and silent alike.
+// The scene reader: every input is read as an L02 scene (window and segments), an L03 scene
+// (zooms) and a scene of faces (L08–L10). A refusal must say why; an accepted scene must read
+// back the same from what Save scene… writes; and the lesson run on it (its clipper, its zooms)
+// ends with every number finite, traced and silent alike.
 #include "fuzz_common.hpp"
 #include "session/scene_file.hpp"
 
@@ -10,7 +10,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-    static const cg::Scene likes[] = {fuzz::defaultScene("L02"), fuzz::defaultScene("L03")};
+    static const cg::Scene likes[] = {fuzz::defaultScene("L02"), fuzz::defaultScene("L03"), cg::PolygonScene{}};
     // A copy, as readSceneFile's readAll() gives: the reader may rely on the trailing NUL.
     const QByteArray text(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size));
     for (const cg::Scene& like : likes) {
@@ -25,7 +25,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         const auto back = cgstep::parseScene(cgstep::sceneToJson(*scene), like, QStringLiteral("saved.json"), &again);
         fuzz::check(back.has_value(), "a saved scene reads back");
         fuzz::check(back && *back == *scene, "a saved scene reads back the same");
-        const cg::LessonProgram* program = cg::findLessonProgram(std::holds_alternative<cg::ClipScene>(like) ? "L02" : "L03");
+        if (std::holds_alternative<cg::PolygonScene>(like)) continue; // no lesson takes one yet
+        const cg::LessonProgram* program =
+            cg::findLessonProgram(std::holds_alternative<cg::ClipScene>(like) ? "L02" : "L03");
         cg::Recorder traced, silent = cg::Recorder::silent();
         program->run(program->defaults(), *scene, traced);
         program->run(program->defaults(), *scene, silent);

@@ -8,6 +8,7 @@ add_executable(engine_tests
   angles_test.cpp
   clip_test.cpp
   clip_robust_test.cpp
+  face_test.cpp
   number_text_test.cpp
   nest_square_test.cpp
   lesson_programs_test.cpp

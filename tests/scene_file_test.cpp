@@ -11,6 +11,7 @@ namespace {
 
 const cg::Scene kClip = cg::ClipScene{};
 const cg::Scene kZoom = cg::ZoomScene{};
+const cg::Scene kPolygons = cg::PolygonScene{};
 
 // The message for `text`, or "" when it was accepted.
 std::string refusal(const char* text, const cg::Scene& like = kClip)
@@ -131,6 +132,65 @@ TEST(SceneFile, AFileThatNeverEndsIsRefused)
     QString error;
     EXPECT_FALSE(readSceneFile(QStringLiteral("/dev/zero"), kClip, &error));
     EXPECT_EQ(error.toStdString(), "/dev/zero: is larger than 4 MB, the most a scene file may be");
+}
+
+TEST(SceneFile, GoodPolygonSceneReadsBackTheSame)
+{
+    QString error;
+    const auto s = parseScene(R"({"polygons": [
+        {"vertices": [[0, 0, 0], [2, 0, 0], [2, 2, 0], [0, 2, 0]], "color": "#1f77B4"},
+        {"vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}],
+        "view": {"theta": 35, "D": 20}})",
+                              kPolygons, QStringLiteral("p.json"), &error);
+    ASSERT_TRUE(s) << error.toStdString();
+    const auto& p = std::get<cg::PolygonScene>(*s);
+    ASSERT_EQ(p.polygons.size(), 2u);
+    EXPECT_EQ(p.polygons[0].rgb, 0x1f77b4u);
+    EXPECT_EQ(p.polygons[1].rgb, 0x808080u); // no colour given: grey
+    EXPECT_EQ(p.polygons[0].vertices[2], (cg::Vec3{2, 2, 0}));
+    EXPECT_EQ(p.view.at("theta"), 35);
+    EXPECT_EQ(p.view.size(), 2u);
+    const auto again = parseScene(sceneToJson(*s), kPolygons, QStringLiteral("again.json"), &error);
+    ASSERT_TRUE(again) << error.toStdString();
+    EXPECT_EQ(std::get<cg::PolygonScene>(*again), p);
+}
+
+TEST(SceneFile, BadFacesAreRefusedByIndexAndReason)
+{
+    auto face = [](const char* vertices, const char* extra = "") {
+        return refusal(
+            (std::string("{\"polygons\": [{\"vertices\": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]},\n{\"vertices\": ") +
+             vertices + extra + "}]}")
+                .c_str(),
+            kPolygons);
+    };
+    EXPECT_EQ(face("[[0, 0, 0], [1, 0, 0]]"), "scene.json:2: polygons[1]: has fewer than 3 vertices");
+    EXPECT_EQ(face("[[0, 0, 0], [1, 1, 1], [2, 2, 2]]"),
+              "scene.json:2: polygons[1]: has all its vertices on one line: no plane");
+    EXPECT_EQ(face("[[0, 0, 0], [2, 0, 0], [2, 2, 1], [0, 2, 0]]"),
+              "scene.json:2: polygons[1]: is not flat: a vertex lies off the plane of the others");
+    EXPECT_EQ(face("[[0, 0, 0], [2, 0, 0], [1, 1, 0], [2, 2, 0], [0, 2, 0]]"),
+              "scene.json:2: polygons[1]: is not convex");
+    EXPECT_EQ(face("[[0, 0, 0], [0, 0, 0], [0, 1, 0]]"),
+              "scene.json:2: polygons[1]: repeats a vertex: an edge of zero length");
+    EXPECT_EQ(face("[[0, 0, 0], [1, 0, 0], [0, 1, 0]]", ", \"color\": \"red\""),
+              "scene.json:2: polygons[1].color: is not a colour #rrggbb");
+    EXPECT_EQ(face("[[0, 0, 0], [1, 0, 1e13], [0, 1, 0]]"),
+              "scene.json:2: polygons[1].vertices[1][2]: is 1e+13, beyond \u00b11e12, the largest coordinate a scene "
+              "may have");
+    EXPECT_EQ(face("[[0, 0, 0], [1, 0], [0, 1, 0]]"),
+              "scene.json:2: polygons[1].vertices[1]: needs 3 numbers [x, y, z], not 2");
+    EXPECT_EQ(refusal(R"({"polygons": [], "view": {"zoom": 2}})", kPolygons),
+              "scene.json:1: view.zoom: is not one of theta, phi, D, d, S");
+}
+
+TEST(SceneFile, AtMost5000Polygons)
+{
+    QByteArray t = "{\"polygons\": [";
+    for (int i = 0; i < 5001; ++i) t += QByteArray(i ? ", " : "") + "{\"vertices\": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}";
+    t += "]}";
+    EXPECT_EQ(refusal(t.constData(), kPolygons),
+              "scene.json:1: polygons: has 5001 entries; a scene may have at most 5000");
 }
 
 TEST(JsonLocate, PathsToLines)

@@ -170,10 +170,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>is %1 × %2, too small: a width and a height of at least 1e-9, or 1e-9 of its coordinates when they are larger than 1</source>
         <translation type="unfinished"></translation>
     </message>
@@ -183,6 +179,50 @@
     </message>
     <message>
         <source>is larger than 4 MB, the most a scene file may be</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has fewer than 3 vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has more than %1 vertices</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>repeats a vertex: an edge of zero length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>has all its vertices on one line: no plane</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not flat: a vertex lies off the plane of the others</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not convex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>must be an object with &quot;vertices&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not a colour #rrggbb</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>must be an object such as {&quot;theta&quot;: 35}</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is not one of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -170,10 +170,6 @@
         <translation>อ่านไฟล์ไม่ได้: %1</translation>
     </message>
     <message>
-        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
-        <translation>มีค่า %1 เกิน ±1e12 ซึ่งเป็นพิกัดที่ใหญ่ที่สุดที่ฉากมีได้</translation>
-    </message>
-    <message>
         <source>is %1 × %2, too small: a width and a height of at least 1e-9, or 1e-9 of its coordinates when they are larger than 1</source>
         <translation>มีขนาด %1 × %2 เล็กเกินไป ความกว้างและความสูงต้องไม่น้อยกว่า 1e-9 หรือไม่น้อยกว่า 1e-9 เท่าของพิกัดเมื่อพิกัดมีค่าเกิน 1</translation>
     </message>
@@ -184,6 +180,50 @@
     <message>
         <source>is larger than 4 MB, the most a scene file may be</source>
         <translation>มีขนาดเกิน 4 MB ซึ่งเป็นขนาดที่ใหญ่ที่สุดที่ไฟล์ฉากมีได้</translation>
+    </message>
+    <message>
+        <source>has fewer than 3 vertices</source>
+        <translation>มีจุดยอดน้อยกว่า 3 จุด</translation>
+    </message>
+    <message>
+        <source>has more than %1 vertices</source>
+        <translation>มีจุดยอดมากกว่า %1 จุด</translation>
+    </message>
+    <message>
+        <source>repeats a vertex: an edge of zero length</source>
+        <translation>มีจุดยอดซ้ำกัน ทำให้มีขอบที่ยาวเป็นศูนย์</translation>
+    </message>
+    <message>
+        <source>has all its vertices on one line: no plane</source>
+        <translation>จุดยอดทุกจุดอยู่บนเส้นตรงเดียวกัน จึงไม่มีระนาบ</translation>
+    </message>
+    <message>
+        <source>is not flat: a vertex lies off the plane of the others</source>
+        <translation>ไม่แบนราบ มีจุดยอดที่อยู่นอกระนาบของจุดอื่น</translation>
+    </message>
+    <message>
+        <source>is not convex</source>
+        <translation>ไม่เป็นรูปหลายเหลี่ยมนูน</translation>
+    </message>
+    <message>
+        <source>must be an object with &quot;vertices&quot;</source>
+        <translation>ต้องเป็นออบเจกต์ที่มี &quot;vertices&quot;</translation>
+    </message>
+    <message>
+        <source>is not a colour #rrggbb</source>
+        <translation>ไม่ใช่สีในรูปแบบ #rrggbb</translation>
+    </message>
+    <message>
+        <source>must be an object such as {&quot;theta&quot;: 35}</source>
+        <translation>ต้องเป็นออบเจกต์ เช่น {&quot;theta&quot;: 35}</translation>
+    </message>
+    <message>
+        <source>is not one of %1</source>
+        <translation>ไม่ใช่ค่าใดค่าหนึ่งใน %1</translation>
+    </message>
+    <message>
+        <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
+        <translation>มีค่า %1 เกิน ±1e12 ซึ่งเป็นพิกัดที่ใหญ่ที่สุดที่ฉากมีได้</translation>
     </message>
 </context>
 <context>

@@ -2,9 +2,12 @@
 // File → Open replaces, and the points the user drags on the canvas.
 #pragma once
 
+#include "core/face.hpp"
 #include "core/geometry.hpp"
 
 #include <cstddef>
+#include <functional>
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -32,7 +35,15 @@ struct ZoomScene {
     friend bool operator==(const ZoomScene&, const ZoomScene&) = default;
 };
 
-using Scene = std::variant<NoScene, ClipScene, ZoomScene>;
+// L08–L10: one-sided convex faces in space, and optionally the scene's own starting view (theta,
+// phi, D, d, S as L06 names them), which --set overrides.
+struct PolygonScene {
+    std::vector<Face> polygons;
+    std::map<std::string, double, std::less<>> view;
+    friend bool operator==(const PolygonScene&, const PolygonScene&) = default;
+};
+
+using Scene = std::variant<NoScene, ClipScene, ZoomScene, PolygonScene>;
 
 // What a scene may hold. Inside these every lesson's numbers stay finite (a product of two
 // coordinate differences is at most about 4e24) and its walk stays a walk a class can follow;
@@ -42,6 +53,7 @@ struct SceneLimits {
     static constexpr double minRelativeExtent = 1e-9; // a rectangle's width and height, of max(1, |its coordinates|)
     static constexpr std::size_t maxSegments = 1000;  // L02: about five steps each
     static constexpr std::size_t maxZooms = 100;      // L03: one step each
+    static constexpr std::size_t maxPolygons = 5000;  // L08–L10: the Lab's largest scene
 };
 
 // |v| ≤ SceneLimits::maxCoordinate (false for NaN).
