@@ -3,7 +3,10 @@
 # models, lessons; includes are rooted here ("core/record.hpp").
 add_library(cgstep_engine STATIC
   core/angles.cpp
+  algorithms/backface.cpp
   algorithms/clip.cpp
+  algorithms/edge_intersection.cpp
+  algorithms/minimax.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp

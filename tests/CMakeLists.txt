@@ -7,6 +7,8 @@ include(GoogleTest)
 add_executable(engine_tests
   angles_test.cpp
   clip_test.cpp
+  backface_test.cpp
+  pair_tests_test.cpp
   clip_robust_test.cpp
   face_test.cpp
   number_text_test.cpp
