@@ -5,8 +5,10 @@ add_library(cgstep_engine STATIC
   core/angles.cpp
   algorithms/backface.cpp
   algorithms/clip.cpp
+  algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
+  algorithms/plane_depth.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp

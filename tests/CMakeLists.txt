@@ -10,6 +10,8 @@ add_executable(engine_tests
   backface_test.cpp
   pair_tests_test.cpp
   clip_robust_test.cpp
+  containment_test.cpp
+  plane_depth_test.cpp
   face_test.cpp
   number_text_test.cpp
   nest_square_test.cpp

@@ -13,7 +13,7 @@ TEST(Minimax, BoxesApartAlongXOrYAreDisjoint)
 {
     const std::array<Vec2, 3> a = {{{0, 0}, {2, 0}, {1, 2}}}, right = {{{3, 0}, {5, 0}, {4, 2}}};
     EXPECT_EQ(boxOf(a), (Rect{0, 0, 2, 2}));
-    EXPECT_EQ(minimaxTest(boxOf(a), boxOf(right)), Minimax::Disjoint); // maxXA = 2 < minXB = 3
+    EXPECT_EQ(minimaxTest(boxOf(a), boxOf(right)), Minimax::Disjoint);   // maxXA = 2 < minXB = 3
     EXPECT_EQ(minimaxTest(boxOf(a), {0, 2.5, 2, 4}), Minimax::Disjoint); // maxYA = 2 < minYB = 2.5
 }
 

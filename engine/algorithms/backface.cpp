@@ -8,16 +8,10 @@ BackfaceTest backfaceTest(const Face& face, Vec3 eye, Recorder* rec, int polygon
 {
     BackfaceTest t;
     const std::vector<Vec3>& p = face.vertices;
-    // The thesis's two edges from the first vertex; for a convex face their cross product points
-    // out of the side the face shows (counter-clockwise seen from it). When v1 and v2 are in line
-    // with v0 (a vertex on a straight edge), v runs to the next vertex that is not.
-    t.u = p[1] - p[0];
-    const double least = 1e-12 * length(newellNormal(p));
-    for (std::size_t k = 2; k < p.size(); ++k) {
-        t.v = p[k] - p[0];
-        t.n = cross(t.u, t.v);
-        if (length(t.n) > least) break;
-    }
+    const FirstEdges e = firstEdges(p);
+    t.u = e.u;
+    t.v = e.v;
+    t.n = e.n;
     t.l = p[0] - eye;
     t.nDotL = dot(t.n, t.l);
     const double scale = length(t.n) * length(t.l);

@@ -34,6 +34,19 @@ Vec3 newellNormal(std::span<const Vec3> v)
     return n;
 }
 
+FirstEdges firstEdges(std::span<const Vec3> p)
+{
+    FirstEdges e;
+    e.u = p[1] - p[0];
+    const double least = 1e-12 * length(newellNormal(p));
+    for (std::size_t k = 2; k < p.size(); ++k) {
+        e.v = p[k] - p[0];
+        e.n = cross(e.u, e.v);
+        if (length(e.n) > least) break;
+    }
+    return e;
+}
+
 FaceProblem checkFace(std::span<const Vec3> v)
 {
     if (v.size() < 3) return FaceProblem::TooFewVertices;

@@ -36,6 +36,14 @@ constexpr std::size_t maxFaceVertices = 100;
 // convex face. Its length is twice the face's area.
 Vec3 newellNormal(std::span<const Vec3> vertices);
 
+// The thesis's normal n = u × v from the first vertex: u = v1 − v0, v = v2 − v0, or, when v2 is
+// in line with them (a vertex on a straight edge), the next vertex that is not. For a face that
+// passes checkFace it points out of the side the face shows.
+struct FirstEdges {
+    Vec3 u, v, n;
+};
+FirstEdges firstEdges(std::span<const Vec3> vertices);
+
 // The first problem of `vertices`, with tolerances scaled to the face's size (its bounding box's
 // largest side): a vertex off the plane by more than 1e-7 of it is not planar.
 FaceProblem checkFace(std::span<const Vec3> vertices);
