@@ -8,6 +8,7 @@ add_library(cgstep_engine STATIC
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
+  algorithms/near_cut.cpp
   algorithms/plane_depth.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp

@@ -6,16 +6,17 @@ include(GoogleTest)
 # The engine's tests link no Qt, as the engine itself.
 add_executable(engine_tests
   angles_test.cpp
-  clip_test.cpp
   backface_test.cpp
-  pair_tests_test.cpp
   clip_robust_test.cpp
+  clip_test.cpp
   containment_test.cpp
-  plane_depth_test.cpp
   face_test.cpp
-  number_text_test.cpp
-  nest_square_test.cpp
   lesson_programs_test.cpp
+  near_cut_test.cpp
+  nest_square_test.cpp
+  number_text_test.cpp
+  pair_tests_test.cpp
+  plane_depth_test.cpp
   program_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
