@@ -10,6 +10,7 @@ add_library(cgstep_engine STATIC
   algorithms/minimax.cpp
   algorithms/near_cut.cpp
   algorithms/plane_depth.cpp
+  algorithms/raycast.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp

@@ -18,6 +18,7 @@ add_executable(engine_tests
   pair_tests_test.cpp
   plane_depth_test.cpp
   program_test.cpp
+  raycast_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp
