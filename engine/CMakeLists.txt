@@ -5,6 +5,7 @@ add_library(cgstep_engine STATIC
   core/angles.cpp
   algorithms/backface.cpp
   algorithms/clip.cpp
+  algorithms/image_space.cpp
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp

@@ -11,6 +11,7 @@ add_executable(engine_tests
   clip_test.cpp
   containment_test.cpp
   face_test.cpp
+  image_space_test.cpp
   lesson_programs_test.cpp
   near_cut_test.cpp
   nest_square_test.cpp

@@ -1,0 +1,32 @@
+// Image space (§2.3.3): a frame of pixels, each showing the face nearest along its ray. The
+// screen square −S ≤ x ≤ S is mapped onto the W pixel columns, y up with the same scale, each
+// pixel sampled at its centre. Two ways to fill it: the z-buffer, and the ray-cast reference.
+#pragma once
+
+#include "core/face.hpp"
+
+#include <span>
+#include <vector>
+
+namespace cg {
+
+struct FrameSpec {
+    int width = 256, height = 256;
+    double S = 1; // the screen's half width
+    double d = 1; // the screen's distance from the eye
+    // The screen point at the centre of pixel (column, row), row 0 at the top.
+    Vec2 pixelCentre(int column, int row) const;
+};
+
+// For each pixel, row by row from the top, the index of the face it shows, or −1 for none.
+using FaceFrame = std::vector<int>;
+
+// The z-buffer: each face (eye coordinates, in front of the near plane) projected and filled in
+// turn, a pixel taking it when its 1/Ze, affine across the screen, is larger (nearer) than the
+// buffer's. Ties keep the earlier face.
+FaceFrame zbufferFrame(std::span<const Face> eyeFaces, const FrameSpec& frame);
+
+// The reference: nearestAlongRay for every pixel.
+FaceFrame raycastFrame(std::span<const Face> eyeFaces, const FrameSpec& frame);
+
+} // namespace cg
