@@ -24,6 +24,7 @@ add_library(cgstep_engine STATIC
   transforms/transform3d.cpp
   transforms/viewing.cpp
   transforms/viewport.cpp
+  models/face_scenes.cpp
   models/picture.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp

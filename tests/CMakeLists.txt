@@ -10,6 +10,7 @@ add_executable(engine_tests
   clip_robust_test.cpp
   clip_test.cpp
   containment_test.cpp
+  face_scenes_test.cpp
   face_test.cpp
   image_space_test.cpp
   lesson_programs_test.cpp
