@@ -3,6 +3,7 @@
 function(cgstep_fuzzer name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE cgstep_app)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support) # finite.hpp
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
 cgstep_fuzzer(scene_fuzzer)

@@ -47,8 +47,7 @@ bool safePath(const QByteArray& arg)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-    QByteArrayList parts =
-        QByteArray(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size)).split('\0');
+    QByteArrayList parts = QByteArray(reinterpret_cast<const char*>(data), static_cast<qsizetype>(size)).split('\0');
     for (const QByteArray& p : parts)
         if (!safePath(p)) return -1; // not added to the corpus
     const QByteArray command = parts.first() == "lessons" || parts.first() == "trace" ? parts.takeFirst() : "trace";

@@ -16,7 +16,11 @@ void write(const QString& path, const QByteArray& data)
 }
 
 // A literal with NUL bytes in it, whole.
-template <qsizetype N> QByteArray bytes(const char (&s)[N]) { return QByteArray(s, N - 1); }
+template <qsizetype N>
+QByteArray bytes(const char (&s)[N])
+{
+    return QByteArray(s, N - 1);
+}
 
 QByteArray read(const QString& path)
 {
@@ -65,6 +69,7 @@ int main(int argc, char** argv)
         bytes("trace\0L01\0--set\0nope=1"),
     };
     int i = 0;
-    for (const QByteArray& c : commands) write(out.filePath(QStringLiteral("cli/%1").arg(++i, 2, 10, QLatin1Char('0'))), c);
+    for (const QByteArray& c : commands)
+        write(out.filePath(QStringLiteral("cli/%1").arg(++i, 2, 10, QLatin1Char('0'))), c);
     return 0;
 }

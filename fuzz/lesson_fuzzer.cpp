@@ -19,8 +19,9 @@ const QString kFiles[] = {QStringLiteral("lesson.json"), QStringLiteral("en.md")
 // In memory when the machine has /dev/shm: a run writes three files.
 QString makeRoot()
 {
-    static QTemporaryDir dir(QDir("/dev/shm").exists() ? QStringLiteral("/dev/shm/cgstep-lesson-fuzz-XXXXXX")
-                                                         : QDir::tempPath() + QStringLiteral("/cgstep-lesson-fuzz-XXXXXX"));
+    static QTemporaryDir dir(QDir("/dev/shm").exists()
+                                 ? QStringLiteral("/dev/shm/cgstep-lesson-fuzz-XXXXXX")
+                                 : QDir::tempPath() + QStringLiteral("/cgstep-lesson-fuzz-XXXXXX"));
     fuzz::check(dir.isValid() && QDir(dir.path()).mkpath(QStringLiteral("L99")), "a temporary lesson folder");
     return dir.path();
 }

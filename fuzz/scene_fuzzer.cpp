@@ -2,6 +2,7 @@
 // (zooms) and a scene of faces (L08–L10). A refusal must say why; an accepted scene must read
 // back the same from what Save scene… writes; and the lesson run on it (its clipper, its zooms)
 // ends with every number finite, traced and silent alike.
+#include "finite.hpp"
 #include "fuzz_common.hpp"
 #include "session/scene_file.hpp"
 
@@ -33,7 +34,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         program->run(program->defaults(), *scene, silent);
         fuzz::check(traced.answers() == silent.answers(), "traced and silent runs agree");
         for (const cg::Step& s : traced.steps())
-            for (const cg::Record& r : s.records) fuzz::check(fuzz::allFinite(r), "every number is finite");
+            for (const cg::Record& r : s.records) fuzz::check(cg::test::notFinite(r).empty(), "every number is finite");
     }
     return 0;
 }

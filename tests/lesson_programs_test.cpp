@@ -2,6 +2,7 @@
 // no NaN or infinity in any record, formulas in symbols and function names only (words belong
 // to the lesson files), every step of a declared kind, and the traced and silent runs arriving
 // at the same answers, each of which a record of the traced run shows.
+#include "finite.hpp"
 #include "lessons/lessons.hpp"
 #include "records.hpp"
 
@@ -58,34 +59,6 @@ protected:
         return rec.takeSteps();
     }
 };
-
-bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
-// Where a record holds a number that is not finite, or nothing.
-std::string notFinite(const Record& r)
-{
-    return std::visit(
-        [](const auto& x) -> std::string {
-            using T = std::decay_t<decltype(x)>;
-            if constexpr (std::is_same_v<T, MatrixRecord>) {
-                for (double v : x.values)
-                    if (!std::isfinite(v)) return "matrix " + x.name;
-            } else if constexpr (std::is_same_v<T, PointsRecord>) {
-                for (const auto& q : x.points)
-                    if (q && !finite(*q)) return "points " + x.name;
-            } else if constexpr (std::is_same_v<T, ScalarRecord>) {
-                if (!std::isfinite(x.value)) return "scalar " + x.name;
-            } else if constexpr (std::is_same_v<T, DecisionRecord>) {
-                for (const auto& [k, v] : x.inputs)
-                    if (const auto* d = std::get_if<double>(&v); d && !std::isfinite(*d))
-                        return "decision " + x.test + "." + k;
-            } else {
-                if (x.visible && !(finite({x.a.x, x.a.y, 0}) && finite({x.b.x, x.b.y, 0}))) return "segment " + x.name;
-            }
-            return {};
-        },
-        r);
-}
 
 // The Latin words of a formula that are neither symbols nor function names: a run of three or
 // more lower-case letters ("depth", "level") is a word of some language; "Xwmin", "ys", "SCF",
@@ -147,7 +120,7 @@ std::vector<std::vector<double>> shown(const std::vector<Step>& steps, const std
 TEST_P(EveryProgram, NoRecordHoldsNaNOrInfinity)
 {
     for (const Step& s : traced())
-        for (const Record& r : s.records) EXPECT_EQ(notFinite(r), "") << "step " << s.id;
+        for (const Record& r : s.records) EXPECT_EQ(test::notFinite(r), "") << "step " << s.id;
 }
 
 TEST_P(EveryProgram, FormulasAreSymbolsNotWords)
@@ -193,12 +166,13 @@ TEST_P(EveryProgram, TracedAndSilentRunsReachTheSameAnswers)
 TEST(ExtremeScenes, ClippingAtTheCoordinateLimitStaysFinite)
 {
     const double m = SceneLimits::maxCoordinate;
-    ClipScene sc{{-m, -m / 3, m / 2, m}, {{{-m, m}, {m, -m}}, {{-m, -m}, {m, m}}, {{m, m}, {m, -m}}, {{0, 0}, {m, 0.5}}}};
+    ClipScene sc{{-m, -m / 3, m / 2, m},
+                 {{{-m, m}, {m, -m}}, {{-m, -m}, {m, m}}, {{m, m}, {m, -m}}, {{0, 0}, {m, 0.5}}}};
     const LessonProgram* p = findLessonProgram("L02");
     Recorder rec;
     p->run({}, sc, rec);
     for (const Step& s : rec.steps())
-        for (const Record& r : s.records) EXPECT_EQ(notFinite(r), "") << "step " << s.id;
+        for (const Record& r : s.records) EXPECT_EQ(test::notFinite(r), "") << "step " << s.id;
 }
 
 TEST(ExtremeScenes, TheSmallestZoomWindowStaysFinite)
@@ -212,7 +186,7 @@ TEST(ExtremeScenes, TheSmallestZoomWindowStaysFinite)
     p->run(p->defaults(), ZoomScene{{{5, 4, 5 + e, 4 + e}}}, rec);
     ASSERT_NE(test::findStep(rec.steps(), "zoom1"), nullptr);
     for (const Step& s : rec.steps())
-        for (const Record& r : s.records) EXPECT_EQ(notFinite(r), "") << "step " << s.id;
+        for (const Record& r : s.records) EXPECT_EQ(test::notFinite(r), "") << "step " << s.id;
 }
 
 INSTANTIATE_TEST_SUITE_P(Lessons, EveryProgram, ::testing::ValuesIn(settings()), [](const auto& info) {

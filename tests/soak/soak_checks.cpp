@@ -1,6 +1,7 @@
 // The checks after every action: the window shows the lesson, language and layout the walk
 // asked for, the step bar and parameter panel agree with the session, every number is finite,
 // the step's views are the ones shown and its text is filled in.
+#include "finite.hpp"
 #include "soak_fixture.hpp"
 
 #include "panels/matrix_panel.hpp"
@@ -25,24 +26,12 @@ namespace {
 
 using Problems = std::vector<std::string>;
 
-void checkInputs(const std::string& step, const std::string& what, const cg::Inputs& in, Problems& out)
+// A point with no value: documented only for L06's screen picture (a vertex at or behind the eye).
+void checkMissingPoints(const std::string& step, const cg::PointsRecord& p, bool screenMayLackPoints, Problems& out)
 {
-    for (const auto& [k, v] : in)
-        if (const auto* d = std::get_if<double>(&v); d && !std::isfinite(*d))
-            out.push_back(step + ": " + what + " input " + k + " is not finite");
-}
-
-void checkPoints(const std::string& step, const cg::PointsRecord& p, bool screenMayLackPoints, Problems& out)
-{
-    for (std::size_t i = 0; i < p.points.size(); ++i) {
-        const auto& q = p.points[i];
-        const std::string where = "points " + p.name + " [" + std::to_string(i) + "]";
-        if (!q) {
-            if (!(screenMayLackPoints && p.name == "screen")) out.push_back(step + ": " + where + " has no value");
-        } else if (!std::isfinite(q->x) || !std::isfinite(q->y) || !std::isfinite(q->z)) {
-            out.push_back(step + ": " + where + " is not finite");
-        }
-    }
+    for (std::size_t i = 0; i < p.points.size(); ++i)
+        if (!p.points[i] && !(screenMayLackPoints && p.name == "screen"))
+            out.push_back(step + ": points " + p.name + " [" + std::to_string(i) + "] has no value");
 }
 
 // Every number of a step that is not finite, by record; a vertex of L06's screen picture at or
@@ -50,23 +39,11 @@ void checkPoints(const std::string& step, const cg::PointsRecord& p, bool screen
 Problems nonFinite(const cg::Step& step, bool screenMayLackPoints)
 {
     Problems out;
-    auto bad = [&](const std::string& where) { out.push_back(step.id + ": " + where + " is not finite"); };
     for (const cg::Record& r : step.records) {
-        if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
-            for (double v : m->values)
-                if (!std::isfinite(v)) bad("matrix " + m->name);
-        } else if (const auto* p = std::get_if<cg::PointsRecord>(&r)) {
-            checkPoints(step.id, *p, screenMayLackPoints, out);
-        } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
-            if (!std::isfinite(s->value)) bad("scalar " + s->name);
-        } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
-            checkInputs(step.id, "decision " + d->test, d->inputs, out);
-        } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
-            checkInputs(step.id, "segment " + g->name, g->inputs, out);
-            if (g->visible &&
-                !(std::isfinite(g->a.x) && std::isfinite(g->a.y) && std::isfinite(g->b.x) && std::isfinite(g->b.y)))
-                bad("segment " + g->name);
-        }
+        if (const std::string where = cg::test::notFinite(r); !where.empty())
+            out.push_back(step.id + ": " + where + " is not finite");
+        if (const auto* p = std::get_if<cg::PointsRecord>(&r))
+            checkMissingPoints(step.id, *p, screenMayLackPoints, out);
     }
     return out;
 }
