@@ -4,8 +4,11 @@
 #include "panels/typeset.hpp"
 #include "views/drawing_style.hpp"
 #include "views/label_layout.hpp"
+#include "views/record_painter.hpp"
 
 #include <QFontMetricsF>
+#include <QPainter>
+#include <QPicture>
 #include <gtest/gtest.h>
 
 namespace cgstep {
@@ -111,6 +114,32 @@ TEST(Styles, NoTwoLegendEntriesOfAStepLookAlike)
             if (subject > 0) EXPECT_EQ(subject, boldest) << lesson.id.toStdString() << " " << s.id;
         }
     }
+}
+
+// Regression (found by the soak test): a dashed line millions of pixels long was stroked whole,
+// off the device too, and a paint took seconds. What is stroked now stays within the device and
+// its 32 px of room. A picture records what is drawn; an empty one is a device at the origin.
+TEST(RecordPainter, ALongDashedLineIsStrokedOnlyNearTheDevice)
+{
+    struct Identity : Projection {
+        std::optional<QPointF> point(const cg::Vec3& p) const override { return QPointF(p.x, p.y); }
+        std::optional<QLineF> line(const cg::Vec3& a, const cg::Vec3& b) const override
+        {
+            return QLineF(a.x, a.y, b.x, b.y);
+        }
+    } identity;
+    QPicture picture;
+    QPainter p(&picture);
+    LabelLayout labels(QRectF(0, 0, 1, 1));
+    RecordPainter painter(p, identity, labels, QFont(), [](const std::string& t) { return QString::fromStdString(t); });
+    Style dashed;
+    dashed.dash = Qt::DashLine;
+    painter.draw({"long", 2, {cg::Vec3{-1e7, 3, 0}, cg::Vec3{1e7, 5, 0}}, cg::Shape::Segments, cg::Role::Ghost},
+                 dashed);
+    p.end();
+    const QRect drawn = picture.boundingRect();
+    EXPECT_GE(drawn.left(), -40);
+    EXPECT_LE(drawn.right(), 40);
 }
 
 TEST(Typeset, FormulasWithMatricesOrVectorsArePictures)

@@ -9,7 +9,6 @@
 
 #include "views/plane_view.hpp"
 
-#include <QElapsedTimer>
 #include <QTest>
 
 namespace cgstep {
@@ -65,26 +64,6 @@ TEST_F(Soak, EverythingMixedSeed6)
 TEST_F(Soak, EverythingMixedSeed7)
 {
     soak(7, 200, {Area::Steps, Area::Params, Area::Drags, Area::Scenes, Area::Language, Area::Layout}, {});
-}
-
-// Found by the soak test: after a pan, the canvas keeps its scale when a scene is opened, and
-// with a scene millions of units wide each paint took seconds, its dashed and dotted lines
-// stroked along their whole length off the canvas; now only the part on the canvas is.
-TEST_F(Soak, ALongDashedLineOffTheCanvasPaintsQuickly)
-{
-    go(QStringLiteral("L02"), QStringLiteral("summary"));
-    PlaneView* plane = window->planeView();
-    panCanvas({100, 100}, {120, 110});
-    ASSERT_EQ(window->loadScene(
-                  writeFile("{\"window\": [0, 0, 4, 4], \"segments\": [[-1e7, 1, 1e7, 3], [-1e7, -1e7, 1e7, 1e7]]}")),
-              QString());
-    for (const char* step : {"summary", "seg1.result", "seg2.result"}) {
-        showStep(QString::fromLatin1(step));
-        QElapsedTimer t;
-        t.start();
-        plane->grab();
-        EXPECT_LT(t.elapsed(), 500) << step;
-    }
 }
 
 // Regression: a line reaching more than 10⁶ pixels off the canvas was drawn with each end moved
