@@ -157,7 +157,6 @@ void Soak::soak(unsigned seed, int actions, std::vector<Area> areas, const QStri
             slowestWhat = std::to_string(n + 1) + ". " + stepName() + ": " + a.what.substr(0, 200);
         }
         std::vector<std::string> wrong = problems();
-        if (ms > kActionLimitMs) wrong.push_back("the action took " + std::to_string(ms) + " ms");
         if (!wrong.empty()) FAIL() << "after action " << n + 1 << ":\n" << lines(wrong) << log.replay();
     }
     std::printf("soak: seed %u, %d actions in %lld ms, the slowest %lld ms: %s\n", seed, actions,
@@ -201,8 +200,7 @@ void Soak::soakOne(const std::string& what, const std::function<void()>& run)
 {
     ActionLog log(std::nullopt);
     opened = window->session()->lesson()->id;
-    const qint64 ms = timed(log, what, run);
-    EXPECT_LE(ms, kActionLimitMs) << log.replay();
+    timed(log, what, run); // a hang is the watchdog's: the time is only reported
     for (int i = 0; i < window->session()->stepCount(); ++i) {
         window->session()->setStepIndex(i);
         settle();

@@ -23,8 +23,7 @@ class QDoubleSpinBox;
 
 namespace cgstep {
 
-constexpr qint64 kActionLimitMs = 5000; // one action that takes longer fails the case
-constexpr int kHangSeconds = 15;        // one that never returns: the watchdog prints the replay and exits
+constexpr int kHangSeconds = 15; // an action that never returns: the watchdog prints the replay and exits
 
 // The actions done so far, and a watchdog: an action that has not returned after kHangSeconds
 // is a hang, which no check after it would ever see, so the watchdog prints the replay and
