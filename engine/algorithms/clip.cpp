@@ -181,6 +181,22 @@ struct Snap {
     double by = 0;         // how far outside rounding had left it
 };
 
+// The letter of an edge's bit, and how far `p` is past that edge (positive outside).
+char edgeName(std::uint8_t bit) { return bit == kTop ? 'T' : bit == kBottom ? 'B' : bit == kRight ? 'R' : 'L'; }
+
+double pastEdge(Vec2 p, std::uint8_t bit, const Rect& w)
+{
+    return bit == kTop ? p.y - w.ymax : bit == kBottom ? w.ymin - p.y : bit == kRight ? p.x - w.xmax : w.xmin - p.x;
+}
+
+// The first edge a code names, in the order T B R L.
+std::uint8_t firstBit(std::uint8_t code)
+{
+    for (std::uint8_t bit : {kTop, kBottom, kRight, kLeft})
+        if (code & bit) return bit;
+    return 0;
+}
+
 // An endpoint cut on an axis before lies on that axis's edge line and moves towards the other
 // endpoint, which is inside that edge: in exact arithmetic it stays within the axis's range. Past
 // it, either rounding did it (set the point onto the edge) or the other endpoint is past the same
@@ -188,11 +204,15 @@ struct Snap {
 Snap snapToCutAxes(Vec2 p, std::uint8_t code, std::uint8_t cutAxes, std::uint8_t otherCode, const Rect& w)
 {
     Snap s{p, code};
-    const std::uint8_t stray = code & cutAxes & ~otherCode;
-    if (stray & kTop) s = {{p.x, w.ymax}, code, 'T', p.y - w.ymax};
-    if (stray & kBottom) s = {{p.x, w.ymin}, code, 'B', w.ymin - p.y};
-    if (stray & kRight) s = {{w.xmax, s.at.y}, code, 'R', p.x - w.xmax};
-    if (stray & kLeft) s = {{w.xmin, s.at.y}, code, 'L', w.xmin - p.x};
+    for (std::uint8_t bit : {kTop, kBottom, kRight, kLeft}) {
+        if (!(code & cutAxes & ~otherCode & bit)) continue;
+        s.edge = edgeName(bit);
+        s.by = pastEdge(p, bit, w);
+        if (bit & kAxisY)
+            s.at.y = bit == kTop ? w.ymax : w.ymin;
+        else
+            s.at.x = bit == kRight ? w.xmax : w.xmin;
+    }
     return s;
 }
 
@@ -204,12 +224,10 @@ std::optional<std::pair<char, double>> roundingOvershoot(Vec2 p, std::uint8_t co
     const double magnitude = std::max({std::abs(w.xmin), std::abs(w.xmax), std::abs(w.ymin), std::abs(w.ymax),
                                        std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
     const double hair = 16 * std::numeric_limits<double>::epsilon() * magnitude;
-    const std::pair<char, double> past = code & kTop      ? std::pair{'T', p.y - w.ymax}
-                                         : code & kBottom ? std::pair{'B', w.ymin - p.y}
-                                         : code & kRight  ? std::pair{'R', p.x - w.xmax}
-                                                          : std::pair{'L', w.xmin - p.x};
-    if (past.second > hair) return std::nullopt;
-    return past;
+    const std::uint8_t bit = firstBit(code);
+    const double by = pastEdge(p, bit, w);
+    if (by > hair) return std::nullopt;
+    return std::pair{edgeName(bit), by};
 }
 
 // Cut k as a step: the kept part, the formula in numbers, the new code, and any snap.
