@@ -173,10 +173,10 @@ int runTrace(const Options& o, const QStringList& args)
     QString error;
     const Lesson* lesson = findLessonOrExplain(catalog, args[1], o.lessonsRoot(), &error);
     if (!lesson) return fail(error);
-    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error);
-    if (!params) return fail(error);
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
+    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error, cg::sceneView(*scene));
+    if (!params) return fail(error);
     LessonSession session;
     session.open(lesson, *params, *scene);
     int only = -1;
@@ -240,9 +240,11 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
     std::optional<cg::Scene> scene;
     if (lessons->size() == 1) {
         // Only what is given: the lesson opens at its defaults, and each change runs it again.
-        if (o.parser.isSet(o.set) && !(params = parseSettings(*lessons->front(), o.parser.values(o.set), &error)))
-            return fail(error);
         if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons->front(), &error))) return fail(error);
+        const cg::Params view = scene ? cg::sceneView(*scene) : cg::Params{};
+        if ((o.parser.isSet(o.set) || !view.empty()) &&
+            !(params = parseSettings(*lessons->front(), o.parser.values(o.set), &error, view)))
+            return fail(error);
     } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
         return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
     }
@@ -300,9 +302,11 @@ std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& ca
     else if (o.parser.isSet(o.step))
         *error = QStringLiteral("--step needs --lesson ID");
     if (!error->isEmpty()) return std::nullopt;
-    if (w.lesson && o.parser.isSet(o.set) && !(w.params = parseSettings(*w.lesson, o.parser.values(o.set), error)))
-        return std::nullopt;
     if (w.lesson && o.parser.isSet(o.scene) && !(w.scene = sceneOption(o, *w.lesson, error))) return std::nullopt;
+    const cg::Params view = w.scene ? cg::sceneView(*w.scene) : cg::Params{};
+    if (w.lesson && (o.parser.isSet(o.set) || !view.empty()) &&
+        !(w.params = parseSettings(*w.lesson, o.parser.values(o.set), error, view)))
+        return std::nullopt;
     return w;
 }
 

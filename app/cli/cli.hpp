@@ -16,9 +16,11 @@ int runMain(int argc, char** argv);
 struct LessonCatalog;
 struct Lesson;
 
-// Parses "NAME=VALUE" settings against a lesson's parameters. Returns the parameters, or
-// nothing with *error set to one line naming the bad one and what is accepted.
-std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error);
+// Parses "NAME=VALUE" settings against a lesson's parameters, over `under` (a scene's own view)
+// and the defaults. Returns the parameters, or nothing with *error set to one line naming the
+// bad one and what is accepted.
+std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error,
+                                        const cg::Params& under = {});
 
 // The lesson with this id, or nothing with *error set: the lesson's first problem when it was
 // refused, else the ids there are. `root` is the folder the catalog was read from.

@@ -286,10 +286,22 @@ QString valueFault(const cg::LessonProgram& program, const cg::ParamSpec& spec, 
 
 } // namespace
 
-std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error)
+std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList& settings, QString* error,
+                                        const cg::Params& under)
 {
     const cg::LessonProgram& program = *lesson.program;
     cg::Params given;
+    // A scene's own view comes first, checked as a setting would be; --set goes over it.
+    for (const auto& [name, v] : under) {
+        const cg::ParamSpec* spec = program.param(name);
+        if (!spec) continue;
+        if (program.check(name, v) != cg::ParamProblem::None) {
+            *error = refusal(QStringLiteral("%1: the scene's view: %2 =").arg(lesson.id, QString::fromStdString(name)),
+                             formatNumber(v), QStringLiteral("is out of range"), describeRange(*spec));
+            return std::nullopt;
+        }
+        given[name] = v;
+    }
     for (const QString& s : settings) {
         const qsizetype eq = s.indexOf(u'=');
         if (eq <= 0) {

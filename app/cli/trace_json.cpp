@@ -120,16 +120,26 @@ QJsonObject recordToJson(const cg::Record& record, const QString& stepId)
                         {"test", QString::fromStdString(r.test)},
                         {"inputs", inputsJson(r.inputs)},
                         {"outcome", QString::fromStdString(r.outcome)}};
-            } else {
-                // The visible part; no "points" at all when nothing is visible.
+            } else if constexpr (std::is_same_v<T, cg::SegmentRecord>) {
+                // The visible part as "points" (a clipped segment has one), and every visible
+                // part as "pieces"; no "points" at all when nothing is visible.
                 QJsonObject s{{"type", "segment"},
                               {"name", QString::fromStdString(r.name)},
                               {"inputs", inputsJson(r.inputs)},
                               {"visible", r.visible}};
-                if (r.visible)
-                    s.insert(QStringLiteral("points"), QJsonArray{QJsonArray{clean(r.a.x), clean(r.a.y)},
-                                                                  QJsonArray{clean(r.b.x), clean(r.b.y)}});
+                QJsonArray pieces;
+                for (const auto& [a, b] : r.parts())
+                    pieces.append(QJsonArray{QJsonArray{clean(a.x), clean(a.y)}, QJsonArray{clean(b.x), clean(b.y)}});
+                if (r.visible && r.pieces.empty()) s.insert(QStringLiteral("points"), pieces.first());
+                s.insert(QStringLiteral("pieces"), pieces);
                 return s;
+            } else {
+                // The picture's size and place; its pixels are what `cgstep frame` writes.
+                return {{"type", "image"},
+                        {"name", QString::fromStdString(r.name)},
+                        {"width", r.width},
+                        {"height", r.height},
+                        {"at", QJsonArray{clean(r.at.xmin), clean(r.at.ymin), clean(r.at.xmax), clean(r.at.ymax)}}};
             }
         },
         record);

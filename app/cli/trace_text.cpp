@@ -74,12 +74,21 @@ QString traceToText(const QString& lessonId, const cg::Params& params, const std
                                    .arg(QString::fromStdString(rec.name), formatNumber(rec.value, 6) + QString::fromStdString(rec.unit),
                                         QString::fromStdString(rec.formula));
                     } else if constexpr (std::is_same_v<T, cg::SegmentRecord>) {
-                        out += rec.visible
-                                   ? QStringLiteral("  segment %1: (%2, %3) \u2013 (%4, %5)\n")
-                                         .arg(QString::fromStdString(rec.name), formatNumber(rec.a.x),
-                                              formatNumber(rec.a.y), formatNumber(rec.b.x), formatNumber(rec.b.y))
-                                   : QStringLiteral("  segment %1: nothing visible\n")
-                                         .arg(QString::fromStdString(rec.name));
+                        QStringList parts;
+                        for (const auto& [a, b] : rec.parts())
+                            parts << QStringLiteral("(%1, %2) \u2013 (%3, %4)")
+                                         .arg(formatNumber(a.x), formatNumber(a.y), formatNumber(b.x), formatNumber(b.y));
+                        QStringList in;
+                        for (const auto& [k, v] : rec.inputs) in << QString::fromStdString(k) + u'=' + formatValue(v);
+                        out += QStringLiteral("  segment %1 (%2): %3\n")
+                                   .arg(QString::fromStdString(rec.name), in.join(QStringLiteral(", ")),
+                                        parts.isEmpty() ? QStringLiteral("nothing visible")
+                                                        : parts.join(QStringLiteral(", ")));
+                    } else if constexpr (std::is_same_v<T, cg::ImageRecord>) {
+                        out += QStringLiteral("  image %1: %2\u00d7%3 pixels\n")
+                                   .arg(QString::fromStdString(rec.name))
+                                   .arg(rec.width)
+                                   .arg(rec.height);
                     } else {
                         QStringList in;
                         for (const auto& [k, v] : rec.inputs) in << QString::fromStdString(k) + u'=' + formatValue(v);

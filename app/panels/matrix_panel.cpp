@@ -295,10 +295,11 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             } else if (const auto* t = std::get_if<cg::PointsRecord>(&r); t && t->table) {
                 lines << pointsTable(*t, label);
             } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {
-                const QString part = g->visible ? QStringLiteral("(%1, %2) \u2013 (%3, %4)")
-                                                      .arg(formatNumber(g->a.x), formatNumber(g->a.y),
-                                                           formatNumber(g->b.x), formatNumber(g->b.y))
-                                                : label(QStringLiteral("outcome.none"));
+                QStringList parts;
+                for (const auto& [a, b] : g->parts())
+                    parts << QStringLiteral("(%1, %2) \u2013 (%3, %4)")
+                                 .arg(formatNumber(a.x), formatNumber(a.y), formatNumber(b.x), formatNumber(b.y));
+                const QString part = parts.isEmpty() ? label(QStringLiteral("outcome.none")) : parts.join(QStringLiteral("; "));
                 lines << QStringLiteral("%1: <b>%2</b>")
                              .arg(label(QString::fromStdString(g->name)).toHtmlEscaped(), part.toHtmlEscaped());
             }

@@ -65,6 +65,16 @@ void LessonSession::setScene(const cg::Scene& scene)
     rerunKeepingStep();
 }
 
+void LessonSession::openScene(const cg::Scene& scene)
+{
+    if (!lesson_) return;
+    for (const auto& [name, v] : cg::sceneView(scene))
+        if (auto it = params_.find(name); it != params_.end() && lesson_->program->check(name, v) == cg::ParamProblem::None)
+            it->second = v;
+    scene_ = scene;
+    rerunKeepingStep();
+}
+
 std::vector<cg::Handle> LessonSession::handles() const
 {
     return lesson_ ? lesson_->program->handles(scene_, step()) : std::vector<cg::Handle>{};

@@ -30,6 +30,9 @@ public:
     // what the user dragged it into. Setting it reruns the lesson.
     const cg::Scene& scene() const { return scene_; }
     void setScene(const cg::Scene& scene);
+    // A scene opened from a file: set, and its own view (a polygon scene's theta, phi, …) goes
+    // over the parameters.
+    void openScene(const cg::Scene& scene);
     std::vector<cg::Handle> handles() const;
     bool moveHandle(const QString& id, cg::Vec2 to);
     // A rectangle dragged on the canvas of the current step; moves to the step the program names.

@@ -63,11 +63,11 @@ std::array<QRectF, 4> legendCorners(double W, double H, const QSizeF& size)
             QRectF(QPointF(W - w - 10, H - h - 10), size)};
 }
 
-// A clipped segment's visible part, drawn as a result.
+// A clipped segment's visible part, or an edge's visible pieces, drawn as a result.
 cg::PointsRecord asPoints(const cg::SegmentRecord& g)
 {
     cg::PointsRecord p{g.name, 2, {}, cg::Shape::Segments, cg::Role::Result};
-    p.points = {cg::Vec3{g.a.x, g.a.y, 0}, cg::Vec3{g.b.x, g.b.y, 0}};
+    for (const auto& [a, b] : g.parts()) p.points.insert(p.points.end(), {cg::Vec3{a.x, a.y, 0}, cg::Vec3{b.x, b.y, 0}});
     return p;
 }
 

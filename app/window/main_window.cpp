@@ -6,6 +6,7 @@
 #include "panels/text_panel.hpp"
 #include "session/language.hpp"
 #include "session/lesson_session.hpp"
+#include "session/number_format.hpp"
 #include "session/scene_file.hpp"
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
@@ -20,6 +21,7 @@
 #include <QDir>
 #include <QFile>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QLabel>
 #include <QListWidget>
 #include <QMenuBar>
@@ -571,8 +573,15 @@ QString MainWindow::loadScene(const QString& path)
     if (!l || !l->program->takesScene()) return tr("This lesson takes no scene.");
     QString error;
     // A refused file changes nothing: the scene on screen stays as it was.
-    if (const auto scene = readSceneFile(path, l->program->defaultScene(), &error)) session_->setScene(*scene);
-    return error;
+    const auto scene = readSceneFile(path, l->program->defaultScene(), &error);
+    if (!scene) return error;
+    // The scene's own view must be one the lesson's controls can show.
+    for (const auto& [name, v] : cg::sceneView(*scene))
+        if (l->program->check(name, v) != cg::ParamProblem::None)
+            return tr("%1: view.%2 = %3 is out of the lesson's range")
+                .arg(QFileInfo(path).fileName(), QString::fromStdString(name), formatNumber(v));
+    session_->openScene(*scene);
+    return {};
 }
 
 void MainWindow::saveScene()

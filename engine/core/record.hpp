@@ -5,6 +5,7 @@
 
 #include "core/matrix.hpp"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -75,15 +76,33 @@ struct DecisionRecord {
     std::string outcome;
 };
 
-// A segment with the part of it that is visible (none when it is rejected).
+// A segment with the part of it that is visible (none when it is rejected). A clipped segment
+// has one visible part, a..b; an edge partly hidden by faces (L09) may have several, `pieces`.
 struct SegmentRecord {
     std::string name;
     Inputs inputs;
     bool visible = false;
-    Vec2 a, b; // the visible part, when visible
+    Vec2 a, b;                                // the visible part, when visible and pieces is empty
+    std::vector<std::array<Vec2, 2>> pieces = {}; // every visible part, when there may be more than one
+    // The visible parts, whichever way they were given.
+    std::vector<std::array<Vec2, 2>> parts() const
+    {
+        if (!pieces.empty() || !visible) return pieces;
+        return {{a, b}};
+    }
 };
 
-using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord, SegmentRecord>;
+// A picture of pixels (the image space of L10, a depth buffer as grey), drawn over `at`, the
+// rectangle of the plane it covers; row 0 is the top row.
+struct ImageRecord {
+    std::string name;
+    int width = 0, height = 0;
+    std::vector<std::uint32_t> rgb; // 0xRRGGBB, row by row from the top
+    Rect at;
+    Role role = Role::Result;
+};
+
+using Record = std::variant<MatrixRecord, PointsRecord, ScalarRecord, DecisionRecord, SegmentRecord, ImageRecord>;
 
 // Which views a step is drawn in.
 enum class ViewKind {
@@ -165,6 +184,7 @@ public:
     void scalar(std::string name, double value, std::string formula = {}, std::string unit = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
     void segment(SegmentRecord rec) { add(std::move(rec)); }
+    void image(ImageRecord rec) { add(std::move(rec)); }
     // Kept by traced and silent runs alike.
     void answer(std::string name, std::vector<double> values)
     {

@@ -5,6 +5,12 @@
 
 namespace cg {
 
+std::map<std::string, double, std::less<>> sceneView(const Scene& scene)
+{
+    const auto* p = std::get_if<PolygonScene>(&scene);
+    return p ? p->view : std::map<std::string, double, std::less<>>{};
+}
+
 bool withinCoordinateLimit(double v) { return std::abs(v) <= SceneLimits::maxCoordinate; }
 
 Vec2 clampToCoordinateLimit(Vec2 p)

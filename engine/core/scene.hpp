@@ -45,6 +45,10 @@ struct PolygonScene {
 
 using Scene = std::variant<NoScene, ClipScene, ZoomScene, PolygonScene>;
 
+// The parameters a scene starts its lesson with (a polygon scene's view); the user's own
+// settings go over them.
+std::map<std::string, double, std::less<>> sceneView(const Scene& scene);
+
 // What a scene may hold. Inside these every lesson's numbers stay finite (a product of two
 // coordinate differences is at most about 4e24) and its walk stays a walk a class can follow;
 // a scene file past them is refused, naming the limit, and a drag stops at them.

@@ -34,9 +34,12 @@ inline std::string notFinite(const Record& r)
                 if (!std::isfinite(x.value)) return "scalar " + x.name;
             } else if constexpr (std::is_same_v<T, DecisionRecord>) {
                 return notFiniteInputs("decision " + x.test, x.inputs);
-            } else {
-                if (x.visible && !(finite({x.a.x, x.a.y, 0}) && finite({x.b.x, x.b.y, 0}))) return "segment " + x.name;
+            } else if constexpr (std::is_same_v<T, SegmentRecord>) {
+                for (const auto& [a, b] : x.parts())
+                    if (!(finite({a.x, a.y, 0}) && finite({b.x, b.y, 0}))) return "segment " + x.name;
                 return notFiniteInputs("segment " + x.name, x.inputs);
+            } else {
+                if (!(finite({x.at.xmin, x.at.ymin, 0}) && finite({x.at.xmax, x.at.ymax, 0}))) return "image " + x.name;
             }
             return {};
         },
