@@ -41,7 +41,7 @@ TEST(FaceScenes, TheBoxesFacesPointOutward)
 {
     const PolygonScene two = twoBoxesScene();
     ASSERT_EQ(two.polygons.size(), 12u);
-    const Vec3 centres[2] = {{2, 1.5, 1.25}, {6, 5, 2}};
+    const Vec3 centres[2] = {{-2, -1.5, 1.25}, {2, 2, 2}};
     for (std::size_t i = 0; i < two.polygons.size(); ++i) {
         const Face& f = two.polygons[i];
         EXPECT_GT(dot(newellNormal(f.vertices), centroid(f) - centres[i / 6]), 0) << "face " << i;
@@ -62,15 +62,15 @@ TEST(FaceScenes, Figure219BoxesOverlapWhileTheTrianglesDoNot)
 
 TEST(FaceScenes, ThePiercingWallPassesThroughTheFloor)
 {
-    // The wall's edge x = 2.5 meets the floor's plane z = 1 at (2.5, 1, 1), inside the floor.
+    // The wall's edge x = 1 meets the floor's plane z = 0 at (1, −0.5, 0), inside the floor.
     const PolygonScene s = piercingScene();
     const Face &floor = s.polygons[0], &wall = s.polygons[1];
-    EXPECT_EQ(floor.vertices[0].z, 1);
-    EXPECT_LT(wall.vertices[1].z, 1);
-    EXPECT_GT(wall.vertices[2].z, 1);
+    EXPECT_EQ(floor.vertices[0].z, 0);
+    EXPECT_LT(wall.vertices[1].z, 0);
+    EXPECT_GT(wall.vertices[2].z, 0);
     std::vector<Vec2> floorXY;
     for (const Vec3& v : floor.vertices) floorXY.push_back({v.x, v.y});
-    EXPECT_EQ(containsByAngleSum(floorXY, {2.5, 1}).outcome, Containment::Inside);
+    EXPECT_EQ(containsByAngleSum(floorXY, {1, -0.5}).outcome, Containment::Inside);
 }
 
 } // namespace cg

@@ -24,33 +24,34 @@ std::vector<Face> box(Vec3 lo, Vec3 hi)
 
 } // namespace
 
-PolygonScene boxScene() { return {box({0, 0, 0}, {4, 3, 2.5}), {}}; }
+// Each scene is centred near the origin, where the eye of L06 looks.
+PolygonScene boxScene() { return {box({-2, -1.5, 0}, {2, 1.5, 2.5}), {}}; }
 
 PolygonScene twoBoxesScene()
 {
-    PolygonScene s = boxScene();
-    for (Face f : box({5, 4, 0}, {7, 6, 4})) s.polygons.push_back(f);
+    PolygonScene s{box({-4, -3, 0}, {0, 0, 2.5}), {}};
+    for (Face f : box({1, 1, 0}, {3, 3, 4})) s.polygons.push_back(f);
     return s;
 }
 
 PolygonScene overlappingSquaresScene()
 {
-    return {{{{{0, 0, 0}, {3, 0, 0}, {3, 0, 3}, {0, 0, 3}}, kBlue},        // y = 0, facing −y
-             {{{2, -2, 2}, {5, -2, 2}, {5, -2, 5}, {2, -2, 5}}, kOrange}}, // nearer the eye at −y
+    return {{{{{-2.5, 0, -2.5}, {0.5, 0, -2.5}, {0.5, 0, 0.5}, {-2.5, 0, 0.5}}, kBlue},        // y = 0, facing −y
+             {{{-0.5, -2, -0.5}, {2.5, -2, -0.5}, {2.5, -2, 2.5}, {-0.5, -2, 2.5}}, kOrange}}, // nearer the eye at −y
             {}};
 }
 
 PolygonScene boxesOverlapScene()
 {
-    // In the plane y = 0 and y = −1: (0, 0)–(4, 0)–(0, 4) and (4, 4)–(1, 4)–(4, 1) in x, z.
-    return {{{{{0, 0, 0}, {4, 0, 0}, {0, 0, 4}}, kBlue}, {{{4, -1, 4}, {1, -1, 4}, {4, -1, 1}}, kOrange}}, {}};
+    // In the planes y = 0 and y = −1: (−2, −2)–(2, −2)–(−2, 2) and (2, 2)–(−1, 2)–(2, −1) in x, z.
+    return {{{{{-2, 0, -2}, {2, 0, -2}, {-2, 0, 2}}, kBlue}, {{{2, -1, 2}, {-1, -1, 2}, {2, -1, -1}}, kOrange}}, {}};
 }
 
 PolygonScene piercingScene()
 {
-    // A floor square at z = 1 and a wall square in the plane y = 1 passing through it.
-    return {{{{{0, 0, 1}, {3, 0, 1}, {3, 3, 1}, {0, 3, 1}}, kBlue},
-             {{{0.5, 1, 0}, {2.5, 1, 0}, {2.5, 1, 2.5}, {0.5, 1, 2.5}}, kOrange}},
+    // A floor square at z = 0 and a wall square in the plane y = −0.5 passing through it.
+    return {{{{{-1.5, -1.5, 0}, {1.5, -1.5, 0}, {1.5, 1.5, 0}, {-1.5, 1.5, 0}}, kBlue},
+             {{{-1, -0.5, -1}, {1, -0.5, -1}, {1, -0.5, 1.5}, {-1, -0.5, 1.5}}, kOrange}},
             {}};
 }
 

@@ -1,0 +1,45 @@
+#include "lessons/face_view.hpp"
+
+#include "transforms/transform3d.hpp"
+
+#include <algorithm>
+
+namespace cg {
+
+Viewer viewerOf(const Params& p) { return {p.at("theta"), p.at("phi"), p.at("D"), p.at("d"), p.at("S")}; }
+
+SeenScene seeScene(const PolygonScene& scene, const Viewer& eye)
+{
+    SeenScene s{eye, eye.v(), {}, {}};
+    double farthest = eye.near();
+    for (std::size_t i = 0; i < scene.polygons.size(); ++i) {
+        const Face& f = scene.polygons[i];
+        NearCutFace cut = cutAtNearPlane(applyAll(f.vertices, s.v.T), eye.near());
+        SeenFace seen{i, cut.outcome, {}, {}, {{}, f.rgb}};
+        if (cut.outcome != NearCut::Behind) seen.eye = std::move(cut.vertices);
+        for (const Vec3& e : seen.eye) farthest = std::max(farthest, e.z);
+        s.faces.push_back(std::move(seen));
+    }
+    // Z' from 0 at the near plane to 1 at the farthest vertex (a flat scene still gets a range).
+    s.depth = {eye.near(), std::max(farthest, 2 * eye.near())};
+    for (SeenFace& f : s.faces)
+        for (const Vec3& e : f.eye) {
+            const Vec2 q{eye.d * e.x / e.z, eye.d * e.y / e.z}; // Ze ≥ near > 0 after the cut
+            f.screen.push_back(q);
+            f.onScreen.vertices.push_back({q.x, q.y, s.depth.normalised(e.z)});
+        }
+    return s;
+}
+
+std::vector<Face> eyeFaces(const SeenScene& s, std::vector<std::size_t>* polygon)
+{
+    std::vector<Face> out;
+    for (const SeenFace& f : s.faces) {
+        if (f.eye.size() < 3) continue;
+        out.push_back({f.eye, f.onScreen.rgb});
+        if (polygon) polygon->push_back(f.polygon);
+    }
+    return out;
+}
+
+} // namespace cg

@@ -1,0 +1,40 @@
+// What L08–L10 share: a polygon scene seen by L06's eye. Every face in eye coordinates, cut at
+// the near plane Ze = d/10 (a face partly behind it would project through the eye, turned
+// over), projected to the screen, and with L07's normalised depth Z' at each vertex, so that a
+// face stays a plane in (xs, ys, Z') and the thesis's plane equations apply on the screen.
+#pragma once
+
+#include "algorithms/near_cut.hpp"
+#include "core/face.hpp"
+#include "core/program.hpp"
+#include "lessons/space_records.hpp"
+
+#include <vector>
+
+namespace cg {
+
+struct SeenFace {
+    std::size_t polygon = 0;   // its index in the scene
+    NearCut cut = NearCut::Whole;
+    std::vector<Vec3> eye;     // the part kept, in eye coordinates (empty when behind)
+    std::vector<Vec2> screen;  // (d·Xe/Ze, d·Ye/Ze) of each kept vertex
+    Face onScreen;             // (xs, ys, Z') of each kept vertex, in the face's colour
+};
+
+struct SeenScene {
+    Viewer eye;
+    ViewingTransform v;
+    DepthMap depth;              // K1 = the near plane, K2 = the farthest kept vertex
+    std::vector<SeenFace> faces; // every polygon, in scene order
+};
+
+// The eye of the parameters theta, phi, D, d, S.
+Viewer viewerOf(const Params& p);
+
+SeenScene seeScene(const PolygonScene& scene, const Viewer& eye);
+
+// The kept faces in eye coordinates, for image space (the faces behind the near plane are left
+// out); `polygon` gets, for each, its index in the scene.
+std::vector<Face> eyeFaces(const SeenScene& s, std::vector<std::size_t>* polygon = nullptr);
+
+} // namespace cg
