@@ -1,5 +1,6 @@
 #include "lessons/face_view.hpp"
 
+#include "models/face_scenes.hpp"
 #include "transforms/transform3d.hpp"
 
 #include <algorithm>
@@ -7,6 +8,25 @@
 namespace cg {
 
 Viewer viewerOf(const Params& p) { return {p.at("theta"), p.at("phi"), p.at("D"), p.at("d"), p.at("S")}; }
+
+std::optional<PolygonScene> builtInModel(std::string_view id)
+{
+    if (id == "box") return boxScene();
+    if (id == "two_boxes") return twoBoxesScene();
+    if (id == "squares") return overlappingSquaresScene();
+    if (id == "triangles") return boxesOverlapScene();
+    if (id == "piercing") return piercingScene();
+    return std::nullopt;
+}
+
+PolygonScene sceneToShow(const Scene& given, const LessonProgram& lesson, const Params& p)
+{
+    if (const auto* s = std::get_if<PolygonScene>(&given); s && !s->polygons.empty()) return *s;
+    const ParamSpec* model = lesson.param("model");
+    if (!model || model->choices.empty()) return {};
+    const auto i = static_cast<std::size_t>(p.at("model"));
+    return builtInModel(model->choices[std::min(i, model->choices.size() - 1)]).value_or(PolygonScene{});
+}
 
 SeenScene seeScene(const PolygonScene& scene, const Viewer& eye)
 {

@@ -9,6 +9,8 @@
 #include "core/program.hpp"
 #include "lessons/space_records.hpp"
 
+#include <optional>
+#include <string_view>
 #include <vector>
 
 namespace cg {
@@ -30,6 +32,14 @@ struct SeenScene {
 
 // The eye of the parameters theta, phi, D, d, S.
 Viewer viewerOf(const Params& p);
+
+// A built-in scene by its id (box, two_boxes, squares, triangles, piercing: models/face_scenes),
+// or nothing for an unknown id.
+std::optional<PolygonScene> builtInModel(std::string_view id);
+
+// What a lesson of L08–L10 shows: the scene given when it has polygons (a file's), otherwise
+// the built-in model its Choice parameter `model` names.
+PolygonScene sceneToShow(const Scene& given, const LessonProgram& lesson, const Params& p);
 
 SeenScene seeScene(const PolygonScene& scene, const Viewer& eye);
 
