@@ -34,6 +34,8 @@ add_library(cgstep_engine STATIC
   lessons/l05_axes.cpp
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
+  lessons/l08_backfaces.cpp
+  lessons/face_records.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

@@ -220,8 +220,13 @@ static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFo
     for (const QString& c : cols)
         html += QStringLiteral("<th align='right'>&nbsp;&nbsp;%1</th>").arg(c.toHtmlEscaped());
     html += QStringLiteral("</tr>");
+    // Rows are numbered from 0 as the vertices are, unless the lesson names them ("u, v, n, l").
+    const QString rowKey = name + QStringLiteral(".rows");
+    QStringList rows = label(rowKey) == rowKey ? QStringList{} : label(rowKey).split(QStringLiteral(", "));
     for (std::size_t i = 0; i < t.points.size(); ++i) {
-        html += QStringLiteral("<tr><td align='right'>%1</td>").arg(i);
+        html += QStringLiteral("<tr><td align='right'>%1</td>")
+                    .arg(i < static_cast<std::size_t>(rows.size()) ? rows[static_cast<qsizetype>(i)].toHtmlEscaped()
+                                                                  : QString::number(i));
         const auto& q = t.points[i];
         const double v[3] = {q ? q->x : 0, q ? q->y : 0, q ? q->z : 0};
         for (int k = 0; k < t.dim; ++k)
@@ -280,9 +285,13 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
                 const QString name = QString::fromStdString(s->name);
                 // The formula's brackets never broken across lines: "(Xwmax − Xwmin)" stays whole.
-                QString line = QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
-                                   .arg(label(name).toHtmlEscaped(), keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(),
-                                        formatNumber(s->value) + QString::fromStdString(s->unit));
+                // A count or a value with no formula is just "name: value".
+                const QString value = formatNumber(s->value) + QString::fromStdString(s->unit);
+                QString line = s->formula.empty()
+                                   ? QStringLiteral("<b>%1</b>: <b>%2</b>").arg(label(name).toHtmlEscaped(), value)
+                                   : QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
+                                         .arg(label(name).toHtmlEscaped(),
+                                              keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(), value);
                 scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;

@@ -4,6 +4,11 @@
 
 namespace cg {
 
+const char* backfaceOutcome(FaceSide side)
+{
+    return side == FaceSide::Front ? "front" : side == FaceSide::Back ? "back" : "edge_on";
+}
+
 BackfaceTest backfaceTest(const Face& face, Vec3 eye, Recorder* rec, int polygon)
 {
     BackfaceTest t;
@@ -20,9 +25,7 @@ BackfaceTest backfaceTest(const Face& face, Vec3 eye, Recorder* rec, int polygon
     if (rec)
         rec->decision("backface",
                       {{"polygon", static_cast<std::int64_t>(polygon)}, {"n_dot_l", t.nDotL}, {"cos", cosine}},
-                      t.side == FaceSide::Front  ? "front"
-                      : t.side == FaceSide::Back ? "back"
-                                                 : "edge_on");
+                      backfaceOutcome(t.side));
     return t;
 }
 

@@ -19,6 +19,9 @@ struct BackfaceTest {
 // The test for `face` seen from `eye` (both in the same coordinates). Edge-on when |n · l| is
 // within 1e-9 of |n|·|l| (the cosine of the angle between them). With a recorder, a decision
 // `backface` with inputs polygon, n·l and cos, outcome front, back or edge_on.
+// The outcome's id: front, back or edge_on.
+const char* backfaceOutcome(FaceSide side);
+
 BackfaceTest backfaceTest(const Face& face, Vec3 eye, Recorder* rec = nullptr, int polygon = 0);
 
 } // namespace cg

@@ -8,7 +8,8 @@ namespace {
 constexpr std::uint32_t kBlue = 0x0072b2, kOrange = 0xe69f00, kGreen = 0x009e73, kVermilion = 0xd55e00, kSky = 0x56b4e9,
                         kPurple = 0xcc79a7;
 
-// A box from `lo` to `hi`, each face counter-clockwise seen from outside.
+} // namespace
+
 std::vector<Face> box(Vec3 lo, Vec3 hi)
 {
     const double x0 = lo.x, y0 = lo.y, z0 = lo.z, x1 = hi.x, y1 = hi.y, z1 = hi.z;
@@ -21,8 +22,6 @@ std::vector<Face> box(Vec3 lo, Vec3 hi)
         {{{x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}}, kVermilion}, // right, +x
     };
 }
-
-} // namespace
 
 // Each scene is centred near the origin, where the eye of L06 looks.
 PolygonScene boxScene() { return {box({-2, -1.5, 0}, {2, 1.5, 2.5}), {}}; }

@@ -6,6 +6,10 @@
 
 namespace cg {
 
+// A box from `lo` to `hi`, its six faces counter-clockwise seen from outside: bottom, top,
+// front (−y), back, left (−x), right.
+std::vector<Face> box(Vec3 lo, Vec3 hi);
+
 // Figs 3.2, 3.3: one object, a box 4 × 3 × 2.5 on the XY plane from the origin, its six faces
 // counter-clockwise seen from outside.
 PolygonScene boxScene();

@@ -1,5 +1,6 @@
 // The walk's scene files: File → Open scene with a random scene of the lesson's kind, or with a
 // file that must be refused (missing, a folder, broken, cut off) and the scene on screen kept.
+#include "models/face_scenes.hpp"
 #include "soak_fixture.hpp"
 
 #include "session/scene_file.hpp"
@@ -75,6 +76,16 @@ cg::Scene Soak::randomScene()
                      h = scale * (chance(0.1) ? 1e-3 : uniform(0.01, 10));
         return cg::Rect{x, y, x + w, y + h};
     };
+    if (std::holds_alternative<cg::PolygonScene>(like)) {
+        cg::PolygonScene p;
+        for (int k = 1 + pick(3); k > 0; --k) {
+            const cg::Vec3 lo{coord(), coord(), coord()};
+            for (const cg::Face& f : cg::box(lo, lo + scale * cg::Vec3{uniform(0.1, 5), uniform(0.1, 5), uniform(0.1, 5)}))
+                p.polygons.push_back(f);
+        }
+        if (chance(0.3)) p.view = {{"theta", uniform(-360, 360)}, {"phi", uniform(0, 180)}};
+        return p;
+    }
     if (std::holds_alternative<cg::ZoomScene>(like)) {
         cg::ZoomScene z;
         for (int k = pick(6); k > 0; --k) z.zooms.push_back(rect());
