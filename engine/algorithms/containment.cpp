@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace cg {
 
@@ -52,7 +53,7 @@ void record(Recorder* rec, const char* test, const ContainmentTest& t, Inputs in
 
 } // namespace
 
-ContainmentTest containsByAngleSum(std::span<const Vec2> poly, Vec2 p, Recorder* rec)
+ContainmentTest containsByAngleSum(std::span<const Vec2> poly, Vec2 p, Recorder* rec, Inputs context)
 {
     ContainmentTest t;
     if (const auto b = onBoundary(poly, p)) {
@@ -68,11 +69,12 @@ ContainmentTest containsByAngleSum(std::span<const Vec2> poly, Vec2 p, Recorder*
         // ±360° or 0 in exact arithmetic: 180° splits them.
         t.outcome = std::abs(t.angleSum) > 180 ? Containment::Inside : Containment::Outside;
     }
-    record(rec, "containment_angle", t, {{"angle_sum", t.angleSum}});
+    if (rec) context.push_back({"angle_sum", t.angleSum});
+    record(rec, "containment_angle", t, std::move(context));
     return t;
 }
 
-ContainmentTest containsByHalfPlanes(std::span<const Vec2> poly, Vec2 p, Recorder* rec)
+ContainmentTest containsByHalfPlanes(std::span<const Vec2> poly, Vec2 p, Recorder* rec, Inputs context)
 {
     ContainmentTest t;
     for (std::size_t i = 0; i < poly.size(); ++i)
@@ -87,7 +89,8 @@ ContainmentTest containsByHalfPlanes(std::span<const Vec2> poly, Vec2 p, Recorde
         const bool inside = std::all_of(t.crosses.begin(), t.crosses.end(), [area](double z) { return z * area > 0; });
         t.outcome = inside ? Containment::Inside : Containment::Outside;
     }
-    Inputs in;
+    if (!rec) return t;
+    Inputs in = std::move(context);
     for (std::size_t i = 0; i < t.crosses.size(); ++i) {
         std::string z = "Z"; // Z0, Z1, …: one per edge
         z += std::to_string(i);

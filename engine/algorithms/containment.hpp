@@ -21,10 +21,12 @@ struct ContainmentTest {
     std::vector<double> crosses; // (b): Z of u × v for each edge
 };
 
-// (a) With a recorder, a decision `containment_angle` (inputs angle_sum, and edge when on one).
-ContainmentTest containsByAngleSum(std::span<const Vec2> polygon, Vec2 p, Recorder* rec = nullptr);
+// (a) With a recorder, a decision `containment_angle` (inputs angle_sum, and edge when on one);
+// `context` (which polygon, which point) goes first in the inputs, here and in (b).
+ContainmentTest containsByAngleSum(std::span<const Vec2> polygon, Vec2 p, Recorder* rec = nullptr, Inputs context = {});
 // (b) Either vertex order: inside when every Z has the sign of the polygon's own turn (left of
 // every edge counter-clockwise, right of every edge clockwise). A decision `containment_halfplane`.
-ContainmentTest containsByHalfPlanes(std::span<const Vec2> polygon, Vec2 p, Recorder* rec = nullptr);
+ContainmentTest containsByHalfPlanes(std::span<const Vec2> polygon, Vec2 p, Recorder* rec = nullptr,
+                                     Inputs context = {});
 
 } // namespace cg

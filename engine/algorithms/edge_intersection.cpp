@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 namespace cg {
 
@@ -37,10 +38,10 @@ bool onBothEdges(Vec2 p, Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2)
     return in(p, a) && in(p, b);
 }
 
-void record(Recorder* rec, const char* test, const EdgeIntersection& r)
+void record(Recorder* rec, const char* test, const EdgeIntersection& r, Inputs in)
 {
     if (!rec) return;
-    Inputs in = {{"det", r.det}};
+    in.push_back({"det", r.det});
     if (r.outcome == EdgeCrossing::Cross || r.outcome == EdgeCrossing::None)
         in.insert(in.end(), {{"x", r.at.x}, {"y", r.at.y}});
     rec->decision(test, std::move(in), outcomeName(r.outcome));
@@ -48,7 +49,7 @@ void record(Recorder* rec, const char* test, const EdgeIntersection& r)
 
 } // namespace
 
-EdgeIntersection intersectByDeterminant(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec)
+EdgeIntersection intersectByDeterminant(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec, Inputs context)
 {
     // Each edge's line A x + B y + C = 0.
     const double A1 = p2.y - p1.y, B1 = p1.x - p2.x, C1 = p2.x * p1.y - p1.x * p2.y;
@@ -64,11 +65,11 @@ EdgeIntersection intersectByDeterminant(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Reco
         r.at = {(B1 * C2 - B2 * C1) / r.det, (C1 * A2 - C2 * A1) / r.det};
         r.outcome = onBothEdges(r.at, p1, p2, q1, q2) ? EdgeCrossing::Cross : EdgeCrossing::None;
     }
-    record(rec, "intersection", r);
+    record(rec, "intersection", r, std::move(context));
     return r;
 }
 
-EdgeIntersection intersectBySlope(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec)
+EdgeIntersection intersectBySlope(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec, Inputs context)
 {
     EdgeIntersection r;
     if (p2.x == p1.x || q2.x == q1.x) {
@@ -85,7 +86,7 @@ EdgeIntersection intersectBySlope(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* 
             r.outcome = onBothEdges(r.at, p1, p2, q1, q2) ? EdgeCrossing::Cross : EdgeCrossing::None;
         }
     }
-    record(rec, "intersection_slope", r);
+    record(rec, "intersection_slope", r, std::move(context));
     return r;
 }
 

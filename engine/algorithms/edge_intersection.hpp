@@ -24,11 +24,14 @@ struct EdgeIntersection {
 
 // P1–P2 against Q1–Q2 by A = Y2 − Y1, B = X1 − X2, C = X2·Y1 − X1·Y2:
 // X = (B1C2 − B2C1)/(A1B2 − A2B1), Y = (C1A2 − C2A1)/(A1B2 − A2B1). Parallel when the determinant
-// is within 1e-12 of |A1B2| + |A2B1|. With a recorder, a decision `intersection`.
-EdgeIntersection intersectByDeterminant(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec = nullptr);
+// is within 1e-12 of |A1B2| + |A2B1|. With a recorder, a decision `intersection`; `context`
+// (which polygons and edges, say) goes first in its inputs.
+EdgeIntersection intersectByDeterminant(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec = nullptr,
+                                        Inputs context = {});
 
 // The same by m = (Y2 − Y1)/(X2 − X1): X = ((Y1 − Y1′) − (mX1 − m′X1′))/(m′ − m),
-// Y = ((Y1 − mX1)m′ − (Y1′ − m′X1′)m)/(m′ − m). With a recorder, a decision `intersection_slope`.
-EdgeIntersection intersectBySlope(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec = nullptr);
+// Y = ((Y1 − mX1)m′ − (Y1′ − m′X1′)m)/(m′ − m). With a recorder, a decision `intersection_slope`
+// (after `context`).
+EdgeIntersection intersectBySlope(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, Recorder* rec = nullptr, Inputs context = {});
 
 } // namespace cg
