@@ -9,7 +9,9 @@ add_library(cgstep_engine STATIC
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
+  algorithms/hidden_lines.cpp
   algorithms/near_cut.cpp
+  algorithms/pair_chain.cpp
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
   core/matrix.hpp
