@@ -12,11 +12,13 @@ add_executable(engine_tests
   containment_test.cpp
   face_scenes_test.cpp
   face_test.cpp
+  hidden_lines_test.cpp
   image_space_test.cpp
   lesson_programs_test.cpp
   near_cut_test.cpp
   nest_square_test.cpp
   number_text_test.cpp
+  pair_chain_test.cpp
   pair_tests_test.cpp
   plane_depth_test.cpp
   program_test.cpp

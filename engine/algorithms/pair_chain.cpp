@@ -91,8 +91,7 @@ Inputs edgeInputs(const Trace& t, std::size_t i, std::size_t j)
 }
 
 // Both forms on one edge pair; the slope form only reports (it is traced, never decides).
-void crossEdges(const ScreenFace& a, const ScreenFace& b, std::size_t i, std::size_t j, PairChain& r,
-                const Trace* t)
+void crossEdges(const ScreenFace& a, const ScreenFace& b, std::size_t i, std::size_t j, PairChain& r, const Trace* t)
 {
     const Vec2 p1 = a.outline[i], p2 = at(a.outline, i + 1), q1 = b.outline[j], q2 = at(b.outline, j + 1);
     const std::array<Vec2, 2> ea = {p1, p2}, eb = {q1, q2};
@@ -132,7 +131,10 @@ std::optional<Containment> vertexIn(const ScreenFace& from, int owner, const Scr
         Inputs ctx;
         if (t) {
             tested.push_back(p);
-            ctx = {{"a", index(t->ia)}, {"b", index(t->ib)}, {"tested", index(owner)}, {"point", index(static_cast<int>(k))}};
+            ctx = {{"a", index(t->ia)},
+                   {"b", index(t->ib)},
+                   {"tested", index(owner)},
+                   {"point", index(static_cast<int>(k))}};
             containsByAngleSum(in.outline, p, rec, ctx);
         }
         const Containment c = containsByHalfPlanes(in.outline, p, rec, std::move(ctx)).outcome;

@@ -41,11 +41,11 @@ const char* overlapName(Overlap o); // the outcome id: disjoint_by_minimax, edge
 
 struct PairChain {
     Overlap overlap = Overlap::DisjointByMinimax;
-    std::vector<Vec2> crossings;      // every `cross` of the determinant form, edge pair by pair
-    std::optional<Vec2> depthPoint;   // where the depth test was made, when it was
-    std::optional<DepthOrder> depth;  // its outcome
-    int edgePairsTested = 0;          // edge pairs whose boxes met, so that the forms were applied
-    int edgePairsSkipped = 0;         // edge pairs whose boxes were apart (minimax on the edges)
+    std::vector<Vec2> crossings;     // every `cross` of the determinant form, edge pair by pair
+    std::optional<Vec2> depthPoint;  // where the depth test was made, when it was
+    std::optional<DepthOrder> depth; // its outcome
+    int edgePairsTested = 0;         // edge pairs whose boxes met, so that the forms were applied
+    int edgePairsSkipped = 0;        // edge pairs whose boxes were apart (minimax on the edges)
     bool overlaps() const
     {
         return overlap == Overlap::EdgesCross || overlap == Overlap::AInsideB || overlap == Overlap::BInsideA;
