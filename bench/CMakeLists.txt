@@ -2,3 +2,5 @@
 find_package(benchmark REQUIRED)
 add_executable(clip_bench clip_bench.cpp)
 target_link_libraries(clip_bench PRIVATE cgstep_engine benchmark::benchmark)
+add_executable(hidden_bench hidden_bench.cpp)
+target_link_libraries(hidden_bench PRIVATE cgstep_engine benchmark::benchmark)
