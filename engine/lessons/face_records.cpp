@@ -83,16 +83,14 @@ void recordFaceNumbers(Recorder& rec, const PolygonScene& scene, const SeenScene
     for (std::size_t i = 0; i < scene.polygons.size(); ++i) {
         world.push_back(centreOf(scene.polygons[i].vertices));
         texts.push_back(std::to_string(i));
+        // A face wholly behind the near plane has no place on the screen.
         const auto& s = seen.faces[i].screen;
-        if (s.empty()) {
-            screen.points.emplace_back(std::nullopt);
-        } else {
-            Vec2 c;
-            for (const Vec2& q : s) c = c + (1.0 / static_cast<double>(s.size())) * q;
-            screen.points.emplace_back(Vec3{c.x, c.y, 0});
-        }
+        if (s.empty()) continue;
+        Vec2 c;
+        for (const Vec2& q : s) c = c + (1.0 / static_cast<double>(s.size())) * q;
+        screen.points.emplace_back(Vec3{c.x, c.y, 0});
+        screen.texts.push_back(std::to_string(i));
     }
-    screen.texts = texts;
     record3(rec, "face_numbers", world, Shape::Labels, Role::Reference, texts);
     rec.points(std::move(screen));
 }

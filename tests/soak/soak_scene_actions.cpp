@@ -5,9 +5,18 @@
 
 #include "session/scene_file.hpp"
 
+#include <cstdio>
+
 namespace cgstep {
 
 namespace {
+
+std::string hex6(std::uint32_t rgb)
+{
+    char b[8];
+    std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(rgb & 0xffffff));
+    return b;
+}
 
 QByteArray rectJson(const cg::Rect& r)
 {
@@ -29,6 +38,19 @@ QByteArray sceneJson(const cg::Scene& scene)
         out = "{\"zooms\": [";
         for (std::size_t i = 0; i < z->zooms.size(); ++i) out += (i ? ",\n  " : "") + rectJson(z->zooms[i]);
         out += "]}\n";
+    } else if (const auto* p = std::get_if<cg::PolygonScene>(&scene)) {
+        out = "{\"polygons\": [";
+        for (std::size_t i = 0; i < p->polygons.size(); ++i) {
+            out += i ? ",\n  {\"vertices\": [" : "{\"vertices\": [";
+            const auto& v = p->polygons[i].vertices;
+            for (std::size_t k = 0; k < v.size(); ++k)
+                out += QByteArray::fromStdString((k ? ", [" : "[") + num(v[k].x) + ", " + num(v[k].y) + ", " + num(v[k].z) + "]");
+            out += QByteArray::fromStdString("], \"color\": \"#" + hex6(p->polygons[i].rgb) + "\"}");
+        }
+        out += "]";
+        for (std::size_t k = 0; const auto& [name, value] : p->view)
+            out += QByteArray::fromStdString((k++ ? ", \"" : ", \"view\": {\"") + name + "\": " + num(value));
+        out += p->view.empty() ? "}\n" : "}}\n";
     }
     return out;
 }
