@@ -37,6 +37,7 @@ add_library(cgstep_engine STATIC
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
   lessons/l08_backfaces.cpp
+  lessons/l09_hidden_lines.cpp
   lessons/face_records.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp

@@ -2,6 +2,7 @@
 // formulas and the text kept together. Hand-made cases with numbers a reader can check.
 #include "catalog.hpp"
 #include "panels/typeset.hpp"
+#include "views/space_view.hpp"
 #include "views/drawing_style.hpp"
 #include "views/label_layout.hpp"
 #include "views/record_painter.hpp"
@@ -209,3 +210,13 @@ TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)
 }
 
 } // namespace cgstep
+
+// A scene 2e7 across once drew a ground grid of a million lines, and the window hung.
+TEST(SpaceViewGround, TheGridHasAboutTheSameNumberOfLinesAtAnySize)
+{
+    EXPECT_EQ(cgstep::groundStep(5), 1);
+    EXPECT_EQ(cgstep::groundStep(25), 2);
+    EXPECT_EQ(cgstep::groundStep(60), 5);
+    EXPECT_EQ(cgstep::groundStep(2e7), 2e6);
+    for (double r : {1.0, 7.0, 33.0, 480.0, 2e7, 1e12}) EXPECT_LE(0.6 * r / cgstep::groundStep(r), 15) << r;
+}

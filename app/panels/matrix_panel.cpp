@@ -256,6 +256,10 @@ MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
     matrices_->setSpacing(14);
     outer->addLayout(matrices_);
     values_ = richLabel();
+    values_->setTextInteractionFlags(Qt::LinksAccessibleByMouse | Qt::LinksAccessibleByKeyboard);
+    connect(values_, &QLabel::linkActivated, this, [this](const QString& link) {
+        if (link.startsWith(QLatin1String("step:"))) emit stepLinkActivated(link.mid(5));
+    });
     outer->addWidget(values_);
     empty_ = new QLabel(this);
     empty_->setWordWrap(true);
@@ -298,9 +302,13 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 for (const auto& [k, v] : d->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
                 const QString test = QStringLiteral("test.") + QString::fromStdString(d->test);
                 const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
-                lines << QStringLiteral("%1 \u2192 <b>%2</b>")
-                             .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(),
-                                  label(outcome).toHtmlEscaped());
+                const QString line = QStringLiteral("%1 \u2192 <b>%2</b>")
+                                         .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(),
+                                              label(outcome).toHtmlEscaped());
+                // A row of a decision table goes to the step it was decided on.
+                lines << (d->link.empty() ? line
+                                          : QStringLiteral("<a href='step:%1'>%2</a>")
+                                                .arg(QString::fromStdString(d->link).toHtmlEscaped(), line));
             } else if (const auto* t = std::get_if<cg::PointsRecord>(&r); t && t->table) {
                 lines << pointsTable(*t, label);
             } else if (const auto* g = std::get_if<cg::SegmentRecord>(&r)) {

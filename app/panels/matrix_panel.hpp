@@ -89,6 +89,10 @@ public:
     // Every word the panel shows, for the language tests.
     QStringList shownTexts() const;
 
+signals:
+    // A row of a decision table was clicked: the id of the step it was decided on.
+    void stepLinkActivated(const QString& stepId);
+
 protected:
     void changeEvent(QEvent*) override;
     void resizeEvent(QResizeEvent*) override;

@@ -175,11 +175,16 @@ void SpaceView::paintEvent(QPaintEvent*)
     texts_ = labels.boxes();
 }
 
+double groundStep(double radius)
+{
+    const double raw = std::max(1.0, radius / 15), decade = std::pow(10.0, std::floor(std::log10(raw)));
+    return raw <= decade ? decade : raw <= 2 * decade ? 2 * decade : raw <= 5 * decade ? 5 * decade : 10 * decade;
+}
+
 void SpaceView::drawGround(QPainter& p) const
 {
-    // A faint grid on the XY plane about the origin, for a sense of up and of depth: lines one
-    // unit apart (or 2, 5, 10 when the scene is large), over about half the scene's size.
-    const double step = radius_ < 12 ? 1 : radius_ < 30 ? 2 : radius_ < 60 ? 5 : 10;
+    // A faint grid on the XY plane about the origin, for a sense of up and of depth.
+    const double step = groundStep(radius_);
     const int n = static_cast<int>(std::ceil(0.6 * radius_ / step));
     const SpaceProjection proj(*this);
     p.setPen(QPen(QColor(0xe4, 0xe4, 0xea), 1));

@@ -13,6 +13,10 @@
 
 namespace cgstep {
 
+// The spacing of the ground grid's lines for a scene of this radius: 1, or 2, 5, 10, 20, … when
+// it is large, so that a scene 1e7 across gets about as many lines as one 10 across.
+double groundStep(double radius);
+
 class SpaceView : public QWidget, public StepView {
     Q_OBJECT
 public:

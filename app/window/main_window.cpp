@@ -198,6 +198,9 @@ QWidget* MainWindow::buildValuesColumn()
 void MainWindow::connectViews()
 {
     connect(stepBar_, &StepBar::stepRequested, this, &MainWindow::goToStep);
+    connect(matrices_, &MatrixPanel::stepLinkActivated, this, [this](const QString& id) {
+        if (const int i = session_->indexOfStep(id); i >= 0) goToStep(i);
+    });
     connect(plane_, &PlaneView::handleDragged, this, [this](const QString& id, QPointF at) {
         session_->moveHandle(id, {at.x(), at.y()});
     });

@@ -35,6 +35,12 @@ StepOptions& Recorder::options()
     return steps_.back().options;
 }
 
+void Recorder::underlay(std::size_t first, const std::vector<Record>& records)
+{
+    for (std::size_t i = first; i < steps_.size(); ++i)
+        steps_[i].records.insert(steps_[i].records.begin(), records.begin(), records.end());
+}
+
 void Recorder::add(Record r)
 {
     if (!tracing_) return;

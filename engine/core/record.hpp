@@ -74,6 +74,7 @@ struct DecisionRecord {
     std::string test;
     Inputs inputs;
     std::string outcome;
+    std::string link = {}; // in a summary (L09's decision table): the id of the step it was made on
 };
 
 // A segment with the part of it that is visible (none when it is rejected). A clipped segment
@@ -183,6 +184,10 @@ public:
     void points(PointsRecord rec) { add(std::move(rec)); }
     void scalar(std::string name, double value, std::string formula = {}, std::string unit = {});
     void decision(std::string test, Inputs inputs, std::string outcome);
+    void decision(DecisionRecord d) { add(std::move(d)); }
+    // Records drawn under every step from `first` on: what a lesson shows around the steps an
+    // algorithm began (the rest of the scene under a pair of faces).
+    void underlay(std::size_t first, const std::vector<Record>& records);
     void segment(SegmentRecord rec) { add(std::move(rec)); }
     void image(ImageRecord rec) { add(std::move(rec)); }
     // Kept by traced and silent runs alike.

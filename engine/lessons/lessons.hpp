@@ -13,5 +13,6 @@ const LessonProgram& axesLesson();         // L05
 const LessonProgram& viewingLesson();      // L06
 const LessonProgram& depthLesson();        // L07
 const LessonProgram& backfaceLesson();     // L08
+const LessonProgram& hiddenLinesLesson();  // L09
 
 } // namespace cg
