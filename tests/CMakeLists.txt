@@ -14,6 +14,7 @@ add_executable(engine_tests
   face_test.cpp
   image_space_test.cpp
   lesson_programs_test.cpp
+  masking_test.cpp
   near_cut_test.cpp
   nest_square_test.cpp
   number_text_test.cpp
