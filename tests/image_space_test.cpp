@@ -37,6 +37,23 @@ TEST(ImageSpace, TwoSquaresByHand)
     EXPECT_EQ(zbufferFrame(faces, f), want);
 }
 
+TEST(ImageSpace, TheBufferAndOneFacesTestByHand)
+{
+    // The same two squares: the near one at Ze = 4 covers the screen's centre, the far one (Ze = 8)
+    // its top right pixel; the buffer keeps 1/Ze, 0 where no face is.
+    const std::vector<Face> faces = {square(0, 4, 8), square(-1, 1, 4)};
+    const FrameSpec f{4, 4, 1, 2};
+    std::vector<double> inverse;
+    zbufferFrame(faces, f, &inverse);
+    ASSERT_EQ(inverse.size(), 16u);
+    EXPECT_DOUBLE_EQ(inverse[3], 1.0 / 8);
+    EXPECT_DOUBLE_EQ(inverse[5], 1.0 / 4);
+    EXPECT_EQ(inverse[0], 0);
+    EXPECT_DOUBLE_EQ(inverseDepthAt(faces[1], {0.25, 0.25}, 2).value(), 1.0 / 4);
+    EXPECT_DOUBLE_EQ(inverseDepthAt(faces[0], {0.25, 0.25}, 2).value(), 1.0 / 8);
+    EXPECT_FALSE(inverseDepthAt(faces[1], {0.75, 0.75}, 2));
+}
+
 TEST(ImageSpace, SeededScenesAgreeWithTheReference)
 {
     std::mt19937 rng(21);

@@ -59,7 +59,13 @@ bool insideOutline(const std::vector<Vec2>& p, Vec2 s)
 
 } // namespace
 
-FaceFrame zbufferFrame(std::span<const Face> faces, const FrameSpec& f)
+std::optional<double> inverseDepthAt(const Face& face, Vec2 screen, double d)
+{
+    if (seenEdgeOn(face) || !insideOutline(projected(face, d), screen)) return std::nullopt;
+    return inverseDepthOf(face, d).at(screen);
+}
+
+FaceFrame zbufferFrame(std::span<const Face> faces, const FrameSpec& f, std::vector<double>* inverseDepth)
 {
     FaceFrame frame(static_cast<std::size_t>(f.width) * f.height, -1);
     std::vector<double> nearest(frame.size(), 0); // 1/Ze; 0 is infinitely far
@@ -85,6 +91,7 @@ FaceFrame zbufferFrame(std::span<const Face> faces, const FrameSpec& f)
                 if (inv > nearest[k]) nearest[k] = inv, frame[k] = static_cast<int>(i);
             }
     }
+    if (inverseDepth) *inverseDepth = std::move(nearest);
     return frame;
 }
 

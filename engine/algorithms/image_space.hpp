@@ -5,6 +5,7 @@
 
 #include "core/face.hpp"
 
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,8 +24,14 @@ using FaceFrame = std::vector<int>;
 
 // The z-buffer: each face (eye coordinates, in front of the near plane) projected and filled in
 // turn, a pixel taking it when its 1/Ze, affine across the screen, is larger (nearer) than the
-// buffer's. Ties keep the earlier face.
-FaceFrame zbufferFrame(std::span<const Face> eyeFaces, const FrameSpec& frame);
+// buffer's. Ties keep the earlier face. `inverseDepth`, when given, gets the buffer itself: each
+// pixel's 1/Ze, 0 where no face is.
+FaceFrame zbufferFrame(std::span<const Face> eyeFaces, const FrameSpec& frame,
+                       std::vector<double>* inverseDepth = nullptr);
+
+// The z-buffer's test for one face at one screen point: its 1/Ze there when the point is inside
+// its outline, nothing when it is outside or the face is seen edge-on.
+std::optional<double> inverseDepthAt(const Face& eyeFace, Vec2 screen, double d);
 
 // The reference: nearestAlongRay for every pixel.
 FaceFrame raycastFrame(std::span<const Face> eyeFaces, const FrameSpec& frame);
