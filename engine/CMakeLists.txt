@@ -26,6 +26,7 @@ add_library(cgstep_engine STATIC
   transforms/viewing.cpp
   transforms/viewport.cpp
   models/face_scenes.cpp
+  models/masking_scenes.cpp
   models/picture.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp

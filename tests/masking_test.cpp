@@ -121,6 +121,9 @@ TEST(Masking, EachColumnSortedOnItsOwnGetsTheCrossingRight)
     expectPiece(right[2].hidden[0], {0, 0.5}, {4, 0.5});
     EXPECT_EQ(right[0].hiddenColumns, 0);
     EXPECT_EQ(right[1].hiddenColumns, 0);
+    const auto wrong = disagreement(lines[2], sorted[2], right[2], eight);
+    ASSERT_EQ(wrong.size(), 1u);
+    expectPiece(wrong[0], {4, 0.5}, {8, 0.5});
 }
 
 namespace {

@@ -67,6 +67,7 @@ struct Span {
 
 struct Parts {
     std::vector<Span> visible, hidden;
+    std::vector<bool> hiddenSamples;
 };
 
 // One column of a line against the arrays: what is seen, what is hidden; then the arrays widen.
@@ -90,6 +91,7 @@ bool maskSample(const ColumnSample& s, Horizon& h, Parts& parts)
         add(parts.visible, std::max(s.ylo, hi), s.yhi);
     }
     h.widen(s.column, s.ylo, s.yhi);
+    parts.hiddenSamples.push_back(some);
     return some;
 }
 
@@ -110,7 +112,7 @@ std::vector<Piece> piecesOf(std::vector<Span> spans, const MaskLine& l)
 
 MaskedLine finish(const Parts& parts, const MaskLine& l, int columns, int hiddenColumns)
 {
-    return {piecesOf(parts.visible, l), piecesOf(parts.hidden, l), columns, hiddenColumns};
+    return {piecesOf(parts.visible, l), piecesOf(parts.hidden, l), columns, hiddenColumns, parts.hiddenSamples};
 }
 
 } // namespace
@@ -169,6 +171,15 @@ std::vector<MaskedLine> maskByColumnDepth(std::span<const MaskLine> lines, const
     std::vector<MaskedLine> out;
     for (std::size_t i = 0; i < lines.size(); ++i) out.push_back(finish(parts[i], lines[i], columns[i], hidden[i]));
     return out;
+}
+
+std::vector<Piece> disagreement(const MaskLine& line, const MaskedLine& a, const MaskedLine& b, const Columns& cols)
+{
+    const std::vector<ColumnSample> samples = columnSamples(line, cols);
+    std::vector<Span> spans;
+    for (std::size_t i = 0; i < samples.size() && i < a.hiddenSamples.size() && i < b.hiddenSamples.size(); ++i)
+        if (a.hiddenSamples[i] != b.hiddenSamples[i]) spans.push_back({samples[i].t0, samples[i].t1});
+    return piecesOf(spans, line);
 }
 
 std::vector<std::size_t> frontToBackOrder(std::span<const MaskLine> lines, SortKey key)

@@ -42,11 +42,12 @@ struct Horizon {
 
 using Piece = std::array<Vec2, 2>;
 
-// A line after masking: the parts drawn and the parts hidden (off the columns: neither), and
-// how many of its columns were hidden.
+// A line after masking: the parts drawn and the parts hidden (off the columns: neither), how
+// many of its columns were hidden (wholly or in part), and which, in columnSamples' order.
 struct MaskedLine {
     std::vector<Piece> visible, hidden;
     int columns = 0, hiddenColumns = 0;
+    std::vector<bool> hiddenSamples = {};
 };
 
 // One column's share of a line: the parameter range [t0, t1] of the line inside the column and
@@ -82,6 +83,10 @@ std::vector<MaskedLine> maskLines(std::span<const MaskLine> frontToBack, const C
 // What the method means when each column is sorted on its own, by the lines' depth there: the
 // right picture, which no single order of whole lines may give (fig 2.22).
 std::vector<MaskedLine> maskByColumnDepth(std::span<const MaskLine> lines, const Columns& cols);
+
+// Where two maskings of the same line disagree: the line's part in each column hidden in one and
+// not in the other.
+std::vector<Piece> disagreement(const MaskLine& line, const MaskedLine& a, const MaskedLine& b, const Columns& cols);
 
 // The keys a whole line can be sorted by, nearest first.
 enum class SortKey { Nearest, Farthest, Middle };
