@@ -36,6 +36,7 @@ add_library(cgstep_engine STATIC
   lessons/l05_axes.cpp
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
+  lessons/l10_image_space.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

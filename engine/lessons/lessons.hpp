@@ -12,5 +12,6 @@ const LessonProgram& transforms3dLesson(); // L04
 const LessonProgram& axesLesson();         // L05
 const LessonProgram& viewingLesson();      // L06
 const LessonProgram& depthLesson();        // L07
+const LessonProgram& imageSpaceLesson();   // L10
 
 } // namespace cg
