@@ -37,7 +37,8 @@ struct Case {
 };
 
 // One other set per lesson, chosen to reach the branches the defaults do not: negative factors,
-// a mirror, angles past 90°, vertices behind the eye (L06), a wide depth range (L07).
+// a mirror, angles past 90°, vertices behind the eye (L06), a wide depth range (L07), another view, scene and
+// frame (L10).
 const std::vector<Case>& cases()
 {
     static const std::vector<Case> all = {
@@ -58,6 +59,9 @@ const std::vector<Case>& cases()
         {"L05", {{"default", {}, {}}, {"other", {"L=-2", "M=1", "N=3", "px=-4", "py=6", "pz=-1", "angle=120"}, {}}}},
         {"L06", {{"default", {}, {}}, {"other", {"theta=200", "phi=30", "D=3", "d=2", "S=1"}, {}}}},
         {"L07", {{"default", {}, {}}, {"other", {"K1=0.5", "K2=200", "levels=8"}, {}}}},
+        {"L10",
+         {{"default", {}, {}},
+          {"other", {"theta=30", "phi=80", "model=two_boxes", "columns=16", "size=32", "probe_column=10", "probe_row=20"}, {}}}},
     };
     return all;
 }

@@ -279,10 +279,14 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 ++count;
             } else if (const auto* s = std::get_if<cg::ScalarRecord>(&r)) {
                 const QString name = QString::fromStdString(s->name);
-                // The formula's brackets never broken across lines: "(Xwmax − Xwmin)" stays whole.
-                QString line = QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
-                                   .arg(label(name).toHtmlEscaped(), keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(),
-                                        formatNumber(s->value) + QString::fromStdString(s->unit));
+                // The formula's brackets never broken across lines: "(Xwmax − Xwmin)" stays whole. A count
+                // has no formula: its name and number only.
+                const QString value = formatNumber(s->value) + QString::fromStdString(s->unit);
+                QString line = s->formula.empty()
+                                   ? QStringLiteral("<b>%1</b> =\u00a0<b>%2</b>").arg(label(name).toHtmlEscaped(), value)
+                                   : QStringLiteral("<b>%1</b>: %2\u00a0=\u00a0<b>%3</b>")
+                                         .arg(label(name).toHtmlEscaped(),
+                                              keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(), value);
                 scalars << line;
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;

@@ -58,7 +58,7 @@ void piecesRecord(Recorder& rec, const std::string& name, const std::vector<Piec
 {
     std::vector<Vec2> pts;
     for (const Piece& p : pieces) pts.insert(pts.end(), {p[0], p[1]});
-    rec.points(name, pts, Shape::Segments, role);
+    if (!pts.empty()) rec.points(name, pts, Shape::Segments, role); // nothing yet: no legend entry
 }
 
 // One array as steps: a flat piece over each column drawn in, risers between neighbours.
@@ -72,7 +72,25 @@ void arrayRecord(Recorder& rec, const std::string& name, const std::vector<doubl
         pts.insert(pts.end(), {{x0, yc}, {x1, yc}});
         if (c + 1 < cols.count && h.drawn(c + 1)) pts.insert(pts.end(), {{x1, yc}, {x1, y[static_cast<std::size_t>(c + 1)]}});
     }
-    rec.points(name, pts, Shape::Segments, Role::Reference);
+    if (!pts.empty()) rec.points(name, pts, Shape::Segments, Role::Reference);
+}
+
+// What the arrays mask: in each column the span from Ymin to Ymax, as a bar at its centre.
+void bandRecord(Recorder& rec, const Horizon& h, const Columns& cols)
+{
+    std::vector<Vec2> pts;
+    for (int c = 0; c < cols.count; ++c)
+        if (h.drawn(c) && h.ymin[static_cast<std::size_t>(c)] < h.ymax[static_cast<std::size_t>(c)])
+            pts.insert(pts.end(), {{cols.centre(c), h.ymin[static_cast<std::size_t>(c)]}, {cols.centre(c), h.ymax[static_cast<std::size_t>(c)]}});
+    if (!pts.empty()) rec.points("masked_band", pts, Shape::Segments, Role::Ghost);
+}
+
+// The two arrays and the span between them.
+void horizonRecords(Recorder& rec, const Horizon& h, const Columns& cols)
+{
+    bandRecord(rec, h, cols);
+    arrayRecord(rec, "ymin", h.ymin, h, cols);
+    arrayRecord(rec, "ymax", h.ymax, h, cols);
 }
 
 struct Run {
@@ -101,14 +119,15 @@ void maskLineSteps(Run& r, const SeenLines& s, const std::vector<std::size_t>& o
         r.rec.beginStep("mask_line_" + std::to_string(k + 1), "mask_line",
                         {{"line", std::to_string(k + 1)}, {"lines", std::to_string(order.size())}});
         frameRecords(r);
-        arrayRecord(r.rec, "ymin", m.horizon().ymin, m.horizon(), r.cols);
-        arrayRecord(r.rec, "ymax", m.horizon().ymax, m.horizon(), r.cols);
+        horizonRecords(r.rec, m.horizon(), r.cols);
         piecesRecord(r.rec, "drawn", drawn, Role::Result);
         const MaskedLine out = m.draw(s.screen[i], r.rec.tracer());
         piecesRecord(r.rec, "this_visible", out.visible, Role::Subject);
         piecesRecord(r.rec, "this_hidden", out.hidden, Role::Discarded);
-        std::vector<Segment3> later;
-        for (std::size_t j = k + 1; j < order.size(); ++j) later.push_back(s.world[order[j]]);
+        std::vector<Segment3> done, later;
+        for (std::size_t j = 0; j < order.size(); ++j)
+            if (j != k) (j < k ? done : later).push_back(s.world[order[j]]);
+        record3(r.rec, "lines_done", flatten(done), Shape::Segments, Role::Result);
         record3(r.rec, "to_draw", flatten(later), Shape::Segments, Role::Ghost);
         record3(r.rec, "this_line", flatten({s.world[i]}), Shape::Segments, Role::Subject);
         r.rec.scalar("z_near", std::min(s.ze[i][0], s.ze[i][1]), "min(Ze)");
@@ -119,13 +138,13 @@ void maskLineSteps(Run& r, const SeenLines& s, const std::vector<std::size_t>& o
     r.rec.endGroup();
     r.rec.beginStep("mask_result");
     frameRecords(r);
-    arrayRecord(r.rec, "ymin", m.horizon().ymin, m.horizon(), r.cols);
-    arrayRecord(r.rec, "ymax", m.horizon().ymax, m.horizon(), r.cols);
+    horizonRecords(r.rec, m.horizon(), r.cols);
     piecesRecord(r.rec, "drawn", drawn, Role::Result);
     piecesRecord(r.rec, "hidden_parts", hidden, Role::Discarded);
     record3(r.rec, "lines_3d", flatten(s.world), Shape::Segments, Role::Result);
     r.rec.scalar("columns", r.cols.count, "W");
     r.rec.scalar("entries", 2.0 * r.cols.count, "2 \u00b7 W");
+    r.rec.scalar("pc_columns", 640);
     r.rec.scalar("pc_entries", 2 * 640, "2 \u00b7 640");
     r.rec.answer("entries", {2.0 * r.cols.count});
 }
@@ -354,7 +373,7 @@ void probeStep(Pixels& px, const FaceFrame& frame, const std::vector<double>& in
             covering.push_back(k);
             px.rec.decision("candidate",
                             {{"face", static_cast<std::int64_t>(px.polygon[k] + 1)}, {"zprime", zPrimeOf(px, *inv)}},
-                            static_cast<int>(k) == shown ? "nearest" : "farther");
+                            static_cast<int>(k) == shown ? "in_front" : "behind");
         }
     std::vector<Vec2> edges;
     for (std::size_t k : covering) {
@@ -442,7 +461,7 @@ public:
             {"D", ParamKind::Real, 0.5, 100, 20, 0.5},
             {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
             {"S", ParamKind::Real, 0.1, 50, 2, 0.1},
-            {"model", ParamKind::Choice, 0, 3, 0, 1, {"piercing", "squares", "two_boxes", "box"}},
+            {"model", ParamKind::Choice, 0, 3, 0, 1, {"squares", "two_boxes", "piercing", "box"}},
             {"columns", ParamKind::Integer, 4, 640, 64, 1},
             {"size", ParamKind::Integer, 8, 128, 64, 8},
             {"probe_column", ParamKind::Integer, 0, 127, 32, 1},

@@ -16,7 +16,7 @@ std::vector<Segment3> maskingProfiles()
 std::vector<Segment3> crossingWalls()
 {
     std::vector<Segment3> lines;
-    for (double z : {0.0, 0.75, 1.5}) lines.push_back({{{-3, -5, z}, {3, 5, z}}});
+    for (double z : {0.0, 0.75, 1.5}) lines.push_back({{{-3, -5, z}, {3, 6.5, z}}});
     for (double z : {0.0, 0.75, 1.5}) lines.push_back({{{-5, 0.5, z}, {5, 0.5, z}}});
     return lines;
 }

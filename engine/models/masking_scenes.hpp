@@ -16,7 +16,7 @@ using Segment3 = std::array<Vec3, 2>;
 std::vector<Segment3> maskingProfiles();
 
 // Fig 2.22: two walls that pass through each other, each drawn as three lines at heights 0,
-// 0.75 and 1.5: AB from A = (−3, −5) to B = (3, 5), DE from D = (−5, 0.5) to E = (5, 0.5) in x, y.
+// 0.75 and 1.5: AB from A = (−3, −5) to B = (3, 6.5), DE from D = (−5, 0.5) to E = (5, 0.5) in x, y.
 // From θ = −60° A's end of AB is nearer than DE, E's end of DE nearer than AB: their depth ranges
 // overlap and no order of whole lines draws both right. Lines 0–2 are AB's, 3–5 DE's.
 std::vector<Segment3> crossingWalls();
