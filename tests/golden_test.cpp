@@ -37,8 +37,8 @@ struct Case {
 };
 
 // One other set per lesson, chosen to reach the branches the defaults do not: negative factors,
-// a mirror, angles past 90°, vertices behind the eye (L06), a wide depth range (L07), another view, scene and
-// frame (L10).
+// a mirror, angles past 90°, vertices behind the eye (L06), a wide depth range (L07), another
+// view, scene and frame (L10).
 const std::vector<Case>& cases()
 {
     static const std::vector<Case> all = {
