@@ -111,6 +111,7 @@ struct Soak : WindowTest {
     Action textSizeAction();
     Action presentationAction();
     cg::Scene randomScene();
+    cg::PolygonScene randomPolygons(double offset, double scale);
 
     // What is wrong with the state on screen after an action; empty when it is consistent
     // (soak_checks.cpp, one check of a part of the window each).

@@ -4,6 +4,8 @@
 
 #include "session/scene_file.hpp"
 
+#include <algorithm>
+
 namespace cgstep {
 
 namespace {
@@ -14,9 +16,26 @@ QByteArray rectJson(const cg::Rect& r)
                                      "]");
 }
 
+QByteArray polygonsJson(const cg::PolygonScene& p)
+{
+    QByteArray out = "{\"polygons\": [";
+    for (std::size_t i = 0; i < p.polygons.size(); ++i) {
+        out += i ? ",\n  " : "";
+        out += "{\"vertices\": [";
+        const auto& f = p.polygons[i];
+        for (std::size_t k = 0; k < f.vertices.size(); ++k) {
+            const cg::Vec3 v = f.vertices[k];
+            out += QByteArray::fromStdString((k ? ", [" : "[") + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]");
+        }
+        out += "], \"color\": \"#" + QByteArray::number(f.rgb, 16).rightJustified(6, '0') + "\"}";
+    }
+    return out + "]}\n";
+}
+
 QByteArray sceneJson(const cg::Scene& scene)
 {
     QByteArray out;
+    if (const auto* p = std::get_if<cg::PolygonScene>(&scene)) return polygonsJson(*p);
     if (const auto* c = std::get_if<cg::ClipScene>(&scene)) {
         out = "{\"window\": " + rectJson(c->window) + ",\n \"segments\": [";
         for (std::size_t i = 0; i < c->segments.size(); ++i) {
@@ -61,6 +80,24 @@ const std::vector<QByteArray>& brokenScenes()
 
 } // namespace
 
+// A few rectangles, each in a plane of two axes (flat and convex, as a scene file must hold),
+// facing either way.
+cg::PolygonScene Soak::randomPolygons(double offset, double scale)
+{
+    auto coord = [&] { return offset + scale * uniform(-5, 15); };
+    cg::PolygonScene p;
+    for (int k = 1 + pick(6); k > 0; --k) {
+        const double a0 = coord(), b0 = coord(), c = coord();
+        const double a1 = a0 + scale * uniform(0.5, 6), b1 = b0 + scale * uniform(0.5, 6);
+        std::vector<cg::Vec3> v = {{a0, b0, c}, {a1, b0, c}, {a1, b1, c}, {a0, b1, c}};
+        const int axis = pick(3);
+        for (cg::Vec3& q : v) q = axis == 0 ? q : axis == 1 ? cg::Vec3{q.z, q.x, q.y} : cg::Vec3{q.y, q.z, q.x};
+        if (chance(0.5)) std::reverse(v.begin(), v.end());
+        p.polygons.push_back({v, static_cast<std::uint32_t>(pick(0x1000000))});
+    }
+    return p;
+}
+
 // A scene of the lesson's kind: ordinary, or extreme but within what a user may give (far
 // away, tiny, degenerate, many).
 cg::Scene Soak::randomScene()
@@ -80,6 +117,7 @@ cg::Scene Soak::randomScene()
         for (int k = pick(6); k > 0; --k) z.zooms.push_back(rect());
         return z;
     }
+    if (std::holds_alternative<cg::PolygonScene>(like)) return randomPolygons(offset, scale);
     cg::ClipScene c;
     c.window = rect();
     for (int k = pick(chance(0.1) ? 40 : 9); k > 0; --k) {
