@@ -10,7 +10,9 @@ add_library(cgstep_engine STATIC
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
+  algorithms/hidden_lines.cpp
   algorithms/near_cut.cpp
+  algorithms/pair_chain.cpp
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
   core/matrix.hpp
@@ -36,6 +38,8 @@ add_library(cgstep_engine STATIC
   lessons/l05_axes.cpp
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
+  lessons/l08_backfaces.cpp
+  lessons/face_records.cpp
   lessons/l10_image_space.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp

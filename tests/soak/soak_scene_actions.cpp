@@ -1,14 +1,22 @@
 // The walk's scene files: File → Open scene with a random scene of the lesson's kind, or with a
 // file that must be refused (missing, a folder, broken, cut off) and the scene on screen kept.
+#include "models/face_scenes.hpp"
 #include "soak_fixture.hpp"
 
 #include "session/scene_file.hpp"
 
-#include <algorithm>
+#include <cstdio>
 
 namespace cgstep {
 
 namespace {
+
+std::string hex6(std::uint32_t rgb)
+{
+    char b[8];
+    std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(rgb & 0xffffff));
+    return b;
+}
 
 QByteArray rectJson(const cg::Rect& r)
 {
@@ -16,26 +24,9 @@ QByteArray rectJson(const cg::Rect& r)
                                      "]");
 }
 
-QByteArray polygonsJson(const cg::PolygonScene& p)
-{
-    QByteArray out = "{\"polygons\": [";
-    for (std::size_t i = 0; i < p.polygons.size(); ++i) {
-        out += i ? ",\n  " : "";
-        out += "{\"vertices\": [";
-        const auto& f = p.polygons[i];
-        for (std::size_t k = 0; k < f.vertices.size(); ++k) {
-            const cg::Vec3 v = f.vertices[k];
-            out += QByteArray::fromStdString((k ? ", [" : "[") + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + "]");
-        }
-        out += "], \"color\": \"#" + QByteArray::number(f.rgb, 16).rightJustified(6, '0') + "\"}";
-    }
-    return out + "]}\n";
-}
-
 QByteArray sceneJson(const cg::Scene& scene)
 {
     QByteArray out;
-    if (const auto* p = std::get_if<cg::PolygonScene>(&scene)) return polygonsJson(*p);
     if (const auto* c = std::get_if<cg::ClipScene>(&scene)) {
         out = "{\"window\": " + rectJson(c->window) + ",\n \"segments\": [";
         for (std::size_t i = 0; i < c->segments.size(); ++i) {
@@ -47,6 +38,19 @@ QByteArray sceneJson(const cg::Scene& scene)
         out = "{\"zooms\": [";
         for (std::size_t i = 0; i < z->zooms.size(); ++i) out += (i ? ",\n  " : "") + rectJson(z->zooms[i]);
         out += "]}\n";
+    } else if (const auto* p = std::get_if<cg::PolygonScene>(&scene)) {
+        out = "{\"polygons\": [";
+        for (std::size_t i = 0; i < p->polygons.size(); ++i) {
+            out += i ? ",\n  {\"vertices\": [" : "{\"vertices\": [";
+            const auto& v = p->polygons[i].vertices;
+            for (std::size_t k = 0; k < v.size(); ++k)
+                out += QByteArray::fromStdString((k ? ", [" : "[") + num(v[k].x) + ", " + num(v[k].y) + ", " + num(v[k].z) + "]");
+            out += QByteArray::fromStdString("], \"color\": \"#" + hex6(p->polygons[i].rgb) + "\"}");
+        }
+        out += "]";
+        for (std::size_t k = 0; const auto& [name, value] : p->view)
+            out += QByteArray::fromStdString((k++ ? ", \"" : ", \"view\": {\"") + name + "\": " + num(value));
+        out += p->view.empty() ? "}\n" : "}}\n";
     }
     return out;
 }
@@ -80,24 +84,6 @@ const std::vector<QByteArray>& brokenScenes()
 
 } // namespace
 
-// A few rectangles, each in a plane of two axes (flat and convex, as a scene file must hold),
-// facing either way.
-cg::PolygonScene Soak::randomPolygons(double offset, double scale)
-{
-    auto coord = [&] { return offset + scale * uniform(-5, 15); };
-    cg::PolygonScene p;
-    for (int k = 1 + pick(6); k > 0; --k) {
-        const double a0 = coord(), b0 = coord(), c = coord();
-        const double a1 = a0 + scale * uniform(0.5, 6), b1 = b0 + scale * uniform(0.5, 6);
-        std::vector<cg::Vec3> v = {{a0, b0, c}, {a1, b0, c}, {a1, b1, c}, {a0, b1, c}};
-        const int axis = pick(3);
-        for (cg::Vec3& q : v) q = axis == 0 ? q : axis == 1 ? cg::Vec3{q.z, q.x, q.y} : cg::Vec3{q.y, q.z, q.x};
-        if (chance(0.5)) std::reverse(v.begin(), v.end());
-        p.polygons.push_back({v, static_cast<std::uint32_t>(pick(0x1000000))});
-    }
-    return p;
-}
-
 // A scene of the lesson's kind: ordinary, or extreme but within what a user may give (far
 // away, tiny, degenerate, many).
 cg::Scene Soak::randomScene()
@@ -112,12 +98,21 @@ cg::Scene Soak::randomScene()
                      h = scale * (chance(0.1) ? 1e-3 : uniform(0.01, 10));
         return cg::Rect{x, y, x + w, y + h};
     };
+    if (std::holds_alternative<cg::PolygonScene>(like)) {
+        cg::PolygonScene p;
+        for (int k = 1 + pick(3); k > 0; --k) {
+            const cg::Vec3 lo{coord(), coord(), coord()};
+            for (const cg::Face& f : cg::box(lo, lo + scale * cg::Vec3{uniform(0.1, 5), uniform(0.1, 5), uniform(0.1, 5)}))
+                p.polygons.push_back(f);
+        }
+        if (chance(0.3)) p.view = {{"theta", uniform(-360, 360)}, {"phi", uniform(0, 180)}};
+        return p;
+    }
     if (std::holds_alternative<cg::ZoomScene>(like)) {
         cg::ZoomScene z;
         for (int k = pick(6); k > 0; --k) z.zooms.push_back(rect());
         return z;
     }
-    if (std::holds_alternative<cg::PolygonScene>(like)) return randomPolygons(offset, scale);
     cg::ClipScene c;
     c.window = rect();
     for (int k = pick(chance(0.1) ? 40 : 9); k > 0; --k) {
