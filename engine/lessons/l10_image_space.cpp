@@ -82,15 +82,15 @@ void bandRecord(Recorder& rec, const Horizon& h, const Columns& cols)
     for (int c = 0; c < cols.count; ++c)
         if (h.drawn(c) && h.ymin[static_cast<std::size_t>(c)] < h.ymax[static_cast<std::size_t>(c)])
             pts.insert(pts.end(), {{cols.centre(c), h.ymin[static_cast<std::size_t>(c)]}, {cols.centre(c), h.ymax[static_cast<std::size_t>(c)]}});
-    if (!pts.empty()) rec.points("masked_band", pts, Shape::Segments, Role::Ghost);
+    if (!pts.empty()) rec.points("masked_band", pts, Shape::Segments, Role::Reference);
 }
 
 // The two arrays and the span between them.
 void horizonRecords(Recorder& rec, const Horizon& h, const Columns& cols)
 {
-    bandRecord(rec, h, cols);
     arrayRecord(rec, "ymin", h.ymin, h, cols);
     arrayRecord(rec, "ymax", h.ymax, h, cols);
+    bandRecord(rec, h, cols);
 }
 
 struct Run {

@@ -11,8 +11,9 @@ namespace cg {
 
 using Segment3 = std::array<Vec3, 2>;
 
-// Fig 2.21: profile lines of a ridged surface, across X at y = −3, −1, 1, 3, 5 (from the side
-// of L06's eye at θ = −60°, front to back), each rising or falling.
+// Fig 2.21: five profile lines of a surface, across X at y = −3, −1, 1, 3, 5 (front to back from
+// the side of L06's eye at θ = −60°): the front two cross and make a band that hides parts of
+// the others.
 std::vector<Segment3> maskingProfiles();
 
 // Fig 2.22: two walls that pass through each other, each drawn as three lines at heights 0,
