@@ -382,6 +382,13 @@ void probeStep(Pixels& px, const FaceFrame& frame, const std::vector<double>& in
     }
     px.rec.points("candidate_faces", edges, Shape::Segments, Role::Ghost);
     px.rec.points("probe_pixel", pixelSquares(px, centre), Shape::Polygons, Role::Subject, 4);
+    // A pixel of a 64-pixel frame is a few screen pixels wide: a marker finds it.
+    const double dx = px.depthAt.xmin - px.colourAt.xmin;
+    PointsRecord mark{"probe_mark", 2, {Vec3{centre.x, centre.y, 0}, Vec3{centre.x + dx, centre.y, 0}}, Shape::Markers,
+                      Role::Subject};
+    const std::string at = "(" + std::to_string(column) + ", " + std::to_string(row) + ")";
+    mark.texts = {at, at};
+    if (px.rec.tracing()) px.rec.points(std::move(mark));
     const double face = shown < 0 ? 0.0 : static_cast<double>(px.polygon[static_cast<std::size_t>(shown)] + 1);
     px.rec.decision("pixel_shows",
                     {{"column", std::int64_t{column}}, {"row", std::int64_t{row}}, {"face", static_cast<std::int64_t>(face)}},
