@@ -14,5 +14,6 @@ const LessonProgram& viewingLesson();      // L06
 const LessonProgram& depthLesson();        // L07
 const LessonProgram& backfaceLesson();     // L08
 const LessonProgram& hiddenLinesLesson();  // L09
+const LessonProgram& imageSpaceLesson();   // L10
 
 } // namespace cg
