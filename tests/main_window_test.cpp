@@ -234,9 +234,12 @@ TEST_F(WindowFixture, TheLessonListShowsEveryLessonInBothLanguages)
         for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
         QListWidget* list = window->lessonList();
         ASSERT_EQ(list->count(), static_cast<int>(catalog().lessons.size()));
-        for (int r = 0; r < list->count(); ++r)
+        // A long list scrolls: each row, once scrolled to, shows whole.
+        for (int r = 0; r < list->count(); ++r) {
+            list->scrollToItem(list->item(r));
             EXPECT_TRUE(list->viewport()->rect().contains(list->visualItemRect(list->item(r))))
                 << lang.toStdString() << ": " << list->item(r)->text().toStdString() << " is cut off";
+        }
     }
 }
 

@@ -361,6 +361,7 @@ void MainWindow::onLessonChanged()
         if (&catalog_->lessons[i] == l) {
             const QSignalBlocker block(lessonList_);
             lessonList_->setCurrentRow(static_cast<int>(i));
+            lessonList_->scrollToItem(lessonList_->item(static_cast<int>(i)));
         }
     for (StepView* v : stepViews_) v->resetView();
     arrangeViews();
@@ -413,14 +414,23 @@ bool MainWindow::eventFilter(QObject* o, QEvent* e)
     return QMainWindow::eventFilter(o, e);
 }
 
-// The list exactly as tall as its rows, so that every lesson shows in either language.
+// The list as tall as its rows, so that every lesson shows in either language, up to a sixth of
+// the window: past that (twelve lessons on a 900-pixel screen) the step's text needs the room
+// more, and the list scrolls, keeping the lesson open in view.
 void MainWindow::fitLessonList()
 {
     if (lessonList_->count() == 0) return;
     lessonList_->doItemsLayout(); // rows wrapped at the list's width as it is now
+    const int scrolled = lessonList_->verticalScrollBar()->value();
+    const QRect first = lessonList_->visualItemRect(lessonList_->item(0));
     const QRect last = lessonList_->visualItemRect(lessonList_->item(lessonList_->count() - 1));
-    const int h = last.bottom() + lessonList_->verticalScrollBar()->value() + 2 * lessonList_->frameWidth() + 3;
+    const int all = last.bottom() + scrolled + 2 * lessonList_->frameWidth() + 3;
+    const int rowHeight = std::max(1, first.height()), room = height() / 6;
+    // Whole rows only, so that none shows cut in half.
+    const int h = all <= room ? all : std::max(4, room / rowHeight) * rowHeight + 2 * lessonList_->frameWidth();
+    lessonList_->setVerticalScrollBarPolicy(all <= room ? Qt::ScrollBarAlwaysOff : Qt::ScrollBarAsNeeded);
     if (h != lessonList_->height()) lessonList_->setFixedHeight(std::max(h, 40));
+    if (QListWidgetItem* current = lessonList_->currentItem()) lessonList_->scrollToItem(current);
 }
 
 // The presentation layout: the canvas takes most of the screen; the text and the values sit in
