@@ -317,8 +317,13 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                     parts << QStringLiteral("(%1, %2) \u2013 (%3, %4)")
                                  .arg(formatNumber(a.x), formatNumber(a.y), formatNumber(b.x), formatNumber(b.y));
                 const QString part = parts.isEmpty() ? label(QStringLiteral("outcome.none")) : parts.join(QStringLiteral("; "));
-                lines << QStringLiteral("%1: <b>%2</b>")
-                             .arg(label(QString::fromStdString(g->name)).toHtmlEscaped(), part.toHtmlEscaped());
+                // One line per segment, named by NAME.row and its inputs where the lesson gives it
+                // ("face {polygon}, edge {edge}"), by its caption otherwise.
+                const QString name = QString::fromStdString(g->name), rowKey = name + QStringLiteral(".row");
+                QHash<QString, QString> inputs;
+                for (const auto& [k, v] : g->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
+                const QString row = label(rowKey) == rowKey ? label(name) : fillPlaceholders(label(rowKey), inputs);
+                lines << QStringLiteral("%1: <b>%2</b>").arg(row.toHtmlEscaped(), part.toHtmlEscaped());
             }
         }
     }

@@ -1,5 +1,7 @@
 #include "session/lesson_session.hpp"
 
+#include "session/lesson_text.hpp"
+
 #include "session/language.hpp"
 #include "session/number_format.hpp"
 
@@ -230,7 +232,12 @@ QString LessonSession::label(const QString& name) const { return step() ? label(
 QString LessonSession::label(const cg::Step& step, const QString& name) const
 {
     if (!lesson_) return name;
-    return lesson_->label(QString::fromStdString(step.kind), name, Language::instance().current());
+    const QString text = lesson_->label(QString::fromStdString(step.kind), name, Language::instance().current());
+    if (step.vars.empty() || !text.contains(u'{')) return text;
+    // A caption may name the step's variables: "polygon A (face {a})".
+    QHash<QString, QString> vars;
+    for (const auto& [k, v] : step.vars) vars.insert(QString::fromStdString(k), QString::fromStdString(v));
+    return fillPlaceholders(text, vars);
 }
 
 void LessonSession::rerun()

@@ -8,6 +8,7 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cgstep {
@@ -184,9 +185,15 @@ void RecordPainter::drawAll(const std::vector<Drawing>& drawings)
 QList<LegendEntry> legendEntries(const std::vector<Drawing>& drawings)
 {
     // Labels carry their own words on the drawing; everything else gets a line here.
+    // Records of one name (the visible part of each edge) share a look and one entry.
     QList<LegendEntry> entries;
-    for (const Drawing& d : drawings)
-        if (d.rec.shape != cg::Shape::Labels) entries.append({d.label, d.rec.shape, d.style});
+    for (const Drawing& d : drawings) {
+        if (d.rec.shape == cg::Shape::Labels) continue;
+        const bool seen = std::any_of(entries.begin(), entries.end(), [&](const LegendEntry& e) {
+            return e.label == d.label && e.shape == d.rec.shape;
+        });
+        if (!seen) entries.append({d.label, d.rec.shape, d.style});
+    }
     return entries;
 }
 

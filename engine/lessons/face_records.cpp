@@ -51,6 +51,14 @@ double sceneSize(const std::vector<Vec3>& v)
 
 } // namespace
 
+StepOptions faceSpaceStep()
+{
+    StepOptions o = spaceStep();
+    o.frame = "faces";
+    o.fit = {"face", "faces", "front_faces", "back_faces", "removed_faces"};
+    return o;
+}
+
 void recordFaces(Recorder& rec, const PolygonScene& scene, const SeenScene& seen, const FaceRoles& roles)
 {
     if (!rec.tracing()) return;

@@ -16,6 +16,10 @@ namespace cg {
 // yet removed, dashed), Discarded (removed, faint).
 using FaceRoles = std::vector<Role>;
 
+// The options of a 3D step of L08–L10: the world view beside the screen view, which fits the
+// faces (the screen's edge may be far larger), holding still from step to step.
+StepOptions faceSpaceStep();
+
 // Each role's faces as one record of edges in both views, named face, faces, front_faces,
 // back_faces and removed_faces.
 void recordFaces(Recorder& rec, const PolygonScene& scene, const SeenScene& seen, const FaceRoles& roles);

@@ -121,7 +121,7 @@ public:
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {
-        rec.setStepDefaults(spaceStep());
+        rec.setStepDefaults(faceSpaceStep());
         Run r(rec, sceneToShow(scene, *this, p), viewerOf(p));
         sceneStep(r);
         nearPlaneStep(rec, r.scene, r.seen);

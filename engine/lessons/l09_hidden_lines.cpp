@@ -129,7 +129,7 @@ std::vector<DecisionRecord> pairSteps(Run& r)
             r.rec.underlay(first, context);
             for (std::size_t k = first; k < r.rec.steps().size(); ++k) tableRows(r.rec.steps()[k], rows);
         }
-    r.rec.setStepDefaults(spaceStep());
+    r.rec.setStepDefaults(faceSpaceStep());
     return rows;
 }
 
@@ -183,7 +183,7 @@ public:
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {
-        rec.setStepDefaults(spaceStep());
+        rec.setStepDefaults(faceSpaceStep());
         Run r(rec, sceneToShow(scene, *this, p), viewerOf(p));
         sceneStep(r);
         nearPlaneStep(rec, r.scene, r.seen);
