@@ -1,9 +1,12 @@
 // L09's screen-space tests at scale, recorder off: the pair chain over every pair of faces, and
-// the hidden lines of every edge, on seeded scenes of n small random quads.
+// the hidden lines of every edge, on seeded scenes of n small random quads; L10's image space,
+// the z-buffer and its ray-cast reference, on the same quads placed in eye space, at 256².
 #include "algorithms/hidden_lines.hpp"
+#include "algorithms/image_space.hpp"
 #include "algorithms/pair_chain.hpp"
 
 #include <benchmark/benchmark.h>
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -65,6 +68,35 @@ void BM_HiddenLines(benchmark::State& state)
     state.counters["pieces"] = static_cast<double>(pieces);
 }
 BENCHMARK(BM_HiddenLines)->Arg(10)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond);
+
+// The same quads in eye space: x, y across ±5 at Ze 10 … 15, seen at d = 10 on a screen ±5.
+std::vector<cg::Face> eyeQuads(int n)
+{
+    std::vector<cg::Face> faces = quads(n);
+    for (cg::Face& f : faces)
+        for (cg::Vec3& v : f.vertices) v = {10 * v.x - 5, 10 * v.y - 5, 10 + 5 * v.z};
+    return faces;
+}
+
+cg::FaceFrame zbuffer(std::span<const cg::Face> f, const cg::FrameSpec& s) { return cg::zbufferFrame(f, s); }
+cg::FaceFrame raycast(std::span<const cg::Face> f, const cg::FrameSpec& s) { return cg::raycastFrame(f, s); }
+
+template <cg::FaceFrame (*Fill)(std::span<const cg::Face>, const cg::FrameSpec&)>
+void BM_Frame(benchmark::State& state)
+{
+    const auto faces = eyeQuads(static_cast<int>(state.range(0)));
+    const cg::FrameSpec frame{256, 256, 5, 10};
+    std::size_t covered = 0;
+    for (auto _ : state) {
+        const cg::FaceFrame f = Fill(faces, frame);
+        covered = static_cast<std::size_t>(std::count_if(f.begin(), f.end(), [](int i) { return i >= 0; }));
+        benchmark::DoNotOptimize(covered);
+    }
+    state.SetItemsProcessed(state.iterations() * 256 * 256); // pixels
+    state.counters["covered"] = static_cast<double>(covered);
+}
+BENCHMARK(BM_Frame<zbuffer>)->Name("BM_ZBuffer256")->Arg(10)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame<raycast>)->Name("BM_RayCast256")->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
