@@ -4,11 +4,14 @@
 #include "panels/typeset.hpp"
 #include "views/drawing_style.hpp"
 #include "views/label_layout.hpp"
+#include "views/plane_view.hpp"
 #include "views/record_painter.hpp"
 
+#include <QCoreApplication>
 #include <QFontMetricsF>
 #include <QPainter>
 #include <QPicture>
+#include <QWheelEvent>
 #include <gtest/gtest.h>
 
 namespace cgstep {
@@ -140,6 +143,83 @@ TEST(RecordPainter, ALongDashedLineIsStrokedOnlyNearTheDevice)
     const QRect drawn = picture.boundingRect();
     EXPECT_GE(drawn.left(), -40);
     EXPECT_LE(drawn.right(), 40);
+}
+
+namespace {
+
+// A step with a 2 × 2 picture over (−1, −1)–(1, 1): red, green over blue, yellow; and a marker
+// at (0.25, 0.25) ((0.25, −0.25) when y is down), in the green square, which must be over it.
+cg::Step pictureStep(cg::ViewKind view, bool yDown)
+{
+    cg::Step s{"picture", "picture", {}, {}, {}, {}};
+    s.options.view = view;
+    s.options.yDown = yDown;
+    s.records.emplace_back(cg::ImageRecord{"img", 2, 2, {0xff0000, 0x00ff00, 0x0000ff, 0xffff00}, {-1, -1, 1, 1}});
+    s.records.emplace_back(cg::PointsRecord{
+        "dot", 2, {cg::Vec3{0.25, yDown ? -0.25 : 0.25, 0}}, cg::Shape::Markers, cg::Role::Subject, 0, {""}});
+    return s;
+}
+
+QRgb pixel(const QImage& img, QPointF at) { return img.pixel(at.toPoint()) & 0xffffff; }
+
+} // namespace
+
+// The fit by hand, in a 400 × 200 canvas: the picture and the origin's square, (−1, −1)–(1, 1),
+// with 4 % more on each side is 2.16 units; the height less two 16 px margins holds 168 px, so
+// 77.78 px a unit about the centre (200, 100), the legend being free in a corner. A quadrant's
+// centre is 38.9 px from the middle. Row 0 is at the top whether y is up or down.
+TEST(PlaneView, DrawsAPictureUnderItsPointsWithRowZeroOnTop)
+{
+    const double u = 168 / 2.16 / 2; // half a unit, in pixels
+    const QPointF tl(200 - u, 100 - u), tr(200 + u, 100 - u), bl(200 - u, 100 + u), br(200 + u, 100 + u);
+    for (const auto& [view, yDown] :
+         {std::pair{cg::ViewKind::Plane, false}, {cg::ViewKind::Space, false}, {cg::ViewKind::Plane, true}}) {
+        const cg::Step step = pictureStep(view, yDown);
+        PlaneView v;
+        v.resize(400, 200);
+        v.setLessonSteps({step}, [](const cg::Step&, const QString& n) { return n; });
+        v.setStep(&step, [](const QString& n) { return n; });
+        const QPointF topRight = v.toScreen({0.5, yDown ? -0.5 : 0.5});
+        EXPECT_NEAR(topRight.x(), tr.x(), 0.01);
+        EXPECT_NEAR(topRight.y(), tr.y(), 0.01);
+        QImage img(400, 200, QImage::Format_RGB32);
+        v.render(&img);
+        EXPECT_EQ(pixel(img, tl), 0xff0000u) << yDown;
+        EXPECT_EQ(pixel(img, tr), 0x00ff00u) << yDown;
+        EXPECT_EQ(pixel(img, bl), 0x0000ffu) << yDown;
+        EXPECT_EQ(pixel(img, br), 0xffff00u) << yDown;
+        EXPECT_EQ(pixel(img, v.toScreen({0.25, yDown ? -0.25 : 0.25})), kSubjectColour.rgb() & 0xffffff) << yDown;
+        // The legend's swatch is the picture, small: its red and its yellow are there.
+        const QImage legend = img.copy(v.legendRect().toRect());
+        bool red = false, yellow = false;
+        for (int y = 0; y < legend.height(); ++y)
+            for (int x = 0; x < legend.width(); ++x)
+                red |= pixel(legend, {double(x), double(y)}) == 0xff0000,
+                    yellow |= pixel(legend, {double(x), double(y)}) == 0xffff00;
+        EXPECT_TRUE(red && yellow) << yDown;
+    }
+}
+
+// Zoomed in 95,000 times about the middle, one picture pixel is millions of screen pixels wide:
+// the four squares still meet at the middle.
+TEST(PlaneView, APictureZoomedFarInStillMeetsAtItsMiddle)
+{
+    const cg::Step step = pictureStep(cg::ViewKind::Plane, false);
+    PlaneView v;
+    v.resize(400, 200);
+    v.setLessonSteps({step}, [](const cg::Step&, const QString& n) { return n; });
+    v.setStep(&step, [](const QString& n) { return n; });
+    // The wheel, turned 82 notches (1.15 each) at the middle.
+    QWheelEvent wheel({200, 100}, {200, 100}, {}, {0, 120 * 82}, Qt::NoButton, {}, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(&v, &wheel);
+    ASSERT_NEAR(v.toScreen({0, 0}).x(), 200, 1e-6);
+    ASSERT_NEAR(v.toScreen({0, 0}).y(), 100, 1e-6);
+    QImage img(400, 200, QImage::Format_RGB32);
+    v.render(&img);
+    EXPECT_EQ(pixel(img, {197.5, 97.5}), 0xff0000u);
+    EXPECT_EQ(pixel(img, {202.5, 97.5}), 0x00ff00u);
+    EXPECT_EQ(pixel(img, {197.5, 102.5}), 0x0000ffu);
+    EXPECT_EQ(pixel(img, {202.5, 102.5}), 0xffff00u);
 }
 
 TEST(Typeset, FormulasWithMatricesOrVectorsArePictures)

@@ -55,6 +55,14 @@ void sample(const cg::PointsRecord& r, std::vector<QPointF>& out)
     }
 }
 
+// An image's rectangle as points the legend must not cover: a grid of 9 × 9 over it.
+void sample(const cg::ImageRecord& r, std::vector<QPointF>& out)
+{
+    for (int i = 0; i <= 8; ++i)
+        for (int j = 0; j <= 8; ++j)
+            out.emplace_back(r.at.xmin + r.at.width() * i / 8, r.at.ymin + r.at.height() * j / 8);
+}
+
 // The four places a legend of `size` may take in a W × H canvas: top left first.
 std::array<QRectF, 4> legendCorners(double W, double H, const QSizeF& size)
 {
@@ -80,6 +88,21 @@ std::vector<cg::PointsRecord> planeRecords(const cg::Step& s)
         else if (const auto* g = std::get_if<cg::SegmentRecord>(&r); g && g->visible) out.push_back(asPoints(*g));
     }
     return out;
+}
+
+// The pictures of a step, in record order.
+std::vector<cg::ImageRecord> planeImages(const cg::Step& s)
+{
+    std::vector<cg::ImageRecord> out;
+    for (const cg::Record& r : s.records)
+        if (const auto* i = std::get_if<cg::ImageRecord>(&r)) out.push_back(*i);
+    return out;
+}
+
+bool fitted(const cg::Step& s, const std::string& name)
+{
+    const auto& only = s.options.fit;
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
 }
 
 class PlaneProjection : public Projection {
@@ -133,16 +156,28 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
         // The steps of the current one's named frame, or the current step alone.
         const bool same = current.options.frame.empty() ? s.id == current.id : s.options.frame == current.options.frame;
         if (!same) continue;
-        std::vector<Drawing> drawn; // only what the legend's size needs: the words and the shapes
+        auto words = [&](const std::string& name) {
+            return stepLabel_ ? stepLabel_(s, QString::fromStdString(name)) : QString::fromStdString(name);
+        };
+        auto take = [&](double x, double y) {
+            x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        };
+        QList<LegendEntry> entries; // only what the legend's size needs: the words and the shapes
+        for (const cg::ImageRecord& i : planeImages(s)) {
+            entries.append({words(i.name), cg::Shape::Polygon, {}});
+            if (!fitted(s, i.name)) continue;
+            take(i.at.xmin, i.at.ymin), take(i.at.xmax, i.at.ymax);
+            sample(i, f.samples);
+        }
+        std::vector<Drawing> drawn;
         for (const cg::PointsRecord& p : planeRecords(s)) {
-            const auto& only = s.options.fit;
-            drawn.push_back({p, stepLabel_ ? stepLabel_(s, QString::fromStdString(p.name)) : QString::fromStdString(p.name), {}});
-            if (!only.empty() && std::find(only.begin(), only.end(), p.name) == only.end()) continue;
+            drawn.push_back({p, words(p.name), {}});
+            if (!fitted(s, p.name)) continue;
             for (const auto& q : p.points)
-                if (q) x0 = std::min(x0, q->x), x1 = std::max(x1, q->x), y0 = std::min(y0, q->y), y1 = std::max(y1, q->y);
+                if (q) take(q->x, q->y);
             sample(p, f.samples);
         }
-        QList<LegendEntry> entries = cgstep::legendEntries(drawn);
+        entries.append(cgstep::legendEntries(drawn));
         if (s.options.dragHandles) entries.append(dragEntry());
         f.legend = f.legend.expandedTo(legendSize(entries, legendFont));
         f.legendWide = f.legendWide.expandedTo(legendSize(entries, legendFont, std::max(120, width()) - 2 * kMargin));
@@ -158,6 +193,8 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
 void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
 {
     drawings_.clear();
+    images_.clear();
+    imageEntries_.clear();
     step_ = step ? std::optional<cg::Step>(*step) : std::nullopt;
     label_ = label;
     const cg::StepOptions before = options_;
@@ -169,6 +206,9 @@ void PlaneView::setStep(const cg::Step* step, const LabelFor& label)
         const std::vector<Style> styles = palette_.stepStyles(flat);
         for (std::size_t i = 0; i < recs.size(); ++i)
             drawings_.push_back({recs[i], label(QString::fromStdString(recs[i].name)), styles[i]});
+        images_ = planeImages(*step);
+        for (const cg::ImageRecord& i : images_)
+            imageEntries_.append(imageEntry(i, label(QString::fromStdString(i.name))));
     }
     const QString frame = step ? QString::fromStdString(step->options.frame.empty() ? "step:" + step->id : step->options.frame) : QString();
     // A new frame is fitted; so is the same one after a rerun, unless the user zoomed or is dragging.
@@ -251,6 +291,12 @@ QPointF PlaneView::toWorld(QPointF s) const
     return {centre_.x() + (s.x() - width() / 2.0) / scale_, centre_.y() + (options_.yDown ? dy : -dy)};
 }
 
+// Row 0 of a picture at the top of the canvas: at ymax when y is up, at ymin when y is down.
+QRectF PlaneView::onScreen(const cg::Rect& r) const
+{
+    return QRectF(toScreen({r.xmin, r.ymin}), toScreen({r.xmax, r.ymax})).normalized();
+}
+
 QRectF PlaneView::visibleWorld() const
 {
     const QPointF a = toWorld(QPointF(0, height())), b = toWorld(QPointF(width(), 0));
@@ -259,7 +305,7 @@ QRectF PlaneView::visibleWorld() const
 
 QList<LegendEntry> PlaneView::legendEntries() const
 {
-    QList<LegendEntry> entries = cgstep::legendEntries(drawings_);
+    QList<LegendEntry> entries = imageEntries_ + cgstep::legendEntries(drawings_);
     if (options_.dragHandles && !handles_.empty()) entries.append(dragEntry());
     return entries;
 }
@@ -274,6 +320,11 @@ QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
     for (const Drawing& d : drawings_) {
         std::vector<QPointF> world;
         sample(d.rec, world);
+        for (const QPointF& w : world) pts.push_back(toScreen(w));
+    }
+    for (const cg::ImageRecord& i : images_) {
+        std::vector<QPointF> world;
+        sample(i, world);
         for (const QPointF& w : world) pts.push_back(toScreen(w));
     }
     QRectF best;
@@ -303,6 +354,7 @@ void PlaneView::paintEvent(QPaintEvent*)
     // References under the others; the subject on top.
     const PlaneProjection proj(*this);
     RecordPainter painter(p, proj, labels, font(), [this](const std::string& t) { return fillLabelKeys(t, label_); });
+    for (const cg::ImageRecord& i : images_) painter.image(i, onScreen(i.at)); // under the drawings
     painter.drawAll(drawings_);
     drawHandles(p, labels);
     paintGridTexts(p);

@@ -1,7 +1,8 @@
-// The 2D canvas: a step's points on a grid labelled in world units, y up (or y down for a
-// screen). It fits the records that matter for the step, leaving a corner free for the legend;
-// the wheel zooms about the cursor, a drag pans, a double click fits again. On steps that allow
-// it, the scene's points can be dragged, or a rectangle drawn for the program.
+// The 2D canvas: a step's pictures and points on a grid labelled in world units, y up (or y
+// down for a screen), the pictures under the points. It fits the records that matter for the
+// step, leaving a corner free for the legend; the wheel zooms about the cursor, a drag pans, a
+// double click fits again. On steps that allow it, the scene's points can be dragged, or a
+// rectangle drawn for the program.
 #pragma once
 
 #include "core/scene.hpp"
@@ -36,6 +37,7 @@ public:
     QPointF toScreen(QPointF world) const;
     QPointF toWorld(QPointF screen) const;
     QRectF visibleWorld() const;
+    QRectF onScreen(const cg::Rect& world) const; // a picture's place in widget pixels
     bool yDown() const { return options_.yDown; }
     QRectF legendRect() const { return legendRect_; }
 
@@ -83,6 +85,8 @@ private:
     StepLabelFor stepLabel_;
     Palette palette_;
     std::vector<Drawing> drawings_;
+    std::vector<cg::ImageRecord> images_; // drawn under the drawings
+    QList<LegendEntry> imageEntries_;     // their legend entries, thumbnails made once per step
     std::vector<cg::Handle> handles_;
     LabelFor label_;
     std::optional<cg::Step> step_; // a copy: the session's steps are replaced by each rerun

@@ -8,12 +8,22 @@
 #include <QPainter>
 #include <QPainterPath>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cgstep {
 
 namespace {
 constexpr double kFirstVertex = 3.8; // the dot on an outline's first vertex
+// An image pixel wider than this on screen is filled as a rectangle: Qt's scaler steps through
+// the source in 1/65536ths and would misplace the edges of squares this large.
+constexpr double kLargePixel = 64;
+
+// Whether an image record's pixels fill its width × height (anything else is not drawn).
+bool filled(const cg::ImageRecord& r)
+{
+    return r.width > 0 && r.height > 0 && r.rgb.size() == static_cast<std::size_t>(r.width) * r.height;
+}
 
 std::vector<cg::Vec3> present(const cg::PointsRecord& r)
 {
@@ -174,6 +184,65 @@ void RecordPainter::draw(const cg::PointsRecord& r, const Style& s)
     p_.restore();
 }
 
+QImage pictureOf(const cg::ImageRecord& r, QRect part)
+{
+    if (!filled(r)) return {};
+    if (part.isNull()) part = QRect(0, 0, r.width, r.height);
+    QImage img(part.size(), QImage::Format_RGB32);
+    for (int y = 0; y < part.height(); ++y) {
+        auto* line = reinterpret_cast<QRgb*>(img.scanLine(y));
+        const std::size_t row = static_cast<std::size_t>(part.top() + y) * r.width + part.left();
+        for (int x = 0; x < part.width(); ++x) line[x] = 0xff000000u | r.rgb[row + x];
+    }
+    return img;
+}
+
+// Only the pixels near the device are scaled, so that a deep zoom paints a few large squares and
+// never an image millions of pixels wide.
+void RecordPainter::image(const cg::ImageRecord& r, const QRectF& onScreen)
+{
+    const QRectF seen = onScreen.intersected(room());
+    if (seen.isEmpty() || !filled(r)) return;
+    const double pw = onScreen.width() / r.width, ph = onScreen.height() / r.height;
+    auto first = [](double from, double size, int n) {
+        return std::clamp(static_cast<int>(std::floor(from / size)), 0, n - 1);
+    };
+    auto last = [](double to, double size, int lo, int n) {
+        return std::clamp(static_cast<int>(std::ceil(to / size)), lo + 1, n);
+    };
+    const int c0 = first(seen.left() - onScreen.left(), pw, r.width),
+              r0 = first(seen.top() - onScreen.top(), ph, r.height);
+    const int c1 = last(seen.right() - onScreen.left(), pw, c0, r.width),
+              r1 = last(seen.bottom() - onScreen.top(), ph, r0, r.height);
+    p_.save();
+    p_.setRenderHint(QPainter::Antialiasing, false);
+    p_.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    p_.setClipRect(seen, Qt::IntersectClip);
+    if (pw <= kLargePixel && ph <= kLargePixel) {
+        const QRect part(c0, r0, c1 - c0, r1 - r0);
+        p_.drawImage(QRectF(onScreen.left() + c0 * pw, onScreen.top() + r0 * ph, part.width() * pw, part.height() * ph),
+                     pictureOf(r, part));
+    } else {
+        for (int y = r0; y < r1; ++y)
+            for (int x = c0; x < c1; ++x)
+                p_.fillRect(QRectF(onScreen.left() + x * pw, onScreen.top() + y * ph, pw, ph).intersected(seen),
+                            QColor::fromRgb(r.rgb[static_cast<std::size_t>(y) * r.width + x]));
+    }
+    p_.restore();
+}
+
+LegendEntry imageEntry(const cg::ImageRecord& r, const QString& label)
+{
+    // Twice the swatch's size, for a 2× export; few pixels stay squares, many are averaged.
+    const QImage full = pictureOf(r);
+    const QSize box(60, 32);
+    const bool fewer = !full.isNull() && full.width() <= box.width() && full.height() <= box.height();
+    QImage thumb = full.isNull() ? full
+                                 : full.scaled(box, Qt::KeepAspectRatio,
+                                               fewer ? Qt::FastTransformation : Qt::SmoothTransformation);
+    return {label, cg::Shape::Polygon, {}, false, thumb};
+}
+
 void RecordPainter::drawAll(const std::vector<Drawing>& drawings)
 {
     for (auto role : {cg::Role::Reference, cg::Role::Discarded, cg::Role::Ghost, cg::Role::Result, cg::Role::Subject})
@@ -312,6 +381,20 @@ LegendGrid legendGrid(const QList<LegendEntry>& entries, const QFont& f, double 
     g.size = {2 * kInset + g.columns * g.entryWidth + (g.columns - 1) * kColumnGap, g.line * g.rows + 8};
     return g;
 }
+
+// An image's swatch: the picture in the swatch's box, in its own proportions, with a thin edge.
+void drawThumbnail(QPainter& p, const QImage& picture, const QRectF& box)
+{
+    const QSizeF size = QSizeF(picture.size()).scaled(box.size(), Qt::KeepAspectRatio);
+    const QRectF at(box.center() - QPointF(size.width() / 2, size.height() / 2), size);
+    p.save();
+    p.setRenderHint(QPainter::SmoothPixmapTransform);
+    p.drawImage(at, picture);
+    p.setPen(QPen(kReferenceColour, 1));
+    p.setBrush(Qt::NoBrush);
+    p.drawRect(at);
+    p.restore();
+}
 } // namespace
 
 QSizeF legendSize(const QList<LegendEntry>& entries, const QFont& viewFont, double maxWidth)
@@ -337,7 +420,9 @@ QRectF drawLegend(QPainter& p, const QFont& viewFont, const QList<LegendEntry>& 
         const int col = i / g.rows, row = i % g.rows;
         const double x = box.left() + kInset + col * (g.entryWidth + kColumnGap), y = box.top() + 4 + row * g.line;
         const QRectF swatchBox(x, y + g.line / 2 - 8, kSwatch, 16);
-        if (e.handle) {
+        if (!e.picture.isNull()) {
+            drawThumbnail(p, e.picture, swatchBox);
+        } else if (e.handle) {
             p.save();
             p.translate(swatchBox.center());
             p.scale(0.8, 0.8);

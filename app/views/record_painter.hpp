@@ -7,6 +7,7 @@
 #include "views/drawing_style.hpp"
 #include "views/label_layout.hpp"
 
+#include <QImage>
 #include <QLineF>
 #include <QList>
 #include <QPointF>
@@ -45,6 +46,8 @@ public:
         : p_(p), proj_(proj), labels_(labels), font_(font), text_(std::move(text))
     {}
     void draw(const cg::PointsRecord& r, const Style& s);
+    // An image record's pixels over `onScreen` (painter coordinates), as squares: no smoothing.
+    void image(const cg::ImageRecord& r, const QRectF& onScreen);
     // All of them, references under the others and the subject on top.
     void drawAll(const std::vector<Drawing>& drawings);
 
@@ -68,13 +71,21 @@ private:
     bool important_ = false; // the record being drawn is the subject or a result
 };
 
+// An image record's pixels, or the columns and rows of `part`, as an RGB32 image; a null image
+// when the record's pixels do not fill its width × height.
+QImage pictureOf(const cg::ImageRecord& r, QRect part = {});
+
 // A legend: one entry per drawing that is not a label, in the same style as its mark.
 struct LegendEntry {
     QString label;
     cg::Shape shape;
     Style style;
     bool handle = false; // the ring around a point that can be dragged
+    QImage picture = {}; // an image record's: its swatch is the picture itself, made small
 };
+
+// The legend entry of an image record: its words and its picture as a thumbnail.
+LegendEntry imageEntry(const cg::ImageRecord& r, const QString& label);
 
 QList<LegendEntry> legendEntries(const std::vector<Drawing>& drawings);
 
