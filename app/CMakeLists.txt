@@ -4,6 +4,7 @@
 add_library(cgstep_app STATIC
   cli/cli.cpp
   cli/cli_checks.cpp
+  cli/frame.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
   panels/matrix_grid.cpp

@@ -65,7 +65,7 @@ TEST(Cli, HelpAndVersion)
 {
     const Result help = cgstep({QStringLiteral("--help")});
     EXPECT_EQ(help.code, 0);
-    for (const char* word : {"lessons", "trace", "export", "--json", "--set", "--lang"})
+    for (const char* word : {"lessons", "trace", "export", "frame", "--method", "--json", "--set", "--lang"})
         EXPECT_TRUE(help.out.contains(QLatin1String(word))) << word;
     const Result version = cgstep({QStringLiteral("--version")});
     EXPECT_EQ(version.code, 0);
@@ -125,6 +125,29 @@ TEST(Cli, ExportNeedsOut) { expectRefused({"export", "L01"}, {"--out"}); }
 TEST(Cli, ExportBadSize)
 {
     expectRefused({"export", "L01", "--out", "/tmp/x", "--size", "big"}, {"big", "WIDTHxHEIGHT"});
+}
+TEST(Cli, FrameNeedsAPolygonLesson)
+{
+    expectLine({"frame", "L01"}, "cgstep: L01 takes no polygon scene (frame draws those of L08, L09 and L10)\n");
+    expectRefused({"frame"}, {"frame needs a lesson id"});
+    expectRefused({"frame", "L01", "L02"}, {"one lesson", "'L02'"});
+}
+TEST(Cli, FrameBadOptions)
+{
+    // Checked before the lesson: the line names the option and what it accepts.
+    expectLine({"frame", "L01", "--method", "phong"},
+               "cgstep: --method 'phong' is not a method of frame (accepted: zbuffer, raycast)\n");
+    for (const char* size : {"8x8", "4097x16", "16x0"})
+        expectLine(
+            {"frame", "L01", "--size", size},
+            QStringLiteral("cgstep: --size '%1' is out of range (accepted: WIDTHxHEIGHT from 16x16 to 4096x4096)\n")
+                .arg(QLatin1String(size)));
+    expectRefused({"frame", "L01", "--size", "big"}, {"'big'", "16x16"});
+    const QTemporaryDir dir;
+    expectLine({"frame", "L01", "--out", dir.path()},
+               QStringLiteral("cgstep: --out '%1' is a folder (accepted: a PNG file to write)\n").arg(dir.path()));
+    // export keeps its own range for the window's size.
+    expectRefused({"export", "L01", "--out", dir.path(), "--size", "16x16"}, {"320x240"});
 }
 TEST(Cli, SceneForALessonWithoutOne) { expectRefused({"trace", "L01", "--scene", "s.json"}, {"L01", "scene"}); }
 TEST(Cli, WindowWithoutDisplaySaysSo) { expectRefused({}, {"display", "export"}); }

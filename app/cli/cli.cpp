@@ -1,6 +1,7 @@
 #include "cli/cli.hpp"
 
 #include "cli/cli_checks.hpp"
+#include "cli/frame.hpp"
 #include "cli/trace_json.hpp"
 #include "cli/trace_text.hpp"
 #include "session/language.hpp"
@@ -19,6 +20,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QFont>
+#include <QImageWriter>
 #include <QJsonDocument>
 #include <QLocale>
 #include <QRegularExpression>
@@ -39,9 +41,9 @@ namespace {
 constexpr int kBadInput = 2;
 
 // Options that take a value, so that the command word can be found before Qt starts.
-const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--step", "--set",
-                                       "--scene",   "--out",  "--size",   "--scale"};
-const QStringList kCommands = {"lessons", "trace", "export"};
+const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--step",  "--set",
+                                       "--scene",   "--out",  "--size",   "--scale", "--method"};
+const QStringList kCommands = {"lessons", "trace", "export", "frame"};
 
 int outputError = 0; // errno of the first write to stdout that failed
 
@@ -114,6 +116,12 @@ QString usage()
         "      stderr for each step whose screenshot would cut something off. --size is the\n"
         "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
         "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
+        "  cgstep frame LESSON [--scene FILE] [--method zbuffer|raycast] [--size WxH]\n"
+        "               [--out FILE.png] [--set NAME=VALUE]...\n"
+        "      Write the lesson's polygon scene (L08-L10) as its eye sees it: one pixel per ray,\n"
+        "      in the colour of the face it meets, black where it meets none, by the z-buffer\n"
+        "      (the default) or the ray cast. --size from 16x16 to 4096x4096 (256x256 if not\n"
+        "      given); --out LESSON-METHOD.png in this folder if not given.\n"
         "\n"
         "Options:\n"
         "  --lessons DIR       read the lessons from DIR instead of the built-in ones\n"
@@ -150,6 +158,36 @@ std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QSt
         return std::nullopt;
     }
     return readSceneFile(o.parser.value(o.scene), like, error);
+}
+
+// The frame of a lesson whose scene is made of polygons, written as a PNG; its path on stdout.
+int runFrame(const Options& o, const QStringList& args, const FrameOptions& f)
+{
+    if (args.size() < 2)
+        return fail(QStringLiteral("frame needs a lesson id, as in: cgstep frame L10 --out frame.png"));
+    if (args.size() > 2) return fail(QStringLiteral("frame takes one lesson; unexpected %1").arg(quoted(args[2])));
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
+    QString error;
+    const Lesson* lesson = findLessonOrExplain(catalog, args[1], o.lessonsRoot(), &error);
+    if (!lesson) return fail(error);
+    if (!std::holds_alternative<cg::PolygonScene>(lesson->program->defaultScene()))
+        return fail(
+            QStringLiteral("%1 takes no polygon scene (frame draws those of L08, L09 and L10)").arg(lesson->id));
+    const auto scene = sceneOption(o, *lesson, &error);
+    if (!scene) return fail(error);
+    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error, cg::sceneView(*scene));
+    if (!params) return fail(error);
+    const QImage image = lessonFrame(*lesson->program, *scene, *params, f.size, f.method);
+    const QString path = f.out.isEmpty() ? QStringLiteral("%1-%2.png").arg(lesson->id, methodId(f.method)) : f.out;
+    QImageWriter writer(path, "png");
+    if (!writer.write(image))
+        return fail(QStringLiteral("cannot write --out %1: %2").arg(quoted(path), writer.errorString()));
+    printOut(QStringLiteral("%1: %2x%3 %4 frame in %5\n")
+                 .arg(lesson->id)
+                 .arg(f.size.width())
+                 .arg(f.size.height())
+                 .arg(methodId(f.method), QDir::toNativeSeparators(path)));
+    return 0;
 }
 
 // Listing is the command that reports a lesson folder's state: each refused lesson's problems
@@ -399,10 +437,12 @@ int runMain(int argc, char** argv)
         return finishOutput(0);
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export; see cgstep --help)")
+        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export, frame; see cgstep --help)")
                         .arg(quoted(command)));
     ExportOptions exportOptions;
-    if (const QString refused = checkOptions(o, &exportOptions); !refused.isEmpty()) return fail(refused);
+    FrameOptions frameOptions;
+    if (const QString refused = checkOptions(o, command, &exportOptions, &frameOptions); !refused.isEmpty())
+        return fail(refused);
 
     // Without a window Qt must not look for a display: set before the application object exists.
     if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -430,6 +470,7 @@ int runMain(int argc, char** argv)
     const QStringList args = o.parser.positionalArguments();
     if (command == QLatin1String("lessons")) return finishOutput(runLessons(o));
     if (command == QLatin1String("trace")) return finishOutput(runTrace(o, args));
+    if (command == QLatin1String("frame")) return finishOutput(runFrame(o, args, frameOptions));
     if (command == QLatin1String("export"))
         return finishOutput(runExport(static_cast<QApplication&>(*app), o, args, exportOptions));
     return finishOutput(runWindow(static_cast<QApplication&>(*app), o, clock));

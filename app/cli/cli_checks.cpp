@@ -21,6 +21,12 @@ const QString kSizeAccepted = QStringLiteral("WIDTHxHEIGHT from %1x%2 to %3x%4")
                                   .arg(limits::kMinSize.height())
                                   .arg(limits::kMaxSize.width())
                                   .arg(limits::kMaxSize.height());
+const QString kFrameSizeAccepted = QStringLiteral("WIDTHxHEIGHT from %1x%2 to %3x%4")
+                                       .arg(limits::kMinFrame.width())
+                                       .arg(limits::kMinFrame.height())
+                                       .arg(limits::kMaxFrame.width())
+                                       .arg(limits::kMaxFrame.height());
+const QString kMethodAccepted = QStringLiteral("zbuffer, raycast");
 const QString kScaleAccepted = QStringLiteral("%1 to %2").arg(limits::kMinScale).arg(limits::kMaxScale);
 const QString kLangAccepted = QStringLiteral("th, en");
 
@@ -39,6 +45,7 @@ const ValueOption kValueOptions[] = {
     {&Options::out, QStringLiteral("a folder for the PNG files")},
     {&Options::size, kSizeAccepted},
     {&Options::scale, kScaleAccepted},
+    {&Options::method, kMethodAccepted},
 };
 
 QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
@@ -90,20 +97,25 @@ QString checkOut(const Options& o, ExportOptions* e)
     return {};
 }
 
-QString checkSize(const Options& o, ExportOptions* e)
+// --size WxH within min and max, or the refusal naming `accepted`.
+QString readSize(const Options& o, QSize min, QSize max, const QString& accepted, QSize* size)
 {
     if (!o.parser.isSet(o.size)) return {};
     static const QRegularExpression re(QStringLiteral("^(\\d+)[xX](\\d+)$"));
     const QString text = o.parser.value(o.size);
     const auto m = re.match(text.trimmed());
     if (!m.hasMatch())
-        return refusal(QStringLiteral("--size"), text, QStringLiteral("is not WIDTHxHEIGHT in pixels"), kSizeAccepted);
+        return refusal(QStringLiteral("--size"), text, QStringLiteral("is not WIDTHxHEIGHT in pixels"), accepted);
     const int w = m.captured(1).toInt(), h = m.captured(2).toInt(); // 0 when too long for an int
-    if (w < limits::kMinSize.width() || w > limits::kMaxSize.width() || h < limits::kMinSize.height() ||
-        h > limits::kMaxSize.height())
-        return refusal(QStringLiteral("--size"), text, QStringLiteral("is out of range"), kSizeAccepted);
-    e->size = QSize(w, h);
+    if (w < min.width() || w > max.width() || h < min.height() || h > max.height())
+        return refusal(QStringLiteral("--size"), text, QStringLiteral("is out of range"), accepted);
+    *size = QSize(w, h);
     return {};
+}
+
+QString checkSize(const Options& o, ExportOptions* e)
+{
+    return readSize(o, limits::kMinSize, limits::kMaxSize, kSizeAccepted, &e->size);
 }
 
 QString checkScale(const Options& o, ExportOptions* e)
@@ -131,13 +143,32 @@ QString checkImage(const ExportOptions& e)
         .arg(limits::kMaxImageSide);
 }
 
+// `frame`'s --out is the PNG file itself, its --size the image's; and the algorithm.
+QString checkFrameOptions(const Options& o, FrameOptions* f)
+{
+    if (o.parser.isSet(o.out)) {
+        f->out = o.parser.value(o.out);
+        if (QFileInfo(f->out).isDir())
+            return refusal(QStringLiteral("--out"), f->out, QStringLiteral("is a folder"),
+                           QStringLiteral("a PNG file to write"));
+    }
+    if (o.parser.isSet(o.method)) {
+        const QString m = o.parser.value(o.method).trimmed();
+        if (m != methodId(FrameMethod::ZBuffer) && m != methodId(FrameMethod::Raycast))
+            return refusal(QStringLiteral("--method"), o.parser.value(o.method),
+                           QStringLiteral("is not a method of frame"), kMethodAccepted);
+        f->method = m == methodId(FrameMethod::Raycast) ? FrameMethod::Raycast : FrameMethod::ZBuffer;
+    }
+    return readSize(o, limits::kMinFrame, limits::kMaxFrame, kFrameSizeAccepted, &f->size);
+}
+
 } // namespace
 
 Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    parser.addOptions(
-        {lessons, lang, lesson, step, set, scene, out, size, scale, json, presentation, measure, help, version});
+    parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, method, json, presentation, measure,
+                       help, version});
 }
 
 QString Options::lessonsRoot() const
@@ -190,7 +221,12 @@ QString numberFault(NumberText t)
     return t == NumberText::NotFinite ? QStringLiteral("is not a finite number") : QStringLiteral("is not a number");
 }
 
-QString checkOptions(const Options& o, ExportOptions* e)
+QString methodId(FrameMethod m)
+{
+    return m == FrameMethod::Raycast ? QStringLiteral("raycast") : QStringLiteral("zbuffer");
+}
+
+QString checkOptions(const Options& o, const QString& command, ExportOptions* e, FrameOptions* f)
 {
     for (auto check : {checkEmptyValues, checkLessonsFolder})
         if (QString r = check(o); !r.isEmpty()) return r;
@@ -199,6 +235,7 @@ QString checkOptions(const Options& o, ExportOptions* e)
                        kLangAccepted);
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
     e->presentation = o.parser.isSet(o.presentation);
+    if (command == QLatin1String("frame")) return checkFrameOptions(o, f);
     for (auto check : {checkOut, checkSize, checkScale})
         if (QString r = check(o, e); !r.isEmpty()) return r;
     return checkImage(*e);

@@ -4,6 +4,7 @@
 // a finite number (accepted: 0.5 to 4)").
 #pragma once
 
+#include "cli/frame.hpp"
 #include "session/lesson_catalog.hpp"
 #include "window/export.hpp"
 
@@ -27,6 +28,7 @@ struct Options {
     QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
     QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};
     QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
+    QCommandLineOption method{QStringLiteral("method"), {}, QStringLiteral("METHOD")};
     QCommandLineOption json{QStringLiteral("json")};
     QCommandLineOption presentation{QStringLiteral("presentation")};
     QCommandLineOption measure{QStringLiteral("measure-startup")};
@@ -42,7 +44,17 @@ namespace limits {
 constexpr QSize kMinSize{320, 240}, kMaxSize{3840, 2160};
 constexpr double kMinScale = 0.5, kMaxScale = 4;
 constexpr int kMaxImageSide = 8192;
+constexpr QSize kMinFrame{16, 16}, kMaxFrame{4096, 4096}; // `frame`'s image
 } // namespace limits
+
+// What `frame` writes: the file (empty: LESSON-METHOD.png here), its pixels, the algorithm.
+struct FrameOptions {
+    QString out;
+    QSize size{256, 256};
+    FrameMethod method = FrameMethod::ZBuffer;
+};
+// The method's id on the command line: zbuffer, raycast.
+QString methodId(FrameMethod m);
 
 // Text shown with its control characters visible (\n, \t, \x1b, \u2028), so that a message
 // stays one line and sends no terminal escape.
@@ -59,9 +71,11 @@ NumberText readNumber(const QString& text, double* value);
 QString numberFault(NumberText t);
 
 // Checks every option's value that can be checked without a lesson (none empty, --lang,
-// --lessons, --out, --size and --scale with the image they make) and fills *exportOptions.
+// --lessons, --out, --size and --scale with the image they make) and fills *exportOptions, or
+// for `frame` (whose --out is a file and --size the image's) *frameOptions with --method too.
 // Returns the refusal, or an empty string.
-QString checkOptions(const Options& o, ExportOptions* exportOptions);
+QString checkOptions(const Options& o, const QString& command, ExportOptions* exportOptions,
+                     FrameOptions* frameOptions);
 
 // Refusals about the lesson folder: lesson `id` was refused (its first problem and how many
 // more), or the catalog has no lesson at all (see findLessonOrExplain in cli.hpp).
