@@ -197,7 +197,23 @@ TEST(PlaneView, DrawsAPictureUnderItsPointsWithRowZeroOnTop)
                 red |= pixel(legend, {double(x), double(y)}) == 0xff0000,
                     yellow |= pixel(legend, {double(x), double(y)}) == 0xffff00;
         EXPECT_TRUE(red && yellow) << yDown;
+        EXPECT_FALSE(v.legendRect().intersects(v.onScreen({-1, -1, 1, 1}))) << yDown;
     }
+}
+
+// A picture as wide as the canvas leaves no corner free: the legend goes beside or above it.
+TEST(PlaneView, TheLegendKeepsOffAWidePicture)
+{
+    cg::Step step = pictureStep(cg::ViewKind::Plane, false);
+    std::get<cg::ImageRecord>(step.records[0]).at = {-2, -1, 2, 1};
+    PlaneView v;
+    v.resize(400, 200);
+    v.setLessonSteps({step}, [](const cg::Step&, const QString& n) { return n; });
+    v.setStep(&step, [](const QString& n) { return n; });
+    QImage img(400, 200, QImage::Format_RGB32);
+    v.render(&img);
+    ASSERT_FALSE(v.legendRect().isNull());
+    EXPECT_FALSE(v.legendRect().intersects(v.onScreen({-2, -1, 2, 1})));
 }
 
 // Zoomed in 95,000 times about the middle, one picture pixel is millions of screen pixels wide:

@@ -55,14 +55,6 @@ void sample(const cg::PointsRecord& r, std::vector<QPointF>& out)
     }
 }
 
-// An image's rectangle as points the legend must not cover: a grid of 9 × 9 over it.
-void sample(const cg::ImageRecord& r, std::vector<QPointF>& out)
-{
-    for (int i = 0; i <= 8; ++i)
-        for (int j = 0; j <= 8; ++j)
-            out.emplace_back(r.at.xmin + r.at.width() * i / 8, r.at.ymin + r.at.height() * j / 8);
-}
-
 // The four places a legend of `size` may take in a W × H canvas: top left first.
 std::array<QRectF, 4> legendCorners(double W, double H, const QSizeF& size)
 {
@@ -167,7 +159,7 @@ PlaneView::Fit PlaneView::fitFor(const cg::Step& current) const
             entries.append({words(i.name), cg::Shape::Polygon, {}});
             if (!fitted(s, i.name)) continue;
             take(i.at.xmin, i.at.ymin), take(i.at.xmax, i.at.ymax);
-            sample(i, f.samples);
+            f.pictures.push_back(i.at);
         }
         std::vector<Drawing> drawn;
         for (const cg::PointsRecord& p : planeRecords(s)) {
@@ -257,10 +249,13 @@ void PlaneView::fit()
         const QPointF mid = l.area.center() - QPointF(W / 2, H / 2); // the area's centre off the widget's
         centre_ = b.center() - QPointF(mid.x() / scale_, (options_.yDown ? mid.y() : -mid.y()) / scale_);
         if (lw == 0) break;
-        // Free when some corner of the legend's size covers no sample of the drawings.
+        // Free when some corner of the legend's size covers no sample of the drawings and no picture.
         const auto corners = legendCorners(W, H, legend);
         const bool free = std::any_of(corners.begin(), corners.end(), [&](const QRectF& box) {
-            return std::none_of(f.samples.begin(), f.samples.end(), [&](const QPointF& s) { return box.contains(toScreen(s)); });
+            return std::none_of(f.samples.begin(), f.samples.end(),
+                                [&](const QPointF& s) { return box.contains(toScreen(s)); }) &&
+                   std::none_of(f.pictures.begin(), f.pictures.end(),
+                                [&](const cg::Rect& r) { return box.intersects(onScreen(r)); });
         });
         if (free) break;
     }
@@ -312,7 +307,8 @@ QList<LegendEntry> PlaneView::legendEntries() const
 
 LegendEntry PlaneView::dragEntry() { return {tr("a point you can drag"), cg::Shape::Markers, {}, true}; }
 
-// The corner of the legend's size that covers fewest points of the drawing: top left first.
+// The corner of the legend's size that covers fewest points of the drawing and least of its
+// pictures: top left first.
 QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
 {
     const double W = width(), H = height();
@@ -322,16 +318,15 @@ QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
         sample(d.rec, world);
         for (const QPointF& w : world) pts.push_back(toScreen(w));
     }
-    for (const cg::ImageRecord& i : images_) {
-        std::vector<QPointF> world;
-        sample(i, world);
-        for (const QPointF& w : world) pts.push_back(toScreen(w));
-    }
     QRectF best;
     int fewest = -1;
     for (const QRectF& box : legendCorners(W, H, size)) {
         int n = 0;
         for (const QPointF& p : pts) n += box.contains(p);
+        for (const cg::ImageRecord& i : images_) { // a picture covered counts as a point per 8 × 8 pixels
+            const QRectF over = box.intersected(onScreen(i.at));
+            n += static_cast<int>(over.width() * over.height() / 64);
+        }
         if (fewest < 0 || n < fewest) fewest = n, best = box;
     }
     return best;

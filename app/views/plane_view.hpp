@@ -60,10 +60,12 @@ protected:
     void leaveEvent(QEvent*) override;
 
 private:
-    // What a fit must keep in view: the region, sample points of the drawings, the legend's size.
+    // What a fit must keep in view: the region, sample points of the drawings, the pictures, the
+    // legend's size.
     struct Fit {
         QRectF bounds;
         std::vector<QPointF> samples; // world coordinates
+        std::vector<cg::Rect> pictures; // the fitted pictures' rectangles, which the legend keeps off
         QSizeF legend;     // in one column
         QSizeF legendWide; // in as many columns as the canvas's width holds
     };
