@@ -9,7 +9,9 @@ add_library(cgstep_engine STATIC
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
+  algorithms/hidden_lines.cpp
   algorithms/near_cut.cpp
+  algorithms/pair_chain.cpp
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
   core/matrix.hpp
@@ -34,6 +36,8 @@ add_library(cgstep_engine STATIC
   lessons/l05_axes.cpp
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
+  lessons/l08_backfaces.cpp
+  lessons/face_records.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

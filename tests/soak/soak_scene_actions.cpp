@@ -1,12 +1,22 @@
 // The walk's scene files: File → Open scene with a random scene of the lesson's kind, or with a
 // file that must be refused (missing, a folder, broken, cut off) and the scene on screen kept.
+#include "models/face_scenes.hpp"
 #include "soak_fixture.hpp"
 
 #include "session/scene_file.hpp"
 
+#include <cstdio>
+
 namespace cgstep {
 
 namespace {
+
+std::string hex6(std::uint32_t rgb)
+{
+    char b[8];
+    std::snprintf(b, sizeof b, "%06x", static_cast<unsigned>(rgb & 0xffffff));
+    return b;
+}
 
 QByteArray rectJson(const cg::Rect& r)
 {
@@ -28,6 +38,19 @@ QByteArray sceneJson(const cg::Scene& scene)
         out = "{\"zooms\": [";
         for (std::size_t i = 0; i < z->zooms.size(); ++i) out += (i ? ",\n  " : "") + rectJson(z->zooms[i]);
         out += "]}\n";
+    } else if (const auto* p = std::get_if<cg::PolygonScene>(&scene)) {
+        out = "{\"polygons\": [";
+        for (std::size_t i = 0; i < p->polygons.size(); ++i) {
+            out += i ? ",\n  {\"vertices\": [" : "{\"vertices\": [";
+            const auto& v = p->polygons[i].vertices;
+            for (std::size_t k = 0; k < v.size(); ++k)
+                out += QByteArray::fromStdString((k ? ", [" : "[") + num(v[k].x) + ", " + num(v[k].y) + ", " + num(v[k].z) + "]");
+            out += QByteArray::fromStdString("], \"color\": \"#" + hex6(p->polygons[i].rgb) + "\"}");
+        }
+        out += "]";
+        for (std::size_t k = 0; const auto& [name, value] : p->view)
+            out += QByteArray::fromStdString((k++ ? ", \"" : ", \"view\": {\"") + name + "\": " + num(value));
+        out += p->view.empty() ? "}\n" : "}}\n";
     }
     return out;
 }
@@ -75,6 +98,16 @@ cg::Scene Soak::randomScene()
                      h = scale * (chance(0.1) ? 1e-3 : uniform(0.01, 10));
         return cg::Rect{x, y, x + w, y + h};
     };
+    if (std::holds_alternative<cg::PolygonScene>(like)) {
+        cg::PolygonScene p;
+        for (int k = 1 + pick(3); k > 0; --k) {
+            const cg::Vec3 lo{coord(), coord(), coord()};
+            for (const cg::Face& f : cg::box(lo, lo + scale * cg::Vec3{uniform(0.1, 5), uniform(0.1, 5), uniform(0.1, 5)}))
+                p.polygons.push_back(f);
+        }
+        if (chance(0.3)) p.view = {{"theta", uniform(-360, 360)}, {"phi", uniform(0, 180)}};
+        return p;
+    }
     if (std::holds_alternative<cg::ZoomScene>(like)) {
         cg::ZoomScene z;
         for (int k = pick(6); k > 0; --k) z.zooms.push_back(rect());
