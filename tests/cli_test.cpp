@@ -2,6 +2,7 @@
 // answered with one line on stderr that names it and exit code 2.
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -216,6 +217,64 @@ TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
     EXPECT_FALSE(clipped[1].contains(QStringLiteral("points")));
     EXPECT_EQ(clipped[2][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{5, 5}, QJsonArray{5, 5}}));
     EXPECT_EQ(clipped[3][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 2}, QJsonArray{10, 2}}));
+}
+
+// L06's eye at φ 65° looks 25° down at the origin from 10.6 above the ground; the screen's rows
+// (±1 at d = 6 for 32 × 16 pixels over ±2) reach 9.5° either way, so every ray meets the ground
+// within 40 of the origin: a square ±1000 on the ground fills the whole frame, cut at the near
+// plane where it passes under the eye.
+TEST(Cli, FrameOfTheGroundSeenFromAboveIsAllGround)
+{
+    const QString scene = writeTemp(QStringLiteral("ground.json"),
+                                    R"({"polygons": [{"vertices": [[-1000, -1000, 0], [1000, -1000, 0], [1000, 1000, 0],
+                                        [-1000, 1000, 0]], "color": "#336699"}], "view": {"theta": 35, "phi": 65}})");
+    const QTemporaryDir dir;
+    for (const char* method : {"zbuffer", "raycast"}) {
+        const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
+        const Result r =
+            cgstep({"frame", "L08", "--scene", scene, "--method", method, "--size", "32x16", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_EQ(r.out, QStringLiteral("L08: 32x16 %1 frame in %2\n").arg(QLatin1String(method), out));
+        EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(32, 16));
+        int ground = 0;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x) ground += (img.pixel(x, y) & 0xffffff) == 0x336699u;
+        EXPECT_EQ(ground, 32 * 16) << method;
+    }
+}
+
+// The built-in two boxes at L08's own view, by both methods: the same pixels but for rays that
+// graze an edge (at most 4 of 12,288 may differ), both boxes' colours seen, the corners black.
+TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
+{
+    const QTemporaryDir dir;
+    QImage frames[2];
+    for (int i = 0; i < 2; ++i) {
+        const QString out = dir.filePath(QStringLiteral("f%1.png").arg(i));
+        const Result r = cgstep({"frame", "L08", "--set", "model=two_boxes", "--method", i ? "raycast" : "zbuffer",
+                                 "--size", "128x96", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        frames[i] = QImage(out);
+        ASSERT_EQ(frames[i].size(), QSize(128, 96));
+    }
+    int differ = 0;
+    QSet<QRgb> colours;
+    for (int y = 0; y < 96; ++y)
+        for (int x = 0; x < 128; ++x) {
+            differ += frames[0].pixel(x, y) != frames[1].pixel(x, y);
+            colours.insert(frames[0].pixel(x, y) & 0xffffff);
+        }
+    EXPECT_LE(differ, 4);
+    EXPECT_GE(colours.size(), 4); // black and at least three faces
+    EXPECT_EQ(frames[0].pixel(0, 0) & 0xffffff, 0u);
+    EXPECT_EQ(frames[0].pixel(127, 95) & 0xffffff, 0u);
+}
+
+TEST(Cli, FrameThatCannotBeWritten)
+{
+    expectRefused({"frame", "L08", "--out", "/nonexistent/f.png"}, {"cannot write", "'/nonexistent/f.png'"});
 }
 
 TEST(Cli, BadSceneFileIsNamedWithItsLine)
