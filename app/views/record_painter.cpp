@@ -25,6 +25,17 @@ bool filled(const cg::ImageRecord& r)
     return r.width > 0 && r.height > 0 && r.rgb.size() == static_cast<std::size_t>(r.width) * r.height;
 }
 
+// The columns and rows of a picture of w × h pixels over `whole` that meet `seen`, a part of it.
+QRect pixelsSeen(const QRectF& whole, const QRectF& seen, int w, int h)
+{
+    const double pw = whole.width() / w, ph = whole.height() / h;
+    const int c0 = std::clamp(static_cast<int>(std::floor((seen.left() - whole.left()) / pw)), 0, w - 1);
+    const int r0 = std::clamp(static_cast<int>(std::floor((seen.top() - whole.top()) / ph)), 0, h - 1);
+    const int c1 = std::clamp(static_cast<int>(std::ceil((seen.right() - whole.left()) / pw)), c0 + 1, w);
+    const int r1 = std::clamp(static_cast<int>(std::ceil((seen.bottom() - whole.top()) / ph)), r0 + 1, h);
+    return QRect(c0, r0, c1 - c0, r1 - r0);
+}
+
 std::vector<cg::Vec3> present(const cg::PointsRecord& r)
 {
     std::vector<cg::Vec3> out;
@@ -204,27 +215,18 @@ void RecordPainter::image(const cg::ImageRecord& r, const QRectF& onScreen)
     const QRectF seen = onScreen.intersected(room());
     if (seen.isEmpty() || !filled(r)) return;
     const double pw = onScreen.width() / r.width, ph = onScreen.height() / r.height;
-    auto first = [](double from, double size, int n) {
-        return std::clamp(static_cast<int>(std::floor(from / size)), 0, n - 1);
-    };
-    auto last = [](double to, double size, int lo, int n) {
-        return std::clamp(static_cast<int>(std::ceil(to / size)), lo + 1, n);
-    };
-    const int c0 = first(seen.left() - onScreen.left(), pw, r.width),
-              r0 = first(seen.top() - onScreen.top(), ph, r.height);
-    const int c1 = last(seen.right() - onScreen.left(), pw, c0, r.width),
-              r1 = last(seen.bottom() - onScreen.top(), ph, r0, r.height);
+    const QRect part = pixelsSeen(onScreen, seen, r.width, r.height);
     p_.save();
     p_.setRenderHint(QPainter::Antialiasing, false);
     p_.setRenderHint(QPainter::SmoothPixmapTransform, false);
     p_.setClipRect(seen, Qt::IntersectClip);
     if (pw <= kLargePixel && ph <= kLargePixel) {
-        const QRect part(c0, r0, c1 - c0, r1 - r0);
-        p_.drawImage(QRectF(onScreen.left() + c0 * pw, onScreen.top() + r0 * ph, part.width() * pw, part.height() * ph),
+        p_.drawImage(QRectF(onScreen.left() + part.left() * pw, onScreen.top() + part.top() * ph, part.width() * pw,
+                            part.height() * ph),
                      pictureOf(r, part));
     } else {
-        for (int y = r0; y < r1; ++y)
-            for (int x = c0; x < c1; ++x)
+        for (int y = part.top(); y <= part.bottom(); ++y)
+            for (int x = part.left(); x <= part.right(); ++x)
                 p_.fillRect(QRectF(onScreen.left() + x * pw, onScreen.top() + y * ph, pw, ph).intersected(seen),
                             QColor::fromRgb(r.rgb[static_cast<std::size_t>(y) * r.width + x]));
     }
