@@ -6,6 +6,7 @@ add_library(cgstep_engine STATIC
   algorithms/backface.cpp
   algorithms/clip.cpp
   algorithms/image_space.cpp
+  algorithms/masking.cpp
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp
   algorithms/minimax.cpp
@@ -27,6 +28,7 @@ add_library(cgstep_engine STATIC
   transforms/viewing.cpp
   transforms/viewport.cpp
   models/face_scenes.cpp
+  models/masking_scenes.cpp
   models/picture.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
@@ -37,7 +39,9 @@ add_library(cgstep_engine STATIC
   lessons/l06_viewing.cpp
   lessons/l07_depth.cpp
   lessons/l08_backfaces.cpp
+  lessons/l09_hidden_lines.cpp
   lessons/face_records.cpp
+  lessons/l10_image_space.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

@@ -13,8 +13,10 @@ add_executable(engine_tests
   face_scenes_test.cpp
   face_test.cpp
   hidden_lines_test.cpp
+  image_space_lesson_test.cpp
   image_space_test.cpp
   lesson_programs_test.cpp
+  masking_test.cpp
   near_cut_test.cpp
   nest_square_test.cpp
   number_text_test.cpp
