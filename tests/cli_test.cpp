@@ -1,5 +1,7 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
+#include "core/program.hpp"
+
 #include <QDir>
 #include <QFile>
 #include <QImage>
@@ -270,6 +272,36 @@ TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
     EXPECT_GE(colours.size(), 4); // black and at least three faces
     EXPECT_EQ(frames[0].pixel(0, 0) & 0xffffff, 0u);
     EXPECT_EQ(frames[0].pixel(127, 95) & 0xffffff, 0u);
+}
+
+// L10's own last step shows the z-buffer's and the ray cast's frames at its defaults (64 × 64):
+// `frame L10` at that size writes the same pixels by each method, black where L10 shows white.
+TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
+{
+    const cg::LessonProgram* l10 = cg::findLessonProgram("L10");
+    ASSERT_TRUE(l10);
+    cg::Recorder rec;
+    l10->run(l10->defaults(), l10->defaultScene(), rec);
+    const QTemporaryDir dir;
+    for (const auto& [method, name] : {std::pair{"zbuffer", "zbuffer_frame"}, {"raycast", "raycast_frame"}}) {
+        const cg::ImageRecord* shown = nullptr;
+        for (const cg::Record& r : rec.steps().back().records)
+            if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == name) shown = i;
+        ASSERT_TRUE(shown) << name;
+        const QString out = dir.filePath(QLatin1String(method) + QStringLiteral(".png"));
+        const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
+        const Result r = cgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
+        int differ = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QRgb lesson = shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
+                differ += (img.pixel(x, y) & 0xffffff) != (lesson == 0xffffff ? 0u : lesson);
+            }
+        EXPECT_EQ(differ, 0) << method;
+    }
 }
 
 TEST(Cli, FrameThatCannotBeWritten)
