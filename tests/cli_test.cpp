@@ -1,7 +1,10 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
+#include "core/program.hpp"
+
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -65,7 +68,7 @@ TEST(Cli, HelpAndVersion)
 {
     const Result help = cgstep({QStringLiteral("--help")});
     EXPECT_EQ(help.code, 0);
-    for (const char* word : {"lessons", "trace", "export", "--json", "--set", "--lang"})
+    for (const char* word : {"lessons", "trace", "export", "frame", "--method", "--json", "--set", "--lang"})
         EXPECT_TRUE(help.out.contains(QLatin1String(word))) << word;
     const Result version = cgstep({QStringLiteral("--version")});
     EXPECT_EQ(version.code, 0);
@@ -125,6 +128,29 @@ TEST(Cli, ExportNeedsOut) { expectRefused({"export", "L01"}, {"--out"}); }
 TEST(Cli, ExportBadSize)
 {
     expectRefused({"export", "L01", "--out", "/tmp/x", "--size", "big"}, {"big", "WIDTHxHEIGHT"});
+}
+TEST(Cli, FrameNeedsAPolygonLesson)
+{
+    expectLine({"frame", "L01"}, "cgstep: L01 takes no polygon scene (frame draws those of L08, L09 and L10)\n");
+    expectRefused({"frame"}, {"frame needs a lesson id"});
+    expectRefused({"frame", "L01", "L02"}, {"one lesson", "'L02'"});
+}
+TEST(Cli, FrameBadOptions)
+{
+    // Checked before the lesson: the line names the option and what it accepts.
+    expectLine({"frame", "L01", "--method", "phong"},
+               "cgstep: --method 'phong' is not a method of frame (accepted: zbuffer, raycast)\n");
+    for (const char* size : {"8x8", "4097x16", "16x0"})
+        expectLine(
+            {"frame", "L01", "--size", size},
+            QStringLiteral("cgstep: --size '%1' is out of range (accepted: WIDTHxHEIGHT from 16x16 to 4096x4096)\n")
+                .arg(QLatin1String(size)));
+    expectRefused({"frame", "L01", "--size", "big"}, {"'big'", "16x16"});
+    const QTemporaryDir dir;
+    expectLine({"frame", "L01", "--out", dir.path()},
+               QStringLiteral("cgstep: --out '%1' is a folder (accepted: a PNG file to write)\n").arg(dir.path()));
+    // export keeps its own range for the window's size.
+    expectRefused({"export", "L01", "--out", dir.path(), "--size", "16x16"}, {"320x240"});
 }
 TEST(Cli, SceneForALessonWithoutOne) { expectRefused({"trace", "L01", "--scene", "s.json"}, {"L01", "scene"}); }
 TEST(Cli, WindowWithoutDisplaySaysSo) { expectRefused({}, {"display", "export"}); }
@@ -193,6 +219,94 @@ TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
     EXPECT_FALSE(clipped[1].contains(QStringLiteral("points")));
     EXPECT_EQ(clipped[2][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{5, 5}, QJsonArray{5, 5}}));
     EXPECT_EQ(clipped[3][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 2}, QJsonArray{10, 2}}));
+}
+
+// L06's eye at φ 65° looks 25° down at the origin from 10.6 above the ground; the screen's rows
+// (±1 at d = 6 for 32 × 16 pixels over ±2) reach 9.5° either way, so every ray meets the ground
+// within 40 of the origin: a square ±1000 on the ground fills the whole frame, cut at the near
+// plane where it passes under the eye.
+TEST(Cli, FrameOfTheGroundSeenFromAboveIsAllGround)
+{
+    const QString scene = writeTemp(QStringLiteral("ground.json"),
+                                    R"({"polygons": [{"vertices": [[-1000, -1000, 0], [1000, -1000, 0], [1000, 1000, 0],
+                                        [-1000, 1000, 0]], "color": "#336699"}], "view": {"theta": 35, "phi": 65}})");
+    const QTemporaryDir dir;
+    for (const char* method : {"zbuffer", "raycast"}) {
+        const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
+        const Result r =
+            cgstep({"frame", "L08", "--scene", scene, "--method", method, "--size", "32x16", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_EQ(r.out, QStringLiteral("L08: 32x16 %1 frame in %2\n").arg(QLatin1String(method), out));
+        EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(32, 16));
+        int ground = 0;
+        for (int y = 0; y < 16; ++y)
+            for (int x = 0; x < 32; ++x) ground += (img.pixel(x, y) & 0xffffff) == 0x336699u;
+        EXPECT_EQ(ground, 32 * 16) << method;
+    }
+}
+
+// The built-in two boxes at L08's own view, by both methods: the same pixels but for rays that
+// graze an edge (at most 4 of 12,288 may differ), both boxes' colours seen, the corners black.
+TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
+{
+    const QTemporaryDir dir;
+    QImage frames[2];
+    for (int i = 0; i < 2; ++i) {
+        const QString out = dir.filePath(QStringLiteral("f%1.png").arg(i));
+        const Result r = cgstep({"frame", "L08", "--set", "model=two_boxes", "--method", i ? "raycast" : "zbuffer",
+                                 "--size", "128x96", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        frames[i] = QImage(out);
+        ASSERT_EQ(frames[i].size(), QSize(128, 96));
+    }
+    int differ = 0;
+    QSet<QRgb> colours;
+    for (int y = 0; y < 96; ++y)
+        for (int x = 0; x < 128; ++x) {
+            differ += frames[0].pixel(x, y) != frames[1].pixel(x, y);
+            colours.insert(frames[0].pixel(x, y) & 0xffffff);
+        }
+    EXPECT_LE(differ, 4);
+    EXPECT_GE(colours.size(), 4); // black and at least three faces
+    EXPECT_EQ(frames[0].pixel(0, 0) & 0xffffff, 0u);
+    EXPECT_EQ(frames[0].pixel(127, 95) & 0xffffff, 0u);
+}
+
+// L10's own last step shows the z-buffer's and the ray cast's frames at its defaults (64 × 64):
+// `frame L10` at that size writes the same pixels by each method, black where L10 shows white.
+TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
+{
+    const cg::LessonProgram* l10 = cg::findLessonProgram("L10");
+    ASSERT_TRUE(l10);
+    cg::Recorder rec;
+    l10->run(l10->defaults(), l10->defaultScene(), rec);
+    const QTemporaryDir dir;
+    for (const auto& [method, name] : {std::pair{"zbuffer", "zbuffer_frame"}, {"raycast", "raycast_frame"}}) {
+        const cg::ImageRecord* shown = nullptr;
+        for (const cg::Record& r : rec.steps().back().records)
+            if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == name) shown = i;
+        ASSERT_TRUE(shown) << name;
+        const QString out = dir.filePath(QLatin1String(method) + QStringLiteral(".png"));
+        const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
+        const Result r = cgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
+        int differ = 0;
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) {
+                const QRgb lesson = shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
+                differ += (img.pixel(x, y) & 0xffffff) != (lesson == 0xffffff ? 0u : lesson);
+            }
+        EXPECT_EQ(differ, 0) << method;
+    }
+}
+
+TEST(Cli, FrameThatCannotBeWritten)
+{
+    expectRefused({"frame", "L08", "--out", "/nonexistent/f.png"}, {"cannot write", "'/nonexistent/f.png'"});
 }
 
 TEST(Cli, BadSceneFileIsNamedWithItsLine)
