@@ -183,3 +183,43 @@ TEST_F(Window, ChartStepsShowTheChartAlone)
 }
 
 } // namespace cgstep
+
+namespace cgstep {
+
+TEST_F(Window, AClickOnTheFramePicksTheProbePixel)
+{
+    // L10 at S = 2, size 64: a pixel is 4/64 = 1/16 wide. The point (−1.97, 1.97) is in column 0,
+    // row 0 of the colour frame; (0.53, −0.03) in column 40, row 32; the same point on the depth
+    // buffer, 2.25·S = 4.5 to the right, picks the same pixel.
+    go(QStringLiteral("L10"), QStringLiteral("probe"));
+    LessonSession* s = window->session();
+    PlaneView* plane = window->planeView();
+    for (auto [x, y, column, row] : {std::tuple{-1.97, 1.97, 0, 0}, {0.53, -0.03, 40, 32}, {5.03, -0.03, 40, 32}}) {
+        QTest::mouseClick(plane, Qt::LeftButton, {}, screenOf(x, y));
+        EXPECT_EQ(s->param(QStringLiteral("probe_column")), column) << x << ", " << y;
+        EXPECT_EQ(s->param(QStringLiteral("probe_row")), row) << x << ", " << y;
+        EXPECT_EQ(QString::fromStdString(s->step()->kind), QStringLiteral("probe"));
+    }
+    // Between the frames (the colour frame ends at x = 2, the buffer starts at 2.5) a click
+    // changes nothing.
+    QTest::mouseClick(plane, Qt::LeftButton, {}, screenOf(2.3, 0));
+    EXPECT_EQ(s->param(QStringLiteral("probe_column")), 40);
+}
+
+TEST_F(Window, ARowOfTheDecisionTableGoesToItsStep)
+{
+    // L09's overlapping squares: the table's minimax row was decided on pair_0_1_minimax.
+    go(QStringLiteral("L09"), QStringLiteral("table"));
+    LessonSession* s = window->session();
+    const cg::Step& table = *s->step();
+    std::string link;
+    for (const cg::Record& r : table.records)
+        if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && d->test == "minimax") link = d->link;
+    EXPECT_EQ(link, "pair_0_1_minimax");
+    auto* panel = window->findChild<MatrixPanel*>();
+    ASSERT_TRUE(panel);
+    emit panel->stepLinkActivated(QString::fromStdString(link));
+    EXPECT_EQ(s->step()->id, "pair_0_1_minimax");
+}
+
+} // namespace cgstep

@@ -89,6 +89,16 @@ bool LessonSession::moveHandle(const QString& id, cg::Vec2 to)
     return true;
 }
 
+bool LessonSession::click(cg::Vec2 at)
+{
+    if (!lesson_ || !step() || !step()->options.clickable) return false;
+    const auto next = lesson_->program->click(params_, *step(), at);
+    if (!next) return false;
+    params_ = lesson_->program->withDefaults(*next);
+    rerunKeepingStep();
+    return true;
+}
+
 bool LessonSession::rubberBand(const cg::Rect& r)
 {
     if (!lesson_ || !step()) return false;

@@ -37,6 +37,8 @@ public:
     bool moveHandle(const QString& id, cg::Vec2 to);
     // A rectangle dragged on the canvas of the current step; moves to the step the program names.
     bool rubberBand(const cg::Rect& r);
+    // A click on the canvas of the current step; reruns with the parameters the program names.
+    bool click(cg::Vec2 at);
 
     const std::vector<cg::Step>& steps() const { return steps_; }
     int stepCount() const { return static_cast<int>(steps_.size()); }

@@ -558,6 +558,9 @@ void PlaneView::mouseReleaseEvent(QMouseEvent* e)
         drag_ = Drag::None;
         if (px.width() > 6 && px.height() > 6)
             emit rectangleDragged(QRectF(toWorld(px.topLeft()), toWorld(px.bottomRight())).normalized());
+    } else if (drag_ == Drag::Pan && options_.clickable && e->button() == Qt::LeftButton &&
+               QLineF(dragFrom_, e->position()).length() < 4) {
+        emit clicked(toWorld(e->position()));
     }
     drag_ = Drag::None;
     dragHandle_ = -1;

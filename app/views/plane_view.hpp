@@ -47,6 +47,8 @@ public:
 signals:
     void firstFramePainted();
     void handleDragged(const QString& id, QPointF world);
+    // A click (a press and release that hardly moved) on a step whose options are clickable.
+    void clicked(QPointF world);
     void rectangleDragged(QRectF world);
 
 protected:

@@ -207,6 +207,7 @@ void MainWindow::connectViews()
     connect(plane_, &PlaneView::rectangleDragged, this, [this](QRectF r) {
         session_->rubberBand({r.left(), r.top(), r.right(), r.bottom()});
     });
+    connect(plane_, &PlaneView::clicked, this, [this](QPointF at) { session_->click({at.x(), at.y()}); });
     connect(lessonList_, &QListWidget::currentRowChanged, this, [this](int row) {
         if (row >= 0 && row < static_cast<int>(catalog_->lessons.size()))
             openLesson(catalog_->lessons[static_cast<std::size_t>(row)].id);

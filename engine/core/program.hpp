@@ -60,6 +60,10 @@ public:
         return std::nullopt;
     }
 
+    // A click at `at` on the canvas of `step` (one whose options are clickable): the parameters
+    // to run with next, or nothing when the click means nothing there.
+    virtual std::optional<Params> click(const Params&, const Step& /*step*/, Vec2 /*at*/) const { return std::nullopt; }
+
     bool takesScene() const { return !std::holds_alternative<NoScene>(defaultScene()); }
 
     const ParamSpec* param(std::string_view name) const;

@@ -123,6 +123,7 @@ struct StepOptions {
     bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
     bool dragHandles = false; // the scene's points can be dragged
     bool rubberBand = false;  // a rectangle dragged on the canvas is handed to the program
+    bool clickable = false;   // a click on the canvas is handed to the program (L10's probe pixel)
 };
 
 // One step of a walk-through: `kind` selects the lesson text, `id` is unique in the run and

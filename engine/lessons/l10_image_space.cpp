@@ -365,6 +365,7 @@ void probeStep(Pixels& px, const FaceFrame& frame, const std::vector<double>& in
     const Vec2 centre = px.spec.pixelCentre(column, row);
     const int shown = frame[static_cast<std::size_t>(row * px.spec.width + column)];
     imageStep(px, "probe");
+    px.rec.options().clickable = true;
     imageRecord(px, "colour_frame", colours(px, frame), px.colourAt);
     imageRecord(px, "depth_frame", greys(px, inverse), px.depthAt);
     std::vector<std::size_t> covering;
@@ -483,6 +484,19 @@ public:
     }
 
     Scene defaultScene() const override { return PolygonScene{}; }
+
+    // A click on either frame of the probe step picks the pixel under it.
+    std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
+    {
+        if (step.kind != "probe") return std::nullopt;
+        const double S = p.at("S"), size = p.at("size"), pixel = 2 * S / size;
+        const double x = at.x > 1.125 * S ? at.x - 2.25 * S : at.x; // the buffer sits 2.25·S to the right
+        if (x < -S || x >= S || at.y <= -S || at.y > S) return std::nullopt;
+        Params next = p;
+        next["probe_column"] = std::floor((x + S) / pixel);
+        next["probe_row"] = std::floor((S - at.y) / pixel);
+        return next;
+    }
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {
