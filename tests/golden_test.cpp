@@ -38,7 +38,8 @@ struct Case {
 
 // One other set per lesson, chosen to reach the branches the defaults do not: negative factors,
 // a mirror, angles past 90°, vertices behind the eye (L06), a wide depth range (L07), another
-// view, scene and frame (L10).
+// view, scene and frame (L10); the piercing pair, fig 2.19's triangles and two boxes (L09); a
+// view from below, near enough that faces cross the near plane (L08).
 const std::vector<Case>& cases()
 {
     static const std::vector<Case> all = {
@@ -59,6 +60,12 @@ const std::vector<Case>& cases()
         {"L05", {{"default", {}, {}}, {"other", {"L=-2", "M=1", "N=3", "px=-4", "py=6", "pz=-1", "angle=120"}, {}}}},
         {"L06", {{"default", {}, {}}, {"other", {"theta=200", "phi=30", "D=3", "d=2", "S=1"}, {}}}},
         {"L07", {{"default", {}, {}}, {"other", {"K1=0.5", "K2=200", "levels=8"}, {}}}},
+        {"L08", {{"default", {}, {}}, {"other", {"theta=150", "phi=120", "D=3", "model=two_boxes"}, {}}}},
+        {"L09",
+         {{"default", {}, {}},
+          {"other", {"model=piercing", "theta=-30", "phi=70"}, {}},
+          {"triangles", {"model=triangles"}, {}},
+          {"two_boxes", {"model=two_boxes", "theta=-40"}, {}}}},
         {"L10",
          {{"default", {}, {}},
           {"other", {"theta=30", "phi=80", "model=two_boxes", "columns=16", "size=32", "probe_column=10", "probe_row=20"}, {}}}},
