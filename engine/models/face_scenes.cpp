@@ -42,8 +42,9 @@ PolygonScene overlappingSquaresScene()
 
 PolygonScene boxesOverlapScene()
 {
-    // In the planes y = 0 and y = −1: (−2, −2)–(2, −2)–(−2, 2) and (2, 2)–(−1, 2)–(2, −1) in x, z.
-    return {{{{{-2, 0, -2}, {2, 0, -2}, {-2, 0, 2}}, kBlue}, {{{2, -1, 2}, {-1, -1, 2}, {2, -1, -1}}, kOrange}}, {}};
+    // Both in the plane y = 0, so that from any eye the projections stay apart as the triangles
+    // are: (−2, −2)–(2, −2)–(−2, 2) and (2, 2)–(−1, 2)–(2, −1) in x, z, a strip between them.
+    return {{{{{-2, 0, -2}, {2, 0, -2}, {-2, 0, 2}}, kBlue}, {{{2, 0, 2}, {-1, 0, 2}, {2, 0, -1}}, kOrange}}, {}};
 }
 
 PolygonScene piercingScene()
