@@ -41,7 +41,7 @@ TEST(FaceScenes, TheBoxesFacesPointOutward)
 {
     const PolygonScene two = twoBoxesScene();
     ASSERT_EQ(two.polygons.size(), 12u);
-    const Vec3 centres[2] = {{-2, -1.5, 1.25}, {2, 2, 2}};
+    const Vec3 centres[2] = {{-0.5, -0.25, 1.25}, {-1.25, 3.25, 2}};
     for (std::size_t i = 0; i < two.polygons.size(); ++i) {
         const Face& f = two.polygons[i];
         EXPECT_GT(dot(newellNormal(f.vertices), centroid(f) - centres[i / 6]), 0) << "face " << i;

@@ -208,18 +208,23 @@ TEST_F(Window, AClickOnTheFramePicksTheProbePixel)
 
 TEST_F(Window, ARowOfTheDecisionTableGoesToItsStep)
 {
-    // L09's overlapping squares: the table's minimax row was decided on pair_0_1_minimax.
+    // L09's overlapping squares: their chain ends at the depth test, where the nearer square
+    // (face 1, at y = −2, nearer the eye at −y) is found to hide the other.
     go(QStringLiteral("L09"), QStringLiteral("table"));
     LessonSession* s = window->session();
     const cg::Step& table = *s->step();
-    std::string link;
+    std::string link, outcome;
     for (const cg::Record& r : table.records)
-        if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && d->test == "minimax") link = d->link;
-    EXPECT_EQ(link, "pair_0_1_minimax");
+        if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && d->test == "pair_result") {
+            link = d->link;
+            outcome = d->outcome;
+        }
+    EXPECT_EQ(link, "pair_0_1_depth");
+    EXPECT_EQ(outcome, "b_hides_a");
     auto* panel = window->findChild<MatrixPanel*>();
     ASSERT_TRUE(panel);
     emit panel->stepLinkActivated(QString::fromStdString(link));
-    EXPECT_EQ(s->step()->id, "pair_0_1_minimax");
+    EXPECT_EQ(s->step()->id, "pair_0_1_depth");
 }
 
 } // namespace cgstep

@@ -304,7 +304,7 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                 const QString outcome = QStringLiteral("outcome.") + QString::fromStdString(d->outcome);
                 const QString line = QStringLiteral("%1 \u2192 <b>%2</b>")
                                          .arg(fillPlaceholders(label(test), inputs).toHtmlEscaped(),
-                                              label(outcome).toHtmlEscaped());
+                                              fillPlaceholders(label(outcome), inputs).toHtmlEscaped());
                 // A row of a decision table goes to the step it was decided on.
                 lines << (d->link.empty() ? line
                                           : QStringLiteral("<a href='step:%1'>%2</a>")

@@ -4,7 +4,9 @@
 #include "algorithms/edge_intersection.hpp"
 #include "algorithms/minimax.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -61,9 +63,15 @@ void openStep(const Trace* t, const char* test, const char* kind)
     t->rec.points("face_b", t->b.outline, Shape::Polygon, Role::Result);
 }
 
+// Each point once: at a shared corner several edge pairs find the same crossing.
 void markers(const Trace* t, const char* name, std::span<const Vec2> pts)
 {
-    if (t && !pts.empty()) t->rec.points(name, pts, Shape::Markers, Role::Subject);
+    if (!t || pts.empty()) return;
+    std::vector<Vec2> once;
+    for (Vec2 p : pts)
+        if (std::none_of(once.begin(), once.end(), [p](Vec2 q) { return std::abs(p.x - q.x) + std::abs(p.y - q.y) <= 1e-12; }))
+            once.push_back(p);
+    t->rec.points(name, once, Shape::Markers, Role::Subject);
 }
 
 Vec2 at(std::span<const Vec2> poly, std::size_t i) { return poly[i % poly.size()]; }

@@ -129,10 +129,11 @@ void recordFaceVectors(Recorder& rec, const Face& face, const BackfaceTest& t, V
     record3(rec, "vertex_numbers", face.vertices, Shape::Labels, Role::Subject, numbers);
 }
 
-void recordVerdict(Recorder& rec, const Face& face, const SeenFace& seen, const std::string& text)
+void recordVerdict(Recorder& rec, const Face& face, const SeenFace& seen, const std::string& text,
+                   const std::string& inWorld)
 {
     if (!rec.tracing()) return;
-    record3(rec, "verdict", {centreOf(face.vertices)}, Shape::Labels, Role::Subject, {text});
+    record3(rec, "verdict", {centreOf(face.vertices)}, Shape::Labels, Role::Subject, {inWorld});
     if (seen.screen.empty()) return;
     Vec2 c;
     PointsRecord numbers{"vertex_numbers", 2, {}, Shape::Labels, Role::Subject};

@@ -36,7 +36,9 @@ void recordFaceVectors(Recorder& rec, const Face& face, const BackfaceTest& t, V
 
 // `text` at the face's centre in both views (the verdict of a test, "n · l = 76 → {outcome.back}"),
 // and the face's vertex numbers on the screen.
-void recordVerdict(Recorder& rec, const Face& face, const SeenFace& seen, const std::string& text);
+// In the world view only `inWorld` is written (the outcome), so that it stays off the vectors.
+void recordVerdict(Recorder& rec, const Face& face, const SeenFace& seen, const std::string& text,
+                   const std::string& inWorld);
 
 // A step near_plane when some face crosses the plane Ze = d/10 or lies behind it: a decision
 // near_cut (cut, behind) for each. Nothing when every face is in front.

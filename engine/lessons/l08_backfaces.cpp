@@ -75,8 +75,8 @@ void faceStep(Run& r, std::size_t i)
     r.rec.scalar("n_dot_l", t.nDotL, "n \u00b7 l = " + dotFormula(t.n, t.l));
     r.common(r.roles(static_cast<int>(i)));
     recordFaceVectors(r.rec, face, t, r.f.at);
-    recordVerdict(r.rec, face, r.seen.faces[i], "n \u00b7 l = " + formulaNumber(t.nDotL) + " \u2192 {outcome." +
-                                                    backfaceOutcome(t.side) + "}");
+    const std::string outcome = std::string("{outcome.") + backfaceOutcome(t.side) + "}";
+    recordVerdict(r.rec, face, r.seen.faces[i], "n \u00b7 l = " + formulaNumber(t.nDotL) + " \u2192 " + outcome, outcome);
     r.decided[i] = true;
 }
 

@@ -101,18 +101,20 @@ std::vector<Record> pairContext(const Run& r, Role role = Role::Reference)
     return under.steps().empty() ? std::vector<Record>{} : under.steps().front().records;
 }
 
-// One row of the decision table: a step's deciding decision, linked to that step.
-void tableRows(const Step& s, std::vector<DecisionRecord>& rows)
+// A pair's row of the decision table: how its chain ended, who hides whom where they overlap,
+// linked to the step that decided it.
+DecisionRecord tableRow(const PairChain& c, int a, int b, std::size_t tests, const std::string& link)
 {
-    for (const Record& rec : s.records)
-        if (const auto* d = std::get_if<DecisionRecord>(&rec)) {
-            // The slope form and the angle sum are shown beside the deciding forms, not in the table.
-            if (d->test == "intersection_slope" || d->test == "containment_angle") continue;
-            if (d->test == "intersection" && d->outcome != "cross") continue;
-            DecisionRecord row = *d;
-            row.link = s.id;
-            rows.push_back(std::move(row));
-        }
+    std::string outcome = overlapName(c.overlap);
+    if (c.depth)
+        outcome = *c.depth == DepthOrder::ANearer   ? "a_hides_b"
+                  : *c.depth == DepthOrder::BNearer ? "b_hides_a"
+                  : *c.depth == DepthOrder::Same    ? "same"
+                                                    : "edge_on";
+    return {"pair_result",
+            {{"a", std::int64_t{a}}, {"b", std::int64_t{b}}, {"tests", static_cast<std::int64_t>(tests)}},
+            outcome,
+            link};
 }
 
 // The chain of fig 2.17 for every pair of front faces, each test a step.
@@ -125,9 +127,11 @@ std::vector<DecisionRecord> pairSteps(Run& r)
         for (std::size_t j = i + 1; j < r.front.size(); ++j) {
             const int a = r.front[i], b = r.front[j];
             const std::size_t first = r.rec.steps().size();
-            pairChain(r.screen[static_cast<std::size_t>(a)], r.screen[static_cast<std::size_t>(b)], r.rec.tracer(), a, b);
+            const PairChain c =
+                pairChain(r.screen[static_cast<std::size_t>(a)], r.screen[static_cast<std::size_t>(b)], r.rec.tracer(), a, b);
+            if (!r.rec.tracing()) continue;
             r.rec.underlay(first, context);
-            for (std::size_t k = first; k < r.rec.steps().size(); ++k) tableRows(r.rec.steps()[k], rows);
+            rows.push_back(tableRow(c, a, b, r.rec.steps().size() - first, r.rec.steps().back().id));
         }
     r.rec.setStepDefaults(faceSpaceStep());
     return rows;
@@ -144,6 +148,49 @@ void tableStep(Run& r, std::vector<DecisionRecord> rows)
         if (const auto* q = std::get_if<PointsRecord>(&c)) r.rec.points(*q);
 }
 
+// A point of a projected edge back on the edge in space: 1/Ze runs linearly across the screen,
+// so the screen's fraction u along s0–s1 is t = u·z0 / ((1 − u)·z1 + u·z0) along a–b.
+Vec3 onEdgeInSpace(Vec3 a, Vec3 b, double z0, double z1, Vec2 s0, Vec2 s1, Vec2 q)
+{
+    const Vec2 d = s1 - s0;
+    const double len2 = d.x * d.x + d.y * d.y;
+    const double u = len2 > 0 ? ((q.x - s0.x) * d.x + (q.y - s0.y) * d.y) / len2 : 0;
+    const double t = u * z0 / ((1 - u) * z1 + u * z0);
+    return a + t * (b - a);
+}
+
+// The visible pieces drawn solid in the world view too, on the faces that were not cut.
+void recordVisibleInWorld(const Run& r, const std::vector<EdgePieces>& edges)
+{
+    std::vector<Vec3> world;
+    for (const EdgePieces& e : edges) {
+        const SeenFace& f = r.seen.faces[static_cast<std::size_t>(e.face)];
+        if (f.cut != NearCut::Whole) continue;
+        const auto& v = r.scene.polygons[f.polygon].vertices;
+        const std::size_t i = static_cast<std::size_t>(e.edge), j = (i + 1) % v.size();
+        for (const Piece& p : e.pieces)
+            for (Vec2 q : p) world.push_back(onEdgeInSpace(v[i], v[j], f.eye[i].z, f.eye[j].z, f.screen[i], f.screen[j], q));
+    }
+    record3(r.rec, "visible", world, Shape::Segments, Role::Result);
+}
+
+// Where a visible piece ends inside its edge: a crossing or a piercing, the cuts of the walk.
+void recordSplitPoints(Run& r, const std::vector<EdgePieces>& edges)
+{
+    PointsRecord cuts{"split_points", 2, {}, Shape::Markers, Role::Subject};
+    for (const EdgePieces& e : edges) {
+        const auto& s = r.seen.faces[static_cast<std::size_t>(e.face)].screen;
+        const Vec2 a = s[static_cast<std::size_t>(e.edge)], b = s[(static_cast<std::size_t>(e.edge) + 1) % s.size()];
+        for (const Piece& p : e.pieces)
+            for (Vec2 q : p)
+                if (manhattan(Vec3{q.x, q.y, 0}, Vec3{a.x, a.y, 0}) > 1e-9 && manhattan(Vec3{q.x, q.y, 0}, Vec3{b.x, b.y, 0}) > 1e-9) {
+                    cuts.points.emplace_back(Vec3{q.x, q.y, 0});
+                    cuts.texts.emplace_back(); // marked, not labelled: the values list them
+                }
+    }
+    if (!cuts.points.empty()) r.rec.points(std::move(cuts));
+}
+
 // Each front edge only where it is visible; the hidden parts are what is left of the dashed edges.
 void visibleStep(Run& r)
 {
@@ -156,6 +203,9 @@ void visibleStep(Run& r)
     for (const EdgePieces& e : edges) pieces += static_cast<double>(e.pieces.size());
     r.rec.scalar("visible_pieces", pieces);
     r.rec.answer("visible_pieces", {pieces});
+    if (!r.rec.tracing()) return;
+    recordVisibleInWorld(r, edges);
+    recordSplitPoints(r, edges);
 }
 
 class HiddenLinesLesson final : public LessonProgram {

@@ -28,8 +28,10 @@ PolygonScene boxScene() { return {box({-2, -1.5, 0}, {2, 1.5, 2.5}), {}}; }
 
 PolygonScene twoBoxesScene()
 {
-    PolygonScene s{box({-4, -3, 0}, {0, 0, 2.5}), {}};
-    for (Face f : box({1, 1, 0}, {3, 3, 4})) s.polygons.push_back(f);
+    // The second box behind the first as L06's eye sees it (θ = −60°, φ = 65°), taller, so that
+    // the first hides part of it.
+    PolygonScene s{box({-2, -1.5, 0}, {1, 1, 2.5}), {}};
+    for (Face f : box({-2.5, 2, 0}, {0, 4.5, 4})) s.polygons.push_back(f);
     return s;
 }
 
