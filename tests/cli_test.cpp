@@ -617,3 +617,55 @@ TEST(Cli, ControlCharactersAreShownVisibly)
                "cgstep: /no/such\\nfile.json: cannot be read: No such file or directory\n");
     expectLine({"trace", "L01", "--col\x1bour"}, "cgstep: Unknown option 'col\\x1bour'. (see cgstep --help)\n");
 }
+
+// L09 on a scene worked by hand. The eye on the Z axis (θ = −90°, φ = 0, D = d = 10) sees a
+// point as 10·(X, Y)/(10 − Z). Square 0 at z = 0 spans (−1, −1)–(1, 1) on the screen; square 1
+// at z = 5 is nearer and spans (0, 0)–(2, 2); triangle 2 at z = −1 faces away. So: 0 and 1 are
+// front, 2 back; one minimax (0, 1), inconclusive; square 0 loses edge 1 above y = 0 and edge 2
+// right of x = 0 to square 1, and every edge of square 1 shows whole.
+TEST(Cli, TraceL09GivesEveryDecisionAndTheVisiblePieces)
+{
+    const QString scene = writeTemp(QStringLiteral("l09.json"), R"({"polygons": [
+        {"vertices": [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]},
+        {"vertices": [[0, 0, 5], [1, 0, 5], [1, 1, 5], [0, 1, 5]]},
+        {"vertices": [[-1, -1, -1], [-1, 1, -1], [1, -1, -1]]}],
+        "view": {"theta": -90, "phi": 0, "D": 10, "d": 10}})");
+    const QJsonArray records =
+        traceJson({QStringLiteral("L09"), QStringLiteral("--scene"), scene})[QStringLiteral("records")].toArray();
+    QMap<int, QString> sides;
+    int minimax = 0;
+    QMap<QPair<int, int>, QJsonArray> pieces;
+    for (const QJsonValue& v : records) {
+        const QJsonObject r = v.toObject();
+        const QJsonObject in = r[QStringLiteral("inputs")].toObject();
+        if (r[QStringLiteral("test")] == QStringLiteral("backface") && r[QStringLiteral("step")] == QStringLiteral("backfaces"))
+            sides.insert(in[QStringLiteral("polygon")].toInt(), r[QStringLiteral("outcome")].toString());
+        if (r[QStringLiteral("test")] == QStringLiteral("minimax")) {
+            ++minimax;
+            EXPECT_EQ(in[QStringLiteral("a")].toInt(), 0);
+            EXPECT_EQ(in[QStringLiteral("b")].toInt(), 1);
+            EXPECT_EQ(r[QStringLiteral("outcome")].toString(), QStringLiteral("inconclusive"));
+        }
+        if (r[QStringLiteral("type")] == QStringLiteral("segment") && r[QStringLiteral("name")] == QStringLiteral("visible"))
+            pieces.insert({in[QStringLiteral("polygon")].toInt(), in[QStringLiteral("edge")].toInt()},
+                          r[QStringLiteral("pieces")].toArray());
+    }
+    EXPECT_EQ(sides, (QMap<int, QString>{{0, "front"}, {1, "front"}, {2, "back"}}));
+    EXPECT_EQ(minimax, 1);
+    ASSERT_EQ(pieces.size(), 8); // four edges of each front square, none of the back triangle
+    auto expectPieces = [&](int p, int e, std::vector<std::array<double, 4>> want) {
+        const QJsonArray got = pieces[{p, e}];
+        ASSERT_EQ(got.size(), static_cast<qsizetype>(want.size())) << p << "." << e;
+        for (std::size_t k = 0; k < want.size(); ++k) {
+            const QJsonArray a = got[static_cast<qsizetype>(k)][0].toArray(), b = got[static_cast<qsizetype>(k)][1].toArray();
+            const double xy[4] = {a[0].toDouble(), a[1].toDouble(), b[0].toDouble(), b[1].toDouble()};
+            for (int c = 0; c < 4; ++c) EXPECT_NEAR(xy[c], want[k][static_cast<std::size_t>(c)], 1e-9) << p << "." << e;
+        }
+    };
+    expectPieces(0, 0, {{-1, -1, 1, -1}});
+    expectPieces(0, 1, {{1, -1, 1, 0}});
+    expectPieces(0, 2, {{0, 1, -1, 1}});
+    expectPieces(0, 3, {{-1, 1, -1, -1}});
+    expectPieces(1, 0, {{0, 0, 2, 0}});
+    expectPieces(1, 2, {{2, 2, 0, 2}});
+}
