@@ -244,7 +244,9 @@ void PlaneView::fit()
     layouts.push_back(column ? col : row);
     for (const Layout& l : layouts) {
         scale_ = l.scale;
-        legendWidth_ = &l == &layouts.back() && !column ? W - 2 * kMargin : 0;
+        // The last layout keeps a strip free for the legend at the top or the left: it goes there.
+        legendReserved_ = &l == &layouts.back();
+        legendWidth_ = legendReserved_ && !column ? W - 2 * kMargin : 0;
         const QSizeF legend = legendWidth_ > 0 ? f.legendWide : f.legend;
         const QPointF mid = l.area.center() - QPointF(W / 2, H / 2); // the area's centre off the widget's
         centre_ = b.center() - QPointF(mid.x() / scale_, (options_.yDown ? mid.y() : -mid.y()) / scale_);
@@ -318,6 +320,7 @@ QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
         sample(d.rec, world);
         for (const QPointF& w : world) pts.push_back(toScreen(w));
     }
+    if (legendReserved_) return legendCorners(W, H, size)[0]; // the strip the fit left for it
     QRectF best;
     int fewest = -1;
     for (const QRectF& box : legendCorners(W, H, size)) {

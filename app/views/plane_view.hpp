@@ -112,6 +112,7 @@ private:
     };
     std::vector<GridText> gridTexts_; // the numbers and names of the last paint's grid
     double legendWidth_ = 0; // the width the legend may take in columns; 0 for one column
+    bool legendReserved_ = false; // the fit left a strip at the top or the left for the legend
     QList<TextBox> texts_;
 };
 
