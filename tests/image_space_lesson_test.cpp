@@ -67,7 +67,7 @@ TEST(ImageSpaceLesson, ThePixelShowsItsNearestCandidate)
         }
     EXPECT_EQ(candidates, 2) << "the two squares overlap at the frame's centre";
     EXPECT_EQ(inFront, 1);
-    EXPECT_EQ(test::findRecord<ScalarRecord>(*probe, "winner_face")->value, 2) << "the nearer square";
+    EXPECT_EQ(test::findRecord<ScalarRecord>(*probe, "winner_face")->value, 1) << "the nearer square, face 1 counted from 0";
 }
 
 } // namespace cg

@@ -408,9 +408,17 @@ void PlaneView::drawGrid(QPainter& p, LabelLayout& labels)
     axisFont.setItalic(true);
     axisFont.setBold(true);
     const QFontMetricsF afm(axisFont);
+    // Not over a picture (L10's frames): a number there would hide its pixels. One astride the
+    // picture's edge (±S on its border) stays.
+    const double inset = fm.height() * 0.6;
+    auto overPicture = [&](const QRectF& r) {
+        return std::any_of(images_.begin(), images_.end(), [&](const cg::ImageRecord& i) {
+            return r.intersects(onScreen(i.at).adjusted(inset, inset, -inset, -inset));
+        });
+    };
     auto fixedText = [&](std::initializer_list<QRectF> places, const QString& t, const QFont& f) {
         for (const QRectF& r : places)
-            if (labels.isFree(r)) {
+            if (labels.isFree(r) && !overPicture(r)) {
                 labels.fixed(r, t);
                 gridTexts_.push_back({r, t, f});
                 return;

@@ -61,36 +61,64 @@ void piecesRecord(Recorder& rec, const std::string& name, const std::vector<Piec
     if (!pts.empty()) rec.points(name, pts, Shape::Segments, role); // nothing yet: no legend entry
 }
 
+// The arrays are drawn under the screen in a box of their own, column under column, at the
+// picture's scale: on the picture they would lie under the lines drawn so far, which they are
+// made of. The box spans the lines' heights only, from `low` to `high`.
+struct ArraysBox {
+    double low = 0, high = 0, shift = 0; // a y of the screen is drawn at y − shift
+};
+
+ArraysBox arraysBox(const SeenLines& s, double S)
+{
+    ArraysBox b{1e300, -1e300, 0};
+    for (const MaskLine& l : s.screen) b.low = std::min({b.low, l.a.y, l.b.y}), b.high = std::max({b.high, l.a.y, l.b.y});
+    if (b.low > b.high) b.low = -S, b.high = S;
+    b.low = std::max(b.low, -S) - 0.1 * S;
+    b.high = std::min(b.high, S) + 0.1 * S;
+    b.shift = b.high + 1.15 * S; // its top 0.15·S under the screen's edge
+    return b;
+}
+
 // One array as steps: a flat piece over each column drawn in, risers between neighbours.
 void arrayRecord(Recorder& rec, const std::string& name, const std::vector<double>& y, const Horizon& h,
-                 const Columns& cols)
+                 const Columns& cols, double dy)
 {
     std::vector<Vec2> pts;
     for (int c = 0; c < cols.count; ++c) {
         if (!h.drawn(c)) continue;
-        const double x0 = cols.xmin + c * cols.width(), x1 = x0 + cols.width(), yc = y[static_cast<std::size_t>(c)];
+        const double x0 = cols.xmin + c * cols.width(), x1 = x0 + cols.width(), yc = y[static_cast<std::size_t>(c)] - dy;
         pts.insert(pts.end(), {{x0, yc}, {x1, yc}});
-        if (c + 1 < cols.count && h.drawn(c + 1)) pts.insert(pts.end(), {{x1, yc}, {x1, y[static_cast<std::size_t>(c + 1)]}});
+        if (c + 1 < cols.count && h.drawn(c + 1)) pts.insert(pts.end(), {{x1, yc}, {x1, y[static_cast<std::size_t>(c + 1)] - dy}});
     }
-    if (!pts.empty()) rec.points(name, pts, Shape::Segments, Role::Reference);
+    if (!pts.empty()) rec.points(name, pts, Shape::Segments, Role::Result);
 }
 
 // What the arrays mask: in each column the span from Ymin to Ymax, as a bar at its centre.
-void bandRecord(Recorder& rec, const Horizon& h, const Columns& cols)
+void bandRecord(Recorder& rec, const Horizon& h, const Columns& cols, double dy)
 {
     std::vector<Vec2> pts;
     for (int c = 0; c < cols.count; ++c)
         if (h.drawn(c) && h.ymin[static_cast<std::size_t>(c)] < h.ymax[static_cast<std::size_t>(c)])
-            pts.insert(pts.end(), {{cols.centre(c), h.ymin[static_cast<std::size_t>(c)]}, {cols.centre(c), h.ymax[static_cast<std::size_t>(c)]}});
+            pts.insert(pts.end(), {{cols.centre(c), h.ymin[static_cast<std::size_t>(c)] - dy},
+                                   {cols.centre(c), h.ymax[static_cast<std::size_t>(c)] - dy}});
     if (!pts.empty()) rec.points("masked_band", pts, Shape::Segments, Role::Reference);
 }
 
-// The two arrays and the span between them.
-void horizonRecords(Recorder& rec, const Horizon& h, const Columns& cols)
+// The two arrays and the span between them, in their box under the screen.
+void horizonRecords(Recorder& rec, const Horizon& h, const Columns& cols, double S, const ArraysBox& box)
 {
-    arrayRecord(rec, "ymin", h.ymin, h, cols);
-    arrayRecord(rec, "ymax", h.ymax, h, cols);
-    bandRecord(rec, h, cols);
+    const double dy = box.shift;
+    rec.points("arrays_edge", corners({-S, box.low - dy, S, box.high - dy}), Shape::Polygon, Role::Reference);
+    bandRecord(rec, h, cols, dy);
+    arrayRecord(rec, "ymin", h.ymin, h, cols, dy);
+    arrayRecord(rec, "ymax", h.ymax, h, cols, dy);
+}
+
+// The masking steps fit the screen and the arrays' square under it, a frame of their own.
+void fitArrays(Recorder& rec)
+{
+    rec.options().frame = "masking";
+    rec.options().fit = {"screen_edge", "arrays_edge"};
 }
 
 struct Run {
@@ -112,6 +140,7 @@ void frameRecords(Run& r)
 void maskLineSteps(Run& r, const SeenLines& s, const std::vector<std::size_t>& order)
 {
     Masking m(r.cols);
+    const ArraysBox box = arraysBox(s, r.eye.S);
     std::vector<Piece> drawn, hidden;
     r.rec.beginGroup("masking");
     for (std::size_t k = 0; k < order.size(); ++k) {
@@ -119,11 +148,13 @@ void maskLineSteps(Run& r, const SeenLines& s, const std::vector<std::size_t>& o
         r.rec.beginStep("mask_line_" + std::to_string(k + 1), "mask_line",
                         {{"line", std::to_string(k + 1)}, {"lines", std::to_string(order.size())}});
         frameRecords(r);
-        horizonRecords(r.rec, m.horizon(), r.cols);
+        fitArrays(r.rec);
+        horizonRecords(r.rec, m.horizon(), r.cols, r.eye.S, box);
         piecesRecord(r.rec, "drawn", drawn, Role::Result);
         const MaskedLine out = m.draw(s.screen[i], r.rec.tracer());
+        // Both parts bold: the hidden one, what the step is about, dashed (the second subject).
         piecesRecord(r.rec, "this_visible", out.visible, Role::Subject);
-        piecesRecord(r.rec, "this_hidden", out.hidden, Role::Discarded);
+        piecesRecord(r.rec, "this_hidden", out.hidden, Role::Subject);
         std::vector<Segment3> done, later;
         for (std::size_t j = 0; j < order.size(); ++j)
             if (j != k) (j < k ? done : later).push_back(s.world[order[j]]);
@@ -138,7 +169,8 @@ void maskLineSteps(Run& r, const SeenLines& s, const std::vector<std::size_t>& o
     r.rec.endGroup();
     r.rec.beginStep("mask_result");
     frameRecords(r);
-    horizonRecords(r.rec, m.horizon(), r.cols);
+    fitArrays(r.rec);
+    horizonRecords(r.rec, m.horizon(), r.cols, r.eye.S, box);
     piecesRecord(r.rec, "drawn", drawn, Role::Result);
     piecesRecord(r.rec, "hidden_parts", hidden, Role::Discarded);
     record3(r.rec, "lines_3d", flatten(s.world), Shape::Segments, Role::Result);
@@ -170,7 +202,7 @@ void endNames(Run& r, const SeenLines& s)
 }
 
 // The lines of one wall (AB: scene lines 0–2, DE: 3–5), on the screen and in the world.
-void wallRecords(Run& r, const SeenLines& s, bool ab, const std::string& name, Role role)
+void wallRecords(Run& r, const SeenLines& s, bool ab, const std::string& name, Role role, bool onScreen = true)
 {
     std::vector<Segment3> world;
     std::vector<Vec2> screen;
@@ -180,7 +212,7 @@ void wallRecords(Run& r, const SeenLines& s, bool ab, const std::string& name, R
             screen.insert(screen.end(), {s.screen[k].a, s.screen[k].b});
         }
     record3(r.rec, name, flatten(world), Shape::Segments, role);
-    r.rec.points(name, screen, Shape::Segments, role);
+    if (onScreen) r.rec.points(name, screen, Shape::Segments, role);
 }
 
 // Fig 2.22: the two walls' depth ranges overlap.
@@ -209,7 +241,7 @@ void overlapStep(Run& r, const SeenLines& s)
 }
 
 // One whole-line order against the per-column answer: what it draws wrong.
-void sortedStep(Run& r, const SeenLines& s, SortKey key, const char* id, const char* keyId)
+void sortedStep(Run& r, const SeenLines& s, SortKey key, const char* id)
 {
     const std::vector<std::size_t> order = frontToBackOrder(s.screen, key);
     std::vector<MaskLine> sortedLines;
@@ -225,15 +257,16 @@ void sortedStep(Run& r, const SeenLines& s, SortKey key, const char* id, const c
         for (std::size_t c = 0; c < sorted[k].hiddenSamples.size() && c < right[i].hiddenSamples.size(); ++c)
             wrongColumns += sorted[k].hiddenSamples[c] != right[i].hiddenSamples[c];
     }
-    r.rec.beginStep(id, "sorted_order");
+    // One kind per key, so that each has its own title and text. On the screen: the right picture
+    // thin and grey under the sorted order's, and bold where they differ; the walls in the world.
+    r.rec.beginStep(id, id);
     frameRecords(r);
-    wallRecords(r, s, true, "wall_ab", Role::Ghost);
-    wallRecords(r, s, false, "wall_de", Role::Ghost);
+    wallRecords(r, s, true, "wall_ab", Role::Ghost, false);
+    wallRecords(r, s, false, "wall_de", Role::Ghost, false);
     endNames(r, s);
-    piecesRecord(r.rec, "right_picture", truth, Role::Ghost);
+    piecesRecord(r.rec, "right_picture", truth, Role::Reference);
     piecesRecord(r.rec, "sorted_picture", shown, Role::Result);
     piecesRecord(r.rec, "wrong_parts", wrong, Role::Subject);
-    r.rec.decision("sort_by", {}, keyId);
     r.rec.scalar("wrong_columns", wrongColumns);
     r.rec.answer("wrong_columns", {static_cast<double>(wrongColumns)});
     r.rec.decision("order_gives", {{"wrong_columns", static_cast<double>(wrongColumns)}},
@@ -246,9 +279,9 @@ void maskingSteps(Run& r)
     maskLineSteps(r, profiles, frontToBackOrder(profiles.screen, SortKey::Nearest));
     const SeenLines walls = seeLines(crossingWalls(), r.eye);
     overlapStep(r, walls);
-    sortedStep(r, walls, SortKey::Nearest, "sorted_nearest", "nearest");
-    sortedStep(r, walls, SortKey::Farthest, "sorted_farthest", "farthest");
-    sortedStep(r, walls, SortKey::Middle, "sorted_middle", "middle");
+    sortedStep(r, walls, SortKey::Nearest, "sorted_nearest");
+    sortedStep(r, walls, SortKey::Farthest, "sorted_farthest");
+    sortedStep(r, walls, SortKey::Middle, "sorted_middle");
 }
 
 // What the image steps share: the kept faces, the frame, and the grey scale of the buffer.
@@ -296,7 +329,8 @@ void imageRecord(Pixels& px, const std::string& name, std::vector<std::uint32_t>
 }
 
 // The options and frames every image step has: the plane, both squares fitted, so steps hold still.
-void imageStep(Pixels& px, std::string id, std::string kind = {}, std::vector<std::pair<std::string, std::string>> vars = {})
+void imageStep(Pixels& px, std::string id, std::string kind = {}, std::vector<std::pair<std::string, std::string>> vars = {},
+               bool greyScale = true)
 {
     px.rec.beginStep(std::move(id), std::move(kind), std::move(vars));
     StepOptions& o = px.rec.options();
@@ -305,6 +339,7 @@ void imageStep(Pixels& px, std::string id, std::string kind = {}, std::vector<st
     o.fit = {"screen_edge", "depth_edge"};
     recordScreenEdge(px.rec, px.spec.S);
     px.rec.points("depth_edge", corners(px.depthAt), Shape::Polygon, Role::Reference);
+    if (!greyScale) return; // the compare step's right square is a second frame, not the buffer
     px.rec.scalar("zprime_near", px.zlo, "min(Z\u2032)");
     px.rec.scalar("zprime_far", px.zhi, "max(Z\u2032)");
 }
@@ -335,10 +370,11 @@ void fillSteps(Pixels& px)
         std::vector<double> inverse;
         const FaceFrame f = zbufferFrame(std::span<const Face>(px.faces).first(k + 1), px.spec, &inverse);
         imageStep(px, "fill_face_" + std::to_string(k + 1), "fill_face",
-                  {{"face", std::to_string(px.polygon[k] + 1)}, {"faces", std::to_string(px.faces.size())}});
+                  {{"face", std::to_string(px.polygon[k])}, {"order", std::to_string(k + 1)},
+                   {"faces", std::to_string(px.faces.size())}});
         imageRecord(px, "colour_frame", colours(px, f), px.colourAt);
         imageRecord(px, "depth_frame", greys(px, inverse), px.depthAt);
-        px.rec.points("faces_before", outlineEdges(px, 0, k), Shape::Segments, Role::Ghost);
+        if (k > 0) px.rec.points("faces_before", outlineEdges(px, 0, k), Shape::Segments, Role::Ghost); // none: no entry
         px.rec.points("face_outline", px.seen.faces[px.polygon[k]].screen, Shape::Polygon, Role::Subject);
         px.rec.scalar("pixels_covered", pixelsCovered(px, px.faces[k]));
         px.rec.scalar("pixels_taken", static_cast<double>(std::count(f.begin(), f.end(), static_cast<int>(k))));
@@ -373,7 +409,7 @@ void probeStep(Pixels& px, const FaceFrame& frame, const std::vector<double>& in
         if (const auto inv = inverseDepthAt(px.faces[k], centre, px.spec.d)) {
             covering.push_back(k);
             px.rec.decision("candidate",
-                            {{"face", static_cast<std::int64_t>(px.polygon[k] + 1)}, {"zprime", zPrimeOf(px, *inv)}},
+                            {{"face", static_cast<std::int64_t>(px.polygon[k])}, {"zprime", zPrimeOf(px, *inv)}},
                             static_cast<int>(k) == shown ? "in_front" : "behind");
         }
     std::vector<Vec2> edges;
@@ -382,18 +418,28 @@ void probeStep(Pixels& px, const FaceFrame& frame, const std::vector<double>& in
         edges.insert(edges.end(), e.begin(), e.end());
     }
     px.rec.points("candidate_faces", edges, Shape::Segments, Role::Ghost);
+    // A pixel of a 64-pixel frame is a few screen pixels wide: its row and column, from the
+    // frames' edges up to it, find it; its name stands above each frame, off the pictures.
+    const double dx = px.depthAt.xmin - px.colourAt.xmin, half = px.spec.S / px.spec.width;
+    std::vector<Vec2> guides;
+    for (double shift : {0.0, dx})
+        guides.insert(guides.end(), {{centre.x + shift, px.spec.S}, {centre.x + shift, centre.y + 3 * half},
+                                     {-px.spec.S + shift, centre.y}, {centre.x + shift - 3 * half, centre.y}});
+    px.rec.points("probe_guides", guides, Shape::Segments, Role::Reference);
     px.rec.points("probe_pixel", pixelSquares(px, centre), Shape::Polygons, Role::Subject, 4);
-    // A pixel of a 64-pixel frame is a few screen pixels wide: a marker finds it.
-    const double dx = px.depthAt.xmin - px.colourAt.xmin;
-    PointsRecord mark{"probe_mark", 2, {Vec3{centre.x, centre.y, 0}, Vec3{centre.x + dx, centre.y, 0}}, Shape::Markers,
-                      Role::Subject};
+    PointsRecord mark{"probe_mark", 2, {Vec3{centre.x, 1.1 * px.spec.S, 0}, Vec3{centre.x + dx, 1.1 * px.spec.S, 0}},
+                      Shape::Labels, Role::Subject};
     const std::string at = "(" + std::to_string(column) + ", " + std::to_string(row) + ")";
     mark.texts = {at, at};
     if (px.rec.tracing()) px.rec.points(std::move(mark));
-    const double face = shown < 0 ? 0.0 : static_cast<double>(px.polygon[static_cast<std::size_t>(shown)] + 1);
-    px.rec.decision("pixel_shows",
-                    {{"column", std::int64_t{column}}, {"row", std::int64_t{row}}, {"face", static_cast<std::int64_t>(face)}},
-                    shown < 0 ? "background" : "face_shown");
+    // Faces are numbered from 0, as the scene lists them; no face: −1 in the answer.
+    const double face = shown < 0 ? -1.0 : static_cast<double>(px.polygon[static_cast<std::size_t>(shown)]);
+    if (shown < 0)
+        px.rec.decision("pixel_empty", {{"column", std::int64_t{column}}, {"row", std::int64_t{row}}}, "background");
+    else
+        px.rec.decision("pixel_shows",
+                        {{"column", std::int64_t{column}}, {"row", std::int64_t{row}}, {"face", static_cast<std::int64_t>(face)}},
+                        "face_shown");
     px.rec.scalar("probe_x", centre.x, "\u2212S + (c + \u00bd) \u00b7 2S / W");
     px.rec.scalar("probe_y", centre.y, "S \u2212 (r + \u00bd) \u00b7 2S / W");
     px.rec.scalar("candidates", static_cast<double>(covering.size()));
@@ -416,10 +462,10 @@ void compareStep(Pixels& px, const FaceFrame& zbuffer)
             const Vec2 q = px.spec.pixelCentre(c, r);
             marks.insert(marks.end(), {q, {q.x + dx, q.y}});
         }
-    imageStep(px, "compare");
+    imageStep(px, "compare", {}, {}, false);
     imageRecord(px, "zbuffer_frame", colours(px, zbuffer), px.colourAt);
     imageRecord(px, "raycast_frame", colours(px, reference), px.depthAt);
-    px.rec.points("differing_pixels", marks, Shape::Markers, Role::Subject);
+    if (!marks.empty()) px.rec.points("differing_pixels", marks, Shape::Markers, Role::Subject); // none: no entry
     px.rec.scalar("pixel_count", static_cast<double>(zbuffer.size()), "W \u00b7 W");
     px.rec.scalar("differing", differing);
     px.rec.answer("differing", {static_cast<double>(differing)});
@@ -480,7 +526,8 @@ public:
 
     std::vector<std::string> stepKinds() const override
     {
-        return {"mask_line", "mask_result", "overlap_scene", "sorted_order", "fill_face", "probe", "compare"};
+        return {"mask_line",      "mask_result", "overlap_scene", "sorted_nearest", "sorted_farthest",
+                "sorted_middle", "fill_face",   "probe",         "compare"};
     }
 
     Scene defaultScene() const override { return PolygonScene{}; }
