@@ -193,6 +193,7 @@ TEST_F(Window, AClickOnTheFramePicksTheProbePixel)
     // buffer, 2.25·S = 4.5 to the right, picks the same pixel.
     go(QStringLiteral("L10"), QStringLiteral("probe"));
     LessonSession* s = window->session();
+    s->setParam(QStringLiteral("S"), 2);
     PlaneView* plane = window->planeView();
     for (auto [x, y, column, row] : {std::tuple{-1.97, 1.97, 0, 0}, {0.53, -0.03, 40, 32}, {5.03, -0.03, 40, 32}}) {
         QTest::mouseClick(plane, Qt::LeftButton, {}, screenOf(x, y));

@@ -512,9 +512,9 @@ public:
         static const std::vector<ParamSpec> specs = {
             {"theta", ParamKind::Angle, -360, 360, -60, 5},
             {"phi", ParamKind::Angle, 0, 180, 65, 5},
-            {"D", ParamKind::Real, 0.5, 100, 20, 0.5},
+            {"D", ParamKind::Real, 0.5, 100, 12, 0.5},
             {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
-            {"S", ParamKind::Real, 0.1, 50, 2, 0.1},
+            {"S", ParamKind::Real, 0.1, 50, 1.5, 0.1},
             {"model", ParamKind::Choice, 0, 3, 0, 1, {"squares", "two_boxes", "piercing", "box"}},
             {"columns", ParamKind::Integer, 4, 640, 64, 1},
             {"size", ParamKind::Integer, 8, 128, 64, 8},
