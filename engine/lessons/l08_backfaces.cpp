@@ -19,7 +19,11 @@ namespace {
 // "nx·lx + ny·ly + nz·lz" with the numbers, a negative factor in brackets.
 std::string dotFormula(Vec3 a, Vec3 b)
 {
-    auto f = [](double v) { return v < 0 ? "(" + formulaNumber(v) + ")" : formulaNumber(v); };
+    auto f = [](double v) {
+        std::string s = formulaNumber(v);
+        if (v < 0) s.insert(0, 1, '(').push_back(')');
+        return s;
+    };
     return f(a.x) + "\u00b7" + f(b.x) + " + " + f(a.y) + "\u00b7" + f(b.y) + " + " + f(a.z) + "\u00b7" + f(b.z);
 }
 
