@@ -103,7 +103,9 @@ TEST(Frame, ALessonsModelSeenByItsEye)
     const QImage r = lessonFrame(lesson, lesson.defaultScene(), p, {64, 48}, FrameMethod::Raycast);
     ASSERT_EQ(z.size(), QSize(64, 48));
     std::vector<QRgb> colours;
-    for (const cg::Face& f : cg::builtInModel("box")->polygons) colours.push_back(f.rgb);
+    const auto box = cg::builtInModel("box"); // kept: a range-for over a temporary's member dangles
+    ASSERT_TRUE(box);
+    for (const cg::Face& f : box->polygons) colours.push_back(f.rgb);
     EXPECT_NE(std::find(colours.begin(), colours.end(), rgbAt(z, 32, 24)), colours.end());
     EXPECT_EQ(rgbAt(z, 0, 0), 0u);
     EXPECT_EQ(rgbAt(z, 63, 47), 0u);
