@@ -408,6 +408,10 @@
         <extracomment>View menu: the layout for a projector (F5): the drawing large, text and values beside it.</extracomment>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1: view.%2 = %3 is out of the lesson&apos;s range</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>

@@ -409,6 +409,10 @@
         <extracomment>View menu: the layout for a projector (F5): the drawing large, text and values beside it.</extracomment>
         <translation>มุมมองสำหรับการบรรยาย (&amp;P)</translation>
     </message>
+    <message>
+        <source>%1: view.%2 = %3 is out of the lesson&apos;s range</source>
+        <translation>%1: ค่า view.%2 = %3 อยู่นอกช่วงที่บทเรียนนี้รับได้</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
