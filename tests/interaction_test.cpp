@@ -229,3 +229,32 @@ TEST_F(Window, ARowOfTheDecisionTableGoesToItsStep)
 }
 
 } // namespace cgstep
+
+namespace cgstep {
+
+// A polygon scene's own view becomes the lesson's parameters when it is opened; a view the
+// lesson's controls cannot show is refused by name, and nothing changes.
+TEST_F(Window, OpeningAPolygonSceneTakesItsView)
+{
+    go(QStringLiteral("L09"), QStringLiteral("scene"));
+    LessonSession* s = window->session();
+    QTemporaryDir dir;
+    auto write = [&](const QString& name, const QByteArray& view) {
+        const QString path = dir.filePath(name);
+        QFile f(path);
+        EXPECT_TRUE(f.open(QIODevice::WriteOnly));
+        f.write("{\"polygons\": [{\"vertices\": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}], \"view\": " + view + "}");
+        return path;
+    };
+    EXPECT_TRUE(window->loadScene(write(QStringLiteral("good.json"), "{\"theta\": 30, \"D\": 8}")).isEmpty());
+    EXPECT_EQ(s->param(QStringLiteral("theta")), 30);
+    EXPECT_EQ(s->param(QStringLiteral("D")), 8);
+    EXPECT_EQ(std::get<cg::PolygonScene>(s->scene()).polygons.size(), 1u);
+    const cg::Scene before = s->scene();
+    const QString error = window->loadScene(write(QStringLiteral("far.json"), "{\"theta\": 30, \"D\": 1000}"));
+    EXPECT_EQ(error.toStdString(), "far.json: view.D = 1000 is out of the lesson's range");
+    EXPECT_EQ(s->param(QStringLiteral("D")), 8);
+    EXPECT_TRUE(s->scene() == before);
+}
+
+} // namespace cgstep
