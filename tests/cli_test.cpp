@@ -669,3 +669,21 @@ TEST(Cli, TraceL09GivesEveryDecisionAndTheVisiblePieces)
     expectPieces(1, 0, {{0, 0, 2, 0}});
     expectPieces(1, 2, {{2, 2, 0, 2}});
 }
+
+// A scene's own view goes under --set: D comes from the file, θ from the command line; a view
+// past a lesson's range is refused in one line.
+TEST(Cli, TheScenesViewGoesUnderSet)
+{
+    const QString scene = writeTemp(QStringLiteral("view.json"),
+                                    R"({"polygons": [{"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}],
+                                        "view": {"theta": 30, "D": 8}})");
+    const QJsonObject params = traceJson({QStringLiteral("L08"), QStringLiteral("--scene"), scene, QStringLiteral("--set"),
+                                          QStringLiteral("theta=10")})[QStringLiteral("params")]
+                                   .toObject();
+    EXPECT_EQ(params[QStringLiteral("theta")].toDouble(), 10);
+    EXPECT_EQ(params[QStringLiteral("D")].toDouble(), 8);
+    const QString far = writeTemp(QStringLiteral("far.json"),
+                                  R"({"polygons": [{"vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]]}], "view": {"D": 1000}})");
+    expectRefused({QStringLiteral("trace"), QStringLiteral("L08"), QStringLiteral("--scene"), far},
+                  {QStringLiteral("view"), QStringLiteral("D"), QStringLiteral("1000")});
+}
