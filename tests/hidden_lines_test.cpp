@@ -129,25 +129,8 @@ TEST(HiddenLines, AWallThroughAFloorSplitsTheFloorsEdgesWhereItPierces)
 
 namespace {
 
-// Strictly inside a counter-clockwise convex polygon.
-bool strictlyInside(std::span<const Vec3> poly, Vec2 p)
-{
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const Vec3 a = poly[i], b = poly[(i + 1) % poly.size()];
-        if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) <= 0) return false;
-    }
-    return true;
-}
-
-// Z′ of the face's plane at p, by Cramer's rule on its first three vertices.
-double planeZ(const Face& f, Vec2 p)
-{
-    const Vec3 a = f.vertices[0], b = f.vertices[1], c = f.vertices[2];
-    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-    const double s = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
-    const double t = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
-    return a.z + s * (b.z - a.z) + t * (c.z - a.z);
-}
+using test::planeZ;
+using test::strictlyInside;
 
 // The reference: a point of face f's edge is hidden when some other face holds it strictly and
 // is nearer along the ray through it (its Z′ smaller there).

@@ -206,26 +206,8 @@ double separation(std::span<const Vec3> a, std::span<const Vec3> b)
     return best;
 }
 
-// Strictly inside a counter-clockwise convex polygon, by a margin.
-bool strictlyInside(std::span<const Vec3> poly, Vec2 p, double margin)
-{
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-        const Vec3 a = poly[i], b = poly[(i + 1) % poly.size()];
-        if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) <= margin * std::hypot(b.x - a.x, b.y - a.y))
-            return false;
-    }
-    return true;
-}
-
-// Z′ of the face's plane at p, by Cramer's rule on its first three vertices.
-double planeZ(const Face& f, Vec2 p)
-{
-    const Vec3 a = f.vertices[0], b = f.vertices[1], c = f.vertices[2];
-    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-    const double s = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
-    const double t = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
-    return a.z + s * (b.z - a.z) + t * (c.z - a.z);
-}
+using test::planeZ;
+using test::strictlyInside;
 
 } // namespace
 

@@ -82,6 +82,22 @@ void recordFaces(Recorder& rec, const PolygonScene& scene, const SeenScene& seen
     }
 }
 
+void recordFaceScene(Recorder& rec, const PolygonScene& scene, const SeenScene& seen, const FaceRoles& roles)
+{
+    recordWorldAxes(rec, 2);
+    recordScreenEdge(rec, seen.eye.S);
+    record3(rec, "eye_position", {eyeFrame(seen.v).at}, Shape::Markers, Role::Reference, {"E"});
+    recordFaces(rec, scene, seen, roles);
+}
+
+void everyEdgeStep(Recorder& rec, const PolygonScene& scene, const SeenScene& seen)
+{
+    rec.beginStep("scene");
+    rec.scalar("face_count", static_cast<double>(scene.polygons.size()));
+    recordFaceScene(rec, scene, seen, FaceRoles(scene.polygons.size(), Role::Result));
+    recordFaceNumbers(rec, scene, seen);
+}
+
 void recordFaceNumbers(Recorder& rec, const PolygonScene& scene, const SeenScene& seen)
 {
     if (!rec.tracing()) return;
@@ -163,9 +179,7 @@ void nearPlaneStep(Recorder& rec, const PolygonScene& scene, const SeenScene& se
                      f.cut == NearCut::Cut ? "cut" : "behind");
         roles[f.polygon] = f.cut == NearCut::Cut ? Role::Result : Role::Discarded;
     }
-    recordWorldAxes(rec, 2);
-    recordScreenEdge(rec, seen.eye.S);
-    recordFaces(rec, scene, seen, roles);
+    recordFaceScene(rec, scene, seen, roles);
 }
 
 } // namespace cg

@@ -24,6 +24,14 @@ StepOptions faceSpaceStep();
 // back_faces and removed_faces.
 void recordFaces(Recorder& rec, const PolygonScene& scene, const SeenScene& seen, const FaceRoles& roles);
 
+// What every step of L08 and L09 draws: the world's axes, the screen's edge, the eye and the
+// faces by role.
+void recordFaceScene(Recorder& rec, const PolygonScene& scene, const SeenScene& seen, const FaceRoles& roles);
+
+// The first step of L08 and L09: the scene as it is, every edge drawn (figs 3.2, 2.16), each face
+// numbered. Which of them should not be seen?
+void everyEdgeStep(Recorder& rec, const PolygonScene& scene, const SeenScene& seen);
+
 // The face numbers at the faces' centres, in both views.
 void recordFaceNumbers(Recorder& rec, const PolygonScene& scene, const SeenScene& seen);
 

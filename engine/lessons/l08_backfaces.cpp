@@ -50,23 +50,8 @@ struct Run {
         if (subject >= 0) out[static_cast<std::size_t>(subject)] = Role::Subject;
         return out;
     }
-    void common(const FaceRoles& roles) const
-    {
-        recordWorldAxes(rec, 2);
-        recordScreenEdge(rec, seen.eye.S);
-        record3(rec, "eye_position", {f.at}, Shape::Markers, Role::Reference, {"E"});
-        recordFaces(rec, scene, seen, roles);
-    }
+    void common(const FaceRoles& roles) const { recordFaceScene(rec, scene, seen, roles); }
 };
-
-// The scene as it is, every edge drawn (fig 3.2): which of them should not be seen?
-void sceneStep(Run& r)
-{
-    r.rec.beginStep("scene");
-    r.rec.scalar("face_count", static_cast<double>(r.scene.polygons.size()));
-    r.common(FaceRoles(r.scene.polygons.size(), Role::Result));
-    recordFaceNumbers(r.rec, r.scene, r.seen);
-}
 
 // u, v, n = u × v on the face, l from the eye to its first vertex, and the sign of n · l.
 void faceStep(Run& r, std::size_t i)
@@ -127,7 +112,7 @@ public:
     {
         rec.setStepDefaults(faceSpaceStep());
         Run r(rec, sceneToShow(scene, *this, p), viewerOf(p));
-        sceneStep(r);
+        everyEdgeStep(rec, r.scene, r.seen);
         nearPlaneStep(rec, r.scene, r.seen);
         for (std::size_t i = 0; i < r.scene.polygons.size(); ++i)
             if (r.seen.faces[i].cut != NearCut::Behind) faceStep(r, i);

@@ -47,23 +47,8 @@ struct Run {
         for (const Face& face : onScreen) screen.push_back(face.vertices.size() >= 3 ? screenFaceOf(face) : ScreenFace{});
     }
     bool isFront(std::size_t i) const { return std::find(front.begin(), front.end(), static_cast<int>(i)) != front.end(); }
-    void common(const FaceRoles& roles) const
-    {
-        recordWorldAxes(rec, 2);
-        recordScreenEdge(rec, seen.eye.S);
-        record3(rec, "eye_position", {f.at}, Shape::Markers, Role::Reference, {"E"});
-        recordFaces(rec, scene, seen, roles);
-    }
+    void common(const FaceRoles& roles) const { recordFaceScene(rec, scene, seen, roles); }
 };
-
-// Every edge drawn (fig 2.16): which parts should not be seen?
-void sceneStep(Run& r)
-{
-    r.rec.beginStep("scene");
-    r.rec.scalar("face_count", static_cast<double>(r.scene.polygons.size()));
-    r.common(FaceRoles(r.scene.polygons.size(), Role::Result));
-    recordFaceNumbers(r.rec, r.scene, r.seen);
-}
 
 // L08's test on every face at once: the back faces go and hide nothing afterwards.
 void backfacesStep(Run& r)
@@ -235,7 +220,7 @@ public:
     {
         rec.setStepDefaults(faceSpaceStep());
         Run r(rec, sceneToShow(scene, *this, p), viewerOf(p));
-        sceneStep(r);
+        everyEdgeStep(rec, r.scene, r.seen);
         nearPlaneStep(rec, r.scene, r.seen);
         backfacesStep(r);
         std::vector<DecisionRecord> rows = pairSteps(r);

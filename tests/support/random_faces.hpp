@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace cg::test {
@@ -46,6 +47,28 @@ inline Face randomConvexFace(std::mt19937& rng, int n, const RandomFaceSpec& s =
         f.vertices.push_back({x, y, z0 + gx * (x - cx) + gy * (y - cy)});
     }
     return f;
+}
+
+// The references the L09 property tests measure by, written apart from the engine's tests:
+// strictly inside a counter-clockwise convex polygon (by `margin`, in units of length), and Z′
+// of a face's plane at p by Cramer's rule on its first three vertices.
+inline bool strictlyInside(std::span<const Vec3> poly, Vec2 p, double margin = 0)
+{
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec3 a = poly[i], b = poly[(i + 1) % poly.size()];
+        if ((b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x) <= margin * std::hypot(b.x - a.x, b.y - a.y))
+            return false;
+    }
+    return true;
+}
+
+inline double planeZ(const Face& f, Vec2 p)
+{
+    const Vec3 a = f.vertices[0], b = f.vertices[1], c = f.vertices[2];
+    const double det = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    const double s = ((p.x - a.x) * (c.y - a.y) - (c.x - a.x) * (p.y - a.y)) / det;
+    const double t = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / det;
+    return a.z + s * (b.z - a.z) + t * (c.z - a.z);
 }
 
 } // namespace cg::test
