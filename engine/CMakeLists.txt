@@ -15,6 +15,7 @@ add_library(cgstep_engine STATIC
   algorithms/pair_chain.cpp
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
+  algorithms/shading.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp
