@@ -16,6 +16,7 @@ add_library(cgstep_engine STATIC
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
   algorithms/shading.cpp
+  algorithms/sphere_image.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp

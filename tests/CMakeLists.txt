@@ -26,6 +26,7 @@ add_executable(engine_tests
   program_test.cpp
   raycast_test.cpp
   shading_test.cpp
+  sphere_image_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp

@@ -1,0 +1,47 @@
+#include "algorithms/sphere_image.hpp"
+
+#include "transforms/transform3d.hpp"
+
+#include <cmath>
+
+namespace cg {
+
+std::optional<Vec3> rayMeetsSphere(Vec2 screen, double d, Vec3 centre, double radius)
+{
+    // |t·u − c|² = ρ² with u = (x, y, d): a t² − 2 b t + e = 0, the nearer root in front of the eye.
+    const Vec3 u{screen.x, screen.y, d};
+    const double a = dot(u, u), b = dot(u, centre), e = dot(centre, centre) - radius * radius;
+    const double disc = b * b - a * e;
+    if (disc < 0) return std::nullopt;
+    // The nearer root written without cancellation: t = e / (b + √disc) when b > 0.
+    const double root = std::sqrt(disc);
+    const double t = b > 0 ? e / (b + root) : (b - root) / a;
+    if (t <= 0) return std::nullopt;
+    return t * u;
+}
+
+SphereImage exactSphereImage(const ViewingTransform& view, Vec3 light, const LightCoefficients& c,
+                             const FrameSpec& frame)
+{
+    const std::size_t n = static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height);
+    SphereImage im{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+                   std::vector<bool>(n, false)};
+    // In eye space: the sphere's centre, the light, and the eye at the origin.
+    const Vec3 centre = apply(Vec3{0, 0, 0}, view.T), lightEye = apply(light, view.T);
+    for (int row = 0; row < frame.height; ++row)
+        for (int col = 0; col < frame.width; ++col) {
+            const auto p = rayMeetsSphere(frame.pixelCentre(col, row), frame.d, centre, 1);
+            if (!p) continue;
+            const ShadingTerms t = shade(*p, *p - centre, lightEye, {0, 0, 0}, c);
+            const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(frame.width) +
+                                  static_cast<std::size_t>(col);
+            im.ambient[i] = t.ambient;
+            im.diffuse[i] = t.diffuse;
+            im.specular[i] = t.specular;
+            im.total[i] = t.total;
+            im.covered[i] = true;
+        }
+    return im;
+}
+
+} // namespace cg
