@@ -17,6 +17,7 @@ add_library(cgstep_engine STATIC
   algorithms/raycast.cpp
   algorithms/shading.cpp
   algorithms/sphere_image.cpp
+  algorithms/sphere_shading.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp
@@ -32,6 +33,7 @@ add_library(cgstep_engine STATIC
   models/face_scenes.cpp
   models/masking_scenes.cpp
   models/picture.cpp
+  models/uv_sphere.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp

@@ -27,6 +27,7 @@ add_executable(engine_tests
   raycast_test.cpp
   shading_test.cpp
   sphere_image_test.cpp
+  sphere_shading_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp
