@@ -15,6 +15,7 @@ add_library(cgstep_engine STATIC
   algorithms/pair_chain.cpp
   algorithms/plane_depth.cpp
   algorithms/raycast.cpp
+  algorithms/sphere_level.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp
@@ -30,6 +31,7 @@ add_library(cgstep_engine STATIC
   models/face_scenes.cpp
   models/masking_scenes.cpp
   models/picture.cpp
+  models/sphere_facets.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp

@@ -25,6 +25,7 @@ add_executable(engine_tests
   plane_depth_test.cpp
   program_test.cpp
   raycast_test.cpp
+  sphere_facets_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp

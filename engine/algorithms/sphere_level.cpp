@@ -1,0 +1,49 @@
+#include "algorithms/sphere_level.hpp"
+
+#include "core/angles.hpp"
+#include "transforms/transform3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cg {
+
+namespace {
+
+// The unit vector along v, or zero for zero: a light or view at P gives no direction.
+Vec3 unitOrZero(Vec3 v)
+{
+    const double n = length(v);
+    return n == 0 ? Vec3{} : (1 / n) * v;
+}
+
+} // namespace
+
+DirectLevel directLevelAt(Vec3 P, Vec3 N, Vec3 light, Vec3 view)
+{
+    const Vec3 n = unitOrZero(N), l = light - P;
+    DirectLevel d;
+    d.R = unitOrZero(2 * dot(l, n) * n - l);
+    d.V = unitOrZero(view - P);
+    d.cosine = dot(d.R, d.V);
+    d.lightDotN = dot(unitOrZero(l), n);
+    d.level = static_cast<int>(std::lround(255 * std::max(0.0, d.cosine)));
+    return d;
+}
+
+DirectLevel directLevel(const SphereFacet& f, Vec3 light, Vec3 view)
+{
+    return directLevelAt(f.endpoint1, f.endpoint1, light, view);
+}
+
+NewSystem newSystem(const SphereFacet& f)
+{
+    const double ct = cosDeg(f.azimuthDeg), st = sinDeg(f.azimuthDeg);
+    const double cp = cosDeg(f.polarDeg), sp = sinDeg(f.polarDeg);
+    const Vec3 e = f.endpoint1;
+    return {translate3(-e.x, -e.y, -e.z),
+            Mat4{{ct, -st, 0, 0, st, ct, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}},
+            Mat4{{cp, 0, sp, 0, 0, 1, 0, 0, -sp, 0, cp, 0, 0, 0, 0, 1}}};
+}
+
+} // namespace cg
