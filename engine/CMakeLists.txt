@@ -18,6 +18,7 @@ add_library(cgstep_engine STATIC
   algorithms/shading.cpp
   algorithms/sphere_image.cpp
   algorithms/sphere_shading.cpp
+  algorithms/sphere_level.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
   core/program.cpp
@@ -34,6 +35,7 @@ add_library(cgstep_engine STATIC
   models/masking_scenes.cpp
   models/picture.cpp
   models/uv_sphere.cpp
+  models/sphere_facets.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp

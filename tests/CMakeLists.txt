@@ -28,6 +28,7 @@ add_executable(engine_tests
   shading_test.cpp
   sphere_image_test.cpp
   sphere_shading_test.cpp
+  sphere_facets_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp

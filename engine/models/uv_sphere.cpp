@@ -1,13 +1,19 @@
 #include "models/uv_sphere.hpp"
 
-#include <cmath>
+#include "transforms/spherical.hpp"
 
 namespace cg {
 
-Vec3 onUnitSphere(double polarDeg, double azimuthDeg)
+Vec3 onUnitSphere(double polarDeg, double azimuthDeg) { return toRectangular({1, azimuthDeg, polarDeg}); }
+
+std::vector<Vec3> sphereCell(int ring, int rings, double south, double north, double west, double east)
 {
-    const double rad = std::acos(-1.0) / 180, p = polarDeg * rad, a = azimuthDeg * rad;
-    return {std::sin(p) * std::cos(a), std::sin(p) * std::sin(a), std::cos(p)};
+    // East × north points outward, so south-west, south-east, north-east, north-west turn counter-clockwise.
+    const Vec3 sw = onUnitSphere(south, west), se = onUnitSphere(south, east), ne = onUnitSphere(north, east),
+               nw = onUnitSphere(north, west);
+    if (ring == 0) return {sw, ne, nw};         // sw and se are both the south pole
+    if (ring == rings - 1) return {sw, se, ne}; // ne and nw are both the north pole
+    return {sw, se, ne, nw};
 }
 
 SphereMesh uvSphere(int rings, int segments)
@@ -17,12 +23,8 @@ SphereMesh uvSphere(int rings, int segments)
     for (int r = 0; r < rings; ++r)
         for (int s = 0; s < segments; ++s) {
             // From the south pole up: the lower edge at polar 180 − r·dp, azimuths from −90°.
-            const double lo = 180 - r * dp, hi = 180 - (r + 1) * dp, a0 = -90 + s * da, a1 = a0 + da;
-            Face f;
-            f.vertices.push_back(onUnitSphere(lo, a0));
-            if (r > 0) f.vertices.push_back(onUnitSphere(lo, a1)); // the south pole is one corner
-            f.vertices.push_back(onUnitSphere(hi, a1));
-            if (r < rings - 1) f.vertices.push_back(onUnitSphere(hi, a0)); // and the north pole
+            const double lo = 180 - r * dp, a0 = -90 + s * da;
+            Face f{sphereCell(r, rings, lo, lo - dp, a0, a0 + da)};
             m.endpoint1.push_back(onUnitSphere(lo, a0));
             m.facets.push_back(std::move(f));
         }

@@ -20,7 +20,12 @@ struct SphereMesh {
 SphereMesh uvSphere(int rings, int segments);
 
 // The point of the unit sphere at polar angle `polar` (degrees down from +Z) and `azimuth`
-// (degrees about Z from +X).
+// (degrees about Z from +X): L04's spherical coordinates at radius 1.
 Vec3 onUnitSphere(double polarDeg, double azimuthDeg);
+
+// The corners of the cell of ring `ring` (of `rings`, from the south pole) between the polar
+// angles south > north and the azimuths west < east, from its south-west corner ("endpoint 1")
+// counter-clockwise seen from outside; a polar cell is a triangle.
+std::vector<Vec3> sphereCell(int ring, int rings, double south, double north, double west, double east);
 
 } // namespace cg
