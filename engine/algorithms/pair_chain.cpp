@@ -199,6 +199,12 @@ void depth(const ScreenFace& a, const ScreenFace& b, PairChain& r, const Trace* 
     openStep(t, "depth", "pair_depth");
     const std::array<Vec2, 1> cs = {c};
     markers(t, "depth_point", cs);
+    if (t) {
+        // The two planes A X + B Y + C Z′ + D = 0, a's row then b's: the C that decides edge-on is in view.
+        const Plane &pa = a.plane, &pb = b.plane;
+        t->rec.matrix(MatrixRecord{"planes", 2, 4, {pa.A, pa.B, pa.C, pa.D, pb.A, pb.B, pb.C, pb.D},
+                                   {"A1", "B1", "C1", "D1", "A2", "B2", "C2", "D2"}, {}});
+    }
     r.depthPoint = c;
     r.depth = depthTest(*a.face, *b.face, c.x, c.y, t ? &t->rec : nullptr, t ? t->ia : 0, t ? t->ib : 1);
 }

@@ -181,6 +181,11 @@ public:
     {
         if (tracing_) add(MatrixRecord{std::move(name), N, N, {m.m.begin(), m.m.end()}, std::move(symbolic), std::move(factors)});
     }
+    // A matrix of any shape (a table of coefficients, one row per plane).
+    void matrix(MatrixRecord m)
+    {
+        if (tracing_) add(std::move(m));
+    }
     void points(std::string name, std::span<const Vec2> pts, Shape shape, Role role, int group = 0);
     void points(PointsRecord rec) { add(std::move(rec)); }
     void scalar(std::string name, double value, std::string formula = {}, std::string unit = {});
