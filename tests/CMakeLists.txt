@@ -12,6 +12,7 @@ add_executable(engine_tests
   containment_test.cpp
   face_scenes_test.cpp
   face_test.cpp
+  find_angle_test.cpp
   hidden_lines_test.cpp
   image_space_lesson_test.cpp
   image_space_test.cpp
