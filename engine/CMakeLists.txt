@@ -49,6 +49,7 @@ add_library(cgstep_engine STATIC
   lessons/l09_hidden_lines.cpp
   lessons/face_records.cpp
   lessons/l10_image_space.cpp
+  lessons/l11_light.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

@@ -66,6 +66,7 @@ const std::vector<Case>& cases()
           {"other", {"model=piercing", "theta=-30", "phi=70"}, {}},
           {"triangles", {"model=triangles"}, {}},
           {"two_boxes", {"model=two_boxes", "theta=-40"}, {}}}},
+        {"L11", {{"default", {}, {}}, {"other", {"ka=0", "n=80", "light_theta=150", "light_phi=100", "size=32", "rings=4", "segments=6", "probe_column=0", "probe_row=0"}, {}}}},
         {"L10",
          {{"default", {}, {}},
           {"other", {"theta=30", "phi=80", "model=two_boxes", "columns=16", "size=32", "probe_column=10", "probe_row=20"}, {}}}},

@@ -15,5 +15,6 @@ const LessonProgram& depthLesson();        // L07
 const LessonProgram& backfaceLesson();     // L08
 const LessonProgram& hiddenLinesLesson();  // L09
 const LessonProgram& imageSpaceLesson();   // L10
+const LessonProgram& lightLesson();        // L11
 
 } // namespace cg

@@ -1,0 +1,245 @@
+// L11 · Light (§2.4, figs 2.23, 2.24): a unit sphere lit by ambient light and a point source,
+// each term of I = Ia·ka + Ip·[kd·(L̂·N̂) + ks·(R̂·V̂)^n]/(r + k) as its own image, then their
+// sum; one pixel's vectors and numbers; 1/r² against 1/(r + k); and a faceted sphere shaded flat,
+// by Gouraud and per pixel beside the exact one, so that the facets' edges can be seen to go.
+#include "lessons/lessons.hpp"
+
+#include "algorithms/sphere_shading.hpp"
+#include "core/text.hpp"
+#include "lessons/space_records.hpp"
+#include "transforms/spherical.hpp"
+#include "transforms/transform3d.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cg {
+
+namespace {
+
+// What every step of a run shares: the eye, the light, the coefficients, the frame.
+struct Run {
+    Recorder& rec;
+    Viewer eye;
+    ViewingTransform v;
+    EyeFrame f;
+    Vec3 light;
+    LightCoefficients c;
+    FrameSpec frame;
+    double brightest; // Ia·ka + Ip·(kd + ks)/(D − 1 + k): no point can be brighter; the grey scale's white
+
+    Run(Recorder& r, const Params& p)
+        : rec(r), eye{p.at("theta"), p.at("phi"), p.at("D"), p.at("d"), p.at("S")}, v(eye.v()), f(eyeFrame(v)),
+          light(toRectangular({p.at("light_D"), p.at("light_theta"), p.at("light_phi")})),
+          c{p.at("Ia"), p.at("ka"), p.at("Ip"), p.at("kd"), p.at("ks"), p.at("n"), p.at("k")},
+          frame{static_cast<int>(p.at("size")), static_cast<int>(p.at("size")), eye.S, eye.d},
+          // No light at all (Ia·ka = Ip = 0) still needs a scale: then everything is black.
+          brightest(std::max(1e-12, c.Ia * c.ka + c.Ip * (c.kd + c.ks) / (eye.D - 1 + c.k)))
+    {}
+    Rect screen() const { return {-eye.S, -eye.S, eye.S, eye.S}; }
+    // The sphere, the light and the eye in the world, with their spherical angles' lines.
+    void diagram() const
+    {
+        recordWorldAxes(rec, 1.6);
+        std::vector<Vec3> rings;
+        // The equator and one meridian, enough to see the sphere's place and size.
+        for (int k = 0; k < 48; ++k) {
+            const double a0 = 2 * std::acos(-1.0) * k / 48, a1 = 2 * std::acos(-1.0) * (k + 1) / 48;
+            rings.insert(rings.end(), {{std::cos(a0), std::sin(a0), 0}, {std::cos(a1), std::sin(a1), 0}});
+            rings.insert(rings.end(), {{std::cos(a0), 0, std::sin(a0)}, {std::cos(a1), 0, std::sin(a1)}});
+        }
+        record3(rec, "sphere", rings, Shape::Segments, Role::Reference);
+        record3(rec, "light_and_eye", {light, f.at}, Shape::Markers, Role::Subject, {"L", "E"});
+        record3(rec, "to_light_and_eye", {{0, 0, 0}, light, {0, 0, 0}, f.at}, Shape::Segments, Role::Ghost);
+    }
+    // Intensities as grey on the screen square: black where the sphere is not, white at `brightest`.
+    void image(const std::string& name, const std::vector<double>& values, const std::vector<bool>& covered,
+               const Rect& at) const
+    {
+        if (!rec.tracing()) return;
+        ImageRecord im{name, frame.width, frame.height, {}, at, Role::Result};
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            const double g = covered[i] ? std::clamp(values[i] / brightest, 0.0, 1.0) : 0;
+            const auto level = static_cast<std::uint32_t>(std::lround(covered[i] ? 40 + 215 * g : 0));
+            im.rgb.push_back(level << 16 | level << 8 | level);
+        }
+        rec.image(std::move(im));
+    }
+};
+
+void termStep(Run& r, const SphereImage& im, const char* kind, const std::vector<double>& values)
+{
+    r.rec.beginStep(kind);
+    r.rec.scalar("brightest", r.brightest, "Ia\u00b7ka + Ip\u00b7(kd + ks) / (D \u2212 1 + k)");
+    r.diagram();
+    r.image(std::string(kind) + "_image", values, im.covered, r.screen());
+    recordScreenEdge(r.rec, r.eye.S);
+}
+
+// One pixel, chosen by a click or by its column and row: its point, L̂, N̂, R̂, V̂ and every term.
+void pixelStep(Run& r, const SphereImage& im, const Params& p)
+{
+    const int col = std::min(static_cast<int>(p.at("probe_column")), r.frame.width - 1);
+    const int row = std::min(static_cast<int>(p.at("probe_row")), r.frame.height - 1);
+    r.rec.beginStep("pixel");
+    r.rec.options().clickable = true;
+    r.image("total_image", im.total, im.covered, r.screen());
+    recordScreenEdge(r.rec, r.eye.S);
+    const Vec2 s = r.frame.pixelCentre(col, row);
+    const std::array<Vec2, 1> at = {s};
+    r.rec.points("probe", at, Shape::Markers, Role::Subject);
+    // The ray from the eye through the pixel, met with the sphere in the world.
+    const Vec3 dir = worldOfScreenPoint(r.f, r.eye.d, s) - r.f.at;
+    const double a = dot(dir, dir), b = dot(dir, r.f.at), e = dot(r.f.at, r.f.at) - 1, disc = b * b - a * e;
+    if (disc < 0) {
+        r.rec.decision("ray", {{"column", std::int64_t{col}}, {"row", std::int64_t{row}}}, "misses");
+        r.rec.scalar("pixel_total", 0, "Ia\u00b7ka + Id + Is");
+        r.rec.answer("pixel_total", {0});
+        r.diagram();
+        return;
+    }
+    const Vec3 P = r.f.at + ((-b - std::sqrt(disc)) / a) * dir;
+    const ShadingTerms t = shade(P, P, r.light, r.f.at, r.c);
+    r.rec.decision("ray", {{"column", std::int64_t{col}}, {"row", std::int64_t{row}}}, "meets");
+    PointsRecord vectors{"unit_vectors", 3, {t.L, t.N, t.R, t.V}, Shape::Labels, Role::Reference};
+    vectors.table = true;
+    r.rec.points(std::move(vectors));
+    r.rec.scalar("LdotN", t.LdotN, "L\u0302 \u00b7 N\u0302");
+    r.rec.scalar("RdotV", t.RdotV, "R\u0302 \u00b7 V\u0302");
+    r.rec.scalar("r", t.r, "|E \u2212 P|");
+    r.rec.scalar("ambient", t.ambient, "Ia\u00b7ka");
+    r.rec.scalar("diffuse", t.diffuse, "Ip\u00b7kd\u00b7(L\u0302\u00b7N\u0302) / (r + k)");
+    r.rec.scalar("specular", t.specular, "Ip\u00b7ks\u00b7(R\u0302\u00b7V\u0302)^n / (r + k)");
+    r.rec.scalar("pixel_total", t.total, "Ia\u00b7ka + Id + Is");
+    r.rec.answer("pixel_total", {t.total});
+    r.diagram();
+    record3(r.rec, "pixel_vectors", {P, P + t.L, P, P + t.N, P, P + t.R, P, P + t.V}, Shape::Arrows, Role::Subject);
+    record3(r.rec, "pixel_vector_names", {P + 1.15 * t.L, P + 1.15 * t.N, P + 1.15 * t.R, P + 1.15 * t.V}, Shape::Labels,
+            Role::Subject, {"L", "N", "R", "V"});
+}
+
+// 1/r² against 1/(r + k), scaled to agree where the sphere's nearest point is.
+void distanceStep(Run& r)
+{
+    r.rec.beginStep("distance");
+    r.rec.options().view = ViewKind::Chart;
+    r.rec.options().xAxis = "axis.r";
+    r.rec.options().yAxis = "axis.falloff";
+    std::vector<Vec2> square, linear;
+    for (int i = 0; i <= 200; ++i) {
+        const double d = 0.5 + 19.5 * i / 200;
+        square.push_back({d, inverseSquare(d)});
+        linear.push_back({d, inverseLinear(d, r.c.k)});
+    }
+    r.rec.points("inverse_square", square, Shape::Polyline, Role::Reference);
+    r.rec.points("inverse_linear", linear, Shape::Polyline, Role::Result);
+    const double near = r.eye.D - 1;
+    r.rec.scalar("nearest_r", near, "D \u2212 1");
+    r.rec.scalar("ratio_near", inverseLinear(near, r.c.k) / inverseSquare(near), "(1/(r + k)) / (1/r\u00b2)");
+}
+
+// The mean |error| of the total over the pixels both cover, as a share of the brightest value.
+double meanError(const SphereImage& got, const SphereImage& exact, double brightest)
+{
+    double sum = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < got.total.size(); ++i)
+        if (got.covered[i] && exact.covered[i]) sum += std::abs(got.total[i] - exact.total[i]), ++n;
+    return n ? sum / n / brightest : 0;
+}
+
+// Flat, Gouraud and per pixel on `rings` × `segments` facets, beside the exact sphere.
+void shadingsStep(Run& r, const SphereImage& exact, const Params& p)
+{
+    r.rec.beginStep("shadings");
+    r.rec.options().view = ViewKind::Plane;
+    r.rec.options().frame = {};
+    r.rec.options().fit = {"shaded_frames", "exact_frame"}; // all four pictures
+    const SphereMesh mesh = uvSphere(static_cast<int>(p.at("rings")), static_cast<int>(p.at("segments")));
+    const double S = r.eye.S, gap = 0.25 * S;
+    std::vector<Vec2> frames; // each picture's square, so that the four compare at a glance
+    // Two by two: flat and Gouraud above, per pixel and the exact sphere below.
+    auto cell = [&](std::size_t k) {
+        const double x0 = -S + static_cast<double>(k % 2) * (2 * S + gap), y0 = -S - static_cast<double>(k / 2) * (2 * S + gap);
+        return Rect{x0, y0, x0 + 2 * S, y0 + 2 * S};
+    };
+    const std::array<std::pair<const char*, SphereShading>, 3> ways = {
+        {{"flat", SphereShading::FlatCentre}, {"gouraud", SphereShading::Gouraud}, {"per_pixel", SphereShading::PerPixel}}};
+    for (std::size_t k = 0; k < ways.size(); ++k) {
+        const SphereImage im = shadedSphereImage(mesh, ways[k].second, r.v, r.light, r.c, r.frame);
+        const Rect at = cell(k);
+        r.image(std::string(ways[k].first) + "_image", im.total, im.covered, at);
+        frames.insert(frames.end(), {{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}});
+        const double err = meanError(im, exact, r.brightest);
+        r.rec.scalar(std::string(ways[k].first) + "_error", err, "\u03a3|I \u2212 I\u2080| / (N \u00b7 max I)");
+        r.rec.answer(std::string(ways[k].first) + "_error", {err});
+    }
+    const Rect at = cell(3);
+    r.image("exact_image", exact.total, exact.covered, at);
+    r.rec.points("shaded_frames", frames, Shape::Polygons, Role::Result, 4);
+    const std::array<Vec2, 4> exactFrame = {{{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}}};
+    r.rec.points("exact_frame", exactFrame, Shape::Polygon, Role::Reference);
+    r.rec.scalar("facets", static_cast<double>(mesh.facets.size()));
+}
+
+class LightLesson final : public LessonProgram {
+public:
+    std::string_view id() const override { return "L11"; }
+
+    const std::vector<ParamSpec>& params() const override
+    {
+        static const std::vector<ParamSpec> specs = {
+            {"Ia", ParamKind::Real, 0, 2, 1, 0.1},          {"ka", ParamKind::Real, 0, 1, 0.2, 0.05},
+            {"Ip", ParamKind::Real, 0, 50, 12, 0.5},        {"kd", ParamKind::Real, 0, 1, 0.6, 0.05},
+            {"ks", ParamKind::Real, 0, 1, 0.4, 0.05},       {"n", ParamKind::Real, 1, 200, 12, 1},
+            {"k", ParamKind::Real, 0, 10, 1, 0.1},          {"light_theta", ParamKind::Angle, -360, 360, -20, 5},
+            {"light_phi", ParamKind::Angle, 0, 180, 50, 5}, {"light_D", ParamKind::Real, 1.5, 50, 6, 0.5},
+            {"theta", ParamKind::Angle, -360, 360, -60, 5}, {"phi", ParamKind::Angle, 0, 180, 70, 5},
+            {"D", ParamKind::Real, 1.5, 50, 5, 0.5},        {"d", ParamKind::Real, 0.1, 50, 5, 0.1},
+            {"S", ParamKind::Real, 0.1, 50, 1.3, 0.1},      {"size", ParamKind::Integer, 16, 160, 96, 8},
+            {"probe_column", ParamKind::Integer, 0, 159, 40, 1}, {"probe_row", ParamKind::Integer, 0, 159, 36, 1},
+            {"rings", ParamKind::Integer, 2, 60, 8, 1},     {"segments", ParamKind::Integer, 3, 90, 12, 1},
+        };
+        return specs;
+    }
+
+    std::vector<std::string> stepKinds() const override
+    {
+        return {"ambient", "diffuse", "specular", "total", "pixel", "distance", "shadings"};
+    }
+
+    // A click on the pixel step's image picks the pixel under it.
+    std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
+    {
+        const double S = p.at("S"), size = p.at("size"), pixel = 2 * S / size;
+        if (step.kind != "pixel" || at.x < -S || at.x >= S || at.y <= -S || at.y > S) return std::nullopt;
+        Params next = p;
+        next["probe_column"] = std::floor((at.x + S) / pixel);
+        next["probe_row"] = std::floor((S - at.y) / pixel);
+        return next;
+    }
+
+    void run(const Params& p, const Scene&, Recorder& rec) const override
+    {
+        rec.setStepDefaults(spaceStep());
+        Run r(rec, p);
+        const SphereImage exact = exactSphereImage(r.v, r.light, r.c, r.frame);
+        termStep(r, exact, "ambient", exact.ambient);
+        termStep(r, exact, "diffuse", exact.diffuse);
+        termStep(r, exact, "specular", exact.specular);
+        termStep(r, exact, "total", exact.total);
+        pixelStep(r, exact, p);
+        distanceStep(r);
+        shadingsStep(r, exact, p);
+    }
+};
+
+} // namespace
+
+const LessonProgram& lightLesson()
+{
+    static const LightLesson lesson;
+    return lesson;
+}
+
+} // namespace cg
