@@ -13,6 +13,14 @@ Vec2 FrameSpec::pixelCentre(int column, int row) const
     return {-S + (column + 0.5) * step, (height / 2.0 - (row + 0.5)) * step};
 }
 
+std::optional<std::array<int, 2>> FrameSpec::pixelAt(Vec2 s) const
+{
+    const double step = 2 * S / width;
+    const double column = std::floor((s.x + S) / step), row = std::floor((height / 2.0 * step - s.y) / step);
+    if (column < 0 || column >= width || row < 0 || row >= height) return std::nullopt;
+    return std::array<int, 2>{static_cast<int>(column), static_cast<int>(row)};
+}
+
 namespace {
 
 // 1/Ze on the face's plane as an affine function of the screen point: for P = t·(x, y, d) on

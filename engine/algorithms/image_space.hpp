@@ -5,6 +5,7 @@
 
 #include "core/face.hpp"
 
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -17,6 +18,8 @@ struct FrameSpec {
     double d = 1; // the screen's distance from the eye
     // The screen point at the centre of pixel (column, row), row 0 at the top.
     Vec2 pixelCentre(int column, int row) const;
+    // The pixel (column, row) that holds the screen point, or nothing off the frame.
+    std::optional<std::array<int, 2>> pixelAt(Vec2 screen) const;
 };
 
 // For each pixel, row by row from the top, the index of the face it shows, or −1 for none.

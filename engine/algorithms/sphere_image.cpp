@@ -20,26 +20,34 @@ std::optional<Vec3> rayMeetsSphere(Vec2 screen, double d, Vec3 centre, double ra
     return t * u;
 }
 
+SphereImage SphereImage::blank(std::size_t n)
+{
+    return {std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
+            std::vector<bool>(n, false)};
+}
+
+void SphereImage::set(std::size_t i, const ShadingTerms& t)
+{
+    ambient[i] = t.ambient;
+    diffuse[i] = t.diffuse;
+    specular[i] = t.specular;
+    total[i] = t.total;
+    covered[i] = true;
+}
+
 SphereImage exactSphereImage(const ViewingTransform& view, Vec3 light, const LightCoefficients& c,
                              const FrameSpec& frame)
 {
     const std::size_t n = static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height);
-    SphereImage im{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
-                   std::vector<bool>(n, false)};
+    SphereImage im = SphereImage::blank(n);
     // In eye space: the sphere's centre, the light, and the eye at the origin.
     const Vec3 centre = apply(Vec3{0, 0, 0}, view.T), lightEye = apply(light, view.T);
     for (int row = 0; row < frame.height; ++row)
         for (int col = 0; col < frame.width; ++col) {
             const auto p = rayMeetsSphere(frame.pixelCentre(col, row), frame.d, centre, 1);
             if (!p) continue;
-            const ShadingTerms t = shade(*p, *p - centre, lightEye, {0, 0, 0}, c);
-            const std::size_t i = static_cast<std::size_t>(row) * static_cast<std::size_t>(frame.width) +
-                                  static_cast<std::size_t>(col);
-            im.ambient[i] = t.ambient;
-            im.diffuse[i] = t.diffuse;
-            im.specular[i] = t.specular;
-            im.total[i] = t.total;
-            im.covered[i] = true;
+            im.set(static_cast<std::size_t>(row) * static_cast<std::size_t>(frame.width) + static_cast<std::size_t>(col),
+                   shade(*p, *p - centre, lightEye, {0, 0, 0}, c));
         }
     return im;
 }

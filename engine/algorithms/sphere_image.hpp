@@ -17,6 +17,11 @@ namespace cg {
 struct SphereImage {
     std::vector<double> ambient, diffuse, specular, total; // each term alone, and their sum
     std::vector<bool> covered;                             // whether the pixel's ray meets the sphere
+
+    // `pixels` pixels, none covered.
+    static SphereImage blank(std::size_t pixels);
+    // Pixel i shows the terms t.
+    void set(std::size_t i, const ShadingTerms& t);
 };
 
 // The unit sphere at the origin seen through `view` (eye space: the eye at the origin, looking

@@ -106,20 +106,14 @@ SphereImage shadedSphereImage(const SphereMesh& mesh, SphereShading how, const V
     const Scene s = toEye(mesh, view, light);
     const FaceFrame faces = zbufferFrame(s.eye, frame);
     const std::size_t n = faces.size();
-    SphereImage im{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n),
-                   std::vector<bool>(n, false)};
+    SphereImage im = SphereImage::blank(n);
     for (int row = 0; row < frame.height; ++row)
         for (int col = 0; col < frame.width; ++col) {
             const std::size_t i = static_cast<std::size_t>(row * frame.width + col);
             if (faces[i] < 0) continue;
             const auto f = static_cast<std::size_t>(faces[i]);
             const Vec3 p = onFacetPlane(s.eye[f], frame.pixelCentre(col, row), frame.d);
-            const ShadingTerms t = shadeAt(s, f, p, how, c);
-            im.ambient[i] = t.ambient;
-            im.diffuse[i] = t.diffuse;
-            im.specular[i] = t.specular;
-            im.total[i] = t.total;
-            im.covered[i] = true;
+            im.set(i, shadeAt(s, f, p, how, c));
         }
     return im;
 }

@@ -4,10 +4,22 @@
 #include "transforms/transform3d.hpp"
 
 #include <algorithm>
+#include <iterator>
 
 namespace cg {
 
 Viewer viewerOf(const Params& p) { return {p.at("theta"), p.at("phi"), p.at("D"), p.at("d"), p.at("S")}; }
+
+std::vector<ParamSpec> viewParams(double D, double S, std::vector<ParamSpec> more)
+{
+    std::vector<ParamSpec> specs = {
+        {"theta", ParamKind::Angle, -360, 360, -60, 5}, {"phi", ParamKind::Angle, 0, 180, 65, 5},
+        {"D", ParamKind::Real, 0.5, 100, D, 0.5},       {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
+        {"S", ParamKind::Real, 0.1, 50, S, 0.1},
+    };
+    specs.insert(specs.end(), std::make_move_iterator(more.begin()), std::make_move_iterator(more.end()));
+    return specs;
+}
 
 std::optional<PolygonScene> builtInModel(std::string_view id)
 {

@@ -33,6 +33,10 @@ struct SeenScene {
 // The eye of the parameters theta, phi, D, d, S.
 Viewer viewerOf(const Params& p);
 
+// L06's parameters theta, phi, D, d, S, starting at the eye's distance D and the screen's half
+// width S, followed by `more` (a lesson's model and its own).
+std::vector<ParamSpec> viewParams(double D, double S, std::vector<ParamSpec> more);
+
 // A built-in scene by its id (box, two_boxes, squares, triangles, piercing: models/face_scenes),
 // or nothing for an unknown id.
 std::optional<PolygonScene> builtInModel(std::string_view id);

@@ -199,12 +199,8 @@ public:
 
     const std::vector<ParamSpec>& params() const override
     {
-        static const std::vector<ParamSpec> specs = {
-            {"theta", ParamKind::Angle, -360, 360, -60, 5}, {"phi", ParamKind::Angle, 0, 180, 65, 5},
-            {"D", ParamKind::Real, 0.5, 100, 15, 0.5},      {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
-            {"S", ParamKind::Real, 0.1, 50, 2, 0.1},
-            {"model", ParamKind::Choice, 0, 4, 0, 1, {"squares", "triangles", "piercing", "two_boxes", "box"}},
-        };
+        static const std::vector<ParamSpec> specs = viewParams(
+            15, 2, {{"model", ParamKind::Choice, 0, 4, 0, 1, {"squares", "triangles", "piercing", "two_boxes", "box"}}});
         return specs;
     }
 

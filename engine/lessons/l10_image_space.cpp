@@ -509,18 +509,14 @@ public:
 
     const std::vector<ParamSpec>& params() const override
     {
-        static const std::vector<ParamSpec> specs = {
-            {"theta", ParamKind::Angle, -360, 360, -60, 5},
-            {"phi", ParamKind::Angle, 0, 180, 65, 5},
-            {"D", ParamKind::Real, 0.5, 100, 12, 0.5},
-            {"d", ParamKind::Real, 0.1, 50, 6, 0.1},
-            {"S", ParamKind::Real, 0.1, 50, 1.5, 0.1},
-            {"model", ParamKind::Choice, 0, 3, 0, 1, {"squares", "two_boxes", "piercing", "box"}},
-            {"columns", ParamKind::Integer, 4, 640, 64, 1},
-            {"size", ParamKind::Integer, 8, 128, 64, 8},
-            {"probe_column", ParamKind::Integer, 0, 127, 32, 1},
-            {"probe_row", ParamKind::Integer, 0, 127, 32, 1},
-        };
+        static const std::vector<ParamSpec> specs = viewParams(12, 1.5,
+                                                               {
+                                                                   {"model", ParamKind::Choice, 0, 3, 0, 1, {"squares", "two_boxes", "piercing", "box"}},
+                                                                   {"columns", ParamKind::Integer, 4, 640, 64, 1},
+                                                                   {"size", ParamKind::Integer, 8, 128, 64, 8},
+                                                                   {"probe_column", ParamKind::Integer, 0, 127, 32, 1},
+                                                                   {"probe_row", ParamKind::Integer, 0, 127, 32, 1},
+                                                               });
         return specs;
     }
 
@@ -536,12 +532,14 @@ public:
     std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
     {
         if (step.kind != "probe") return std::nullopt;
-        const double S = p.at("S"), size = p.at("size"), pixel = 2 * S / size;
+        const double S = p.at("S");
+        const int size = static_cast<int>(p.at("size"));
         const double x = at.x > 1.125 * S ? at.x - 2.25 * S : at.x; // the buffer sits 2.25·S to the right
-        if (x < -S || x >= S || at.y <= -S || at.y > S) return std::nullopt;
+        const auto pixel = FrameSpec{size, size, S, 1}.pixelAt({x, at.y});
+        if (!pixel) return std::nullopt;
         Params next = p;
-        next["probe_column"] = std::floor((x + S) / pixel);
-        next["probe_row"] = std::floor((S - at.y) / pixel);
+        next["probe_column"] = (*pixel)[0];
+        next["probe_row"] = (*pixel)[1];
         return next;
     }
 

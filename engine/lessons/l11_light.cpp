@@ -211,11 +211,12 @@ public:
     // A click on the pixel step's image picks the pixel under it.
     std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
     {
-        const double S = p.at("S"), size = p.at("size"), pixel = 2 * S / size;
-        if (step.kind != "pixel" || at.x < -S || at.x >= S || at.y <= -S || at.y > S) return std::nullopt;
+        const int size = static_cast<int>(p.at("size"));
+        const auto pixel = FrameSpec{size, size, p.at("S"), 1}.pixelAt(at);
+        if (step.kind != "pixel" || !pixel) return std::nullopt;
         Params next = p;
-        next["probe_column"] = std::floor((at.x + S) / pixel);
-        next["probe_row"] = std::floor((S - at.y) / pixel);
+        next["probe_column"] = (*pixel)[0];
+        next["probe_row"] = (*pixel)[1];
         return next;
     }
 
