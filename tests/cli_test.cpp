@@ -131,15 +131,15 @@ TEST(Cli, ExportBadSize)
 }
 TEST(Cli, FrameNeedsAPolygonLesson)
 {
-    expectLine({"frame", "L01"}, "cgstep: L01 takes no polygon scene (frame draws those of L08, L09 and L10)\n");
+    expectLine({"frame", "L01"}, "cgstep: L01 has no frame (frame draws those of L08 to L12)\n");
     expectRefused({"frame"}, {"frame needs a lesson id"});
     expectRefused({"frame", "L01", "L02"}, {"one lesson", "'L02'"});
 }
 TEST(Cli, FrameBadOptions)
 {
     // Checked before the lesson: the line names the option and what it accepts.
-    expectLine({"frame", "L01", "--method", "phong"},
-               "cgstep: --method 'phong' is not a method of frame (accepted: zbuffer, raycast)\n");
+    expectLine({"frame", "L10", "--method", "phong"},
+               "cgstep: --method 'phong' is not a method of L10's frame (accepted: zbuffer, raycast)\n");
     for (const char* size : {"8x8", "4097x16", "16x0"})
         expectLine(
             {"frame", "L01", "--size", size},

@@ -3,6 +3,7 @@
 // lesson's scene through the eye of its parameters.
 #include "cli/frame.hpp"
 
+#include "algorithms/image_space.hpp"
 #include "lessons/face_view.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,14 @@ namespace {
 
 QRgb rgbAt(const QImage& img, int x, int y) { return img.pixel(x, y) & 0xffffff; }
 
+// A frame of face indices as the image `frame` writes: each pixel its face's colour, or black.
+QImage frameImage(const cg::FaceFrame& f, const std::vector<cg::Face>& faces, int w, int h)
+{
+    cg::FrameImage im{w, h, false, {}};
+    for (const int k : f) im.pixels.push_back(k >= 0 ? faces[static_cast<std::size_t>(k)].rgb : 0u);
+    return cgstep::frameImage(im);
+}
+
 // A square in eye coordinates at Ze = z, ±h about the line of sight.
 cg::Face square(double h, double z, std::uint32_t rgb)
 {
@@ -20,7 +29,7 @@ cg::Face square(double h, double z, std::uint32_t rgb)
 }
 
 // A lesson of polygons with L06's eye and one model, as L08–L10 have.
-class PolygonLesson : public cg::LessonProgram {
+class PolygonLesson : public cg::FaceLessonProgram {
 public:
     std::string_view id() const override { return "P"; }
     const std::vector<cg::ParamSpec>& params() const override
@@ -33,7 +42,6 @@ public:
     }
     std::vector<std::string> stepKinds() const override { return {}; }
     void run(const cg::Params&, const cg::Scene&, cg::Recorder&) const override {}
-    cg::Scene defaultScene() const override { return cg::PolygonScene{}; }
 };
 
 } // namespace
@@ -99,8 +107,8 @@ TEST(Frame, ALessonsModelSeenByItsEye)
 {
     const PolygonLesson lesson;
     const cg::Params p = lesson.defaults();
-    const QImage z = lessonFrame(lesson, lesson.defaultScene(), p, {64, 48}, FrameMethod::ZBuffer);
-    const QImage r = lessonFrame(lesson, lesson.defaultScene(), p, {64, 48}, FrameMethod::Raycast);
+    const QImage z = cgstep::frameImage(lesson.frame(p, lesson.defaultScene(), "zbuffer", 64, 48));
+    const QImage r = cgstep::frameImage(lesson.frame(p, lesson.defaultScene(), "raycast", 64, 48));
     ASSERT_EQ(z.size(), QSize(64, 48));
     std::vector<QRgb> colours;
     const auto box = cg::builtInModel("box"); // kept: a range-for over a temporary's member dangles
@@ -113,6 +121,18 @@ TEST(Frame, ALessonsModelSeenByItsEye)
     for (int y = 0; y < 48; ++y)
         for (int x = 0; x < 64; ++x) differ += z.pixel(x, y) != r.pixel(x, y);
     EXPECT_LE(differ, 2);
+}
+
+// A grey frame is written as 8-bit grey, one level per pixel as given.
+TEST(Frame, AGreyFrameKeepsItsLevels)
+{
+    const cg::FrameImage grey{2, 2, true, {0, 255, 128, 7}};
+    const QImage img = frameImage(grey);
+    EXPECT_EQ(img.format(), QImage::Format_Grayscale8);
+    EXPECT_EQ(img.constScanLine(0)[0], 0);
+    EXPECT_EQ(img.constScanLine(0)[1], 255);
+    EXPECT_EQ(img.constScanLine(1)[0], 128);
+    EXPECT_EQ(img.constScanLine(1)[1], 7);
 }
 
 } // namespace cgstep

@@ -116,11 +116,14 @@ QString usage()
         "      stderr for each step whose screenshot would cut something off. --size is the\n"
         "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
         "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
-        "  cgstep frame LESSON [--scene FILE] [--method zbuffer|raycast] [--size WxH]\n"
+        "  cgstep frame LESSON [--method METHOD] [--size WxH] [--scene FILE]\n"
         "               [--out FILE.png] [--set NAME=VALUE]...\n"
-        "      Write the lesson's polygon scene (L08-L10) as its eye sees it: one pixel per ray,\n"
-        "      in the colour of the face it meets, black where it meets none, by the z-buffer\n"
-        "      (the default) or the ray cast. --size from 16x16 to 4096x4096 (256x256 if not\n"
+        "      Write the picture the lesson computes pixel by pixel, the image itself:\n"
+        "      L08-L10 the polygon scene as the eye sees it, each pixel the colour of the face\n"
+        "      it shows, black where none, by zbuffer (the default) or raycast; L11 the lit\n"
+        "      sphere, exact (the default), flat, gouraud or per_pixel; L12 the DigiImage\n"
+        "      card's 256x256 grey frame memory, its levels by thesis (the default), corrected\n"
+        "      or direct. --size from 16x16 to 4096x4096 (256x256 if not\n"
         "      given); --out LESSON-METHOD.png in this folder if not given.\n"
         "\n"
         "Options:\n"
@@ -160,7 +163,7 @@ std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QSt
     return readSceneFile(o.parser.value(o.scene), like, error);
 }
 
-// The frame of a lesson whose scene is made of polygons, written as a PNG; its path on stdout.
+// The frame a lesson computes itself, written as a PNG; its path on stdout.
 int runFrame(const Options& o, const QStringList& args, const FrameOptions& f)
 {
     if (args.size() < 2)
@@ -170,23 +173,39 @@ int runFrame(const Options& o, const QStringList& args, const FrameOptions& f)
     QString error;
     const Lesson* lesson = findLessonOrExplain(catalog, args[1], o.lessonsRoot(), &error);
     if (!lesson) return fail(error);
-    if (!std::holds_alternative<cg::PolygonScene>(lesson->program->defaultScene()))
-        return fail(
-            QStringLiteral("%1 takes no polygon scene (frame draws those of L08, L09 and L10)").arg(lesson->id));
+    const cg::FrameMethods methods = lesson->program->frameMethods();
+    if (methods.ids.empty())
+        return fail(QStringLiteral("%1 has no frame (frame draws those of L08 to L12)").arg(lesson->id));
+    QStringList ids;
+    for (const std::string& m : methods.ids) ids << QString::fromStdString(m);
+    const QString method = f.method.isEmpty() ? ids.front() : f.method;
+    if (!ids.contains(method))
+        return fail(refusal(QStringLiteral("--method"), f.method, QStringLiteral("is not a method of %1's frame").arg(lesson->id),
+                            ids.join(QStringLiteral(", "))));
+    QSize size = f.size;
+    if (methods.fixedWidth > 0) {
+        const QSize fixed(methods.fixedWidth, methods.fixedHeight);
+        if (f.sizeGiven && f.size != fixed)
+            return fail(refusal(QStringLiteral("--size"), QStringLiteral("%1x%2").arg(f.size.width()).arg(f.size.height()),
+                                QStringLiteral("is not the size of %1's frame").arg(lesson->id),
+                                QStringLiteral("%1x%2").arg(fixed.width()).arg(fixed.height())));
+        size = fixed;
+    }
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
     const auto params = parseSettings(*lesson, o.parser.values(o.set), &error, cg::sceneView(*scene));
     if (!params) return fail(error);
-    const QImage image = lessonFrame(*lesson->program, *scene, *params, f.size, f.method);
-    const QString path = f.out.isEmpty() ? QStringLiteral("%1-%2.png").arg(lesson->id, methodId(f.method)) : f.out;
+    const QImage image =
+        frameImage(lesson->program->frame(*params, *scene, method.toStdString(), size.width(), size.height()));
+    const QString path = f.out.isEmpty() ? QStringLiteral("%1-%2.png").arg(lesson->id, method) : f.out;
     QImageWriter writer(path, "png");
     if (!writer.write(image))
         return fail(QStringLiteral("cannot write --out %1: %2").arg(quoted(path), writer.errorString()));
     printOut(QStringLiteral("%1: %2x%3 %4 frame in %5\n")
                  .arg(lesson->id)
-                 .arg(f.size.width())
-                 .arg(f.size.height())
-                 .arg(methodId(f.method), QDir::toNativeSeparators(path)));
+                 .arg(size.width())
+                 .arg(size.height())
+                 .arg(method, QDir::toNativeSeparators(path)));
     return 0;
 }
 

@@ -26,7 +26,6 @@ const QString kFrameSizeAccepted = QStringLiteral("WIDTHxHEIGHT from %1x%2 to %3
                                        .arg(limits::kMinFrame.height())
                                        .arg(limits::kMaxFrame.width())
                                        .arg(limits::kMaxFrame.height());
-const QString kMethodAccepted = QStringLiteral("zbuffer, raycast");
 const QString kScaleAccepted = QStringLiteral("%1 to %2").arg(limits::kMinScale).arg(limits::kMaxScale);
 const QString kLangAccepted = QStringLiteral("th, en");
 
@@ -45,7 +44,7 @@ const ValueOption kValueOptions[] = {
     {&Options::out, QStringLiteral("a folder for the PNG files")},
     {&Options::size, kSizeAccepted},
     {&Options::scale, kScaleAccepted},
-    {&Options::method, kMethodAccepted},
+    {&Options::method, QStringLiteral("a method of the lesson's frame, such as zbuffer")},
 };
 
 QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
@@ -143,7 +142,7 @@ QString checkImage(const ExportOptions& e)
         .arg(limits::kMaxImageSide);
 }
 
-// `frame`'s --out is the PNG file itself, its --size the image's; and the algorithm.
+// `frame`'s --out is the PNG file itself, its --size the image's; the method is the lesson's to check.
 QString checkFrameOptions(const Options& o, FrameOptions* f)
 {
     if (o.parser.isSet(o.out)) {
@@ -152,13 +151,8 @@ QString checkFrameOptions(const Options& o, FrameOptions* f)
             return refusal(QStringLiteral("--out"), f->out, QStringLiteral("is a folder"),
                            QStringLiteral("a PNG file to write"));
     }
-    if (o.parser.isSet(o.method)) {
-        const QString m = o.parser.value(o.method).trimmed();
-        if (m != methodId(FrameMethod::ZBuffer) && m != methodId(FrameMethod::Raycast))
-            return refusal(QStringLiteral("--method"), o.parser.value(o.method),
-                           QStringLiteral("is not a method of frame"), kMethodAccepted);
-        f->method = m == methodId(FrameMethod::Raycast) ? FrameMethod::Raycast : FrameMethod::ZBuffer;
-    }
+    f->method = o.parser.value(o.method).trimmed(); // the lesson says which it has
+    f->sizeGiven = o.parser.isSet(o.size);
     return readSize(o, limits::kMinFrame, limits::kMaxFrame, kFrameSizeAccepted, &f->size);
 }
 
@@ -219,11 +213,6 @@ NumberText readNumber(const QString& text, double* value)
 QString numberFault(NumberText t)
 {
     return t == NumberText::NotFinite ? QStringLiteral("is not a finite number") : QStringLiteral("is not a number");
-}
-
-QString methodId(FrameMethod m)
-{
-    return m == FrameMethod::Raycast ? QStringLiteral("raycast") : QStringLiteral("zbuffer");
 }
 
 QString checkOptions(const Options& o, const QString& command, ExportOptions* e, FrameOptions* f)

@@ -47,14 +47,14 @@ constexpr int kMaxImageSide = 8192;
 constexpr QSize kMinFrame{16, 16}, kMaxFrame{4096, 4096}; // `frame`'s image
 } // namespace limits
 
-// What `frame` writes: the file (empty: LESSON-METHOD.png here), its pixels, the algorithm.
+// What `frame` writes: the file (empty: LESSON-METHOD.png here), its pixels, the algorithm
+// (empty: the lesson's first).
 struct FrameOptions {
     QString out;
     QSize size{256, 256};
-    FrameMethod method = FrameMethod::ZBuffer;
+    bool sizeGiven = false; // a lesson whose frame has one size refuses another
+    QString method;
 };
-// The method's id on the command line: zbuffer, raycast.
-QString methodId(FrameMethod m);
 
 // Text shown with its control characters visible (\n, \t, \x1b, \u2028), so that a message
 // stays one line and sends no terminal escape.

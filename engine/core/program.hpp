@@ -6,6 +6,7 @@
 #include "core/record.hpp"
 #include "core/scene.hpp"
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -30,6 +31,21 @@ struct ParamOrder {
 };
 
 using Params = std::map<std::string, double, std::less<>>;
+
+// A picture a lesson computes pixel by pixel (`cgstep frame`), row 0 at the top: each pixel
+// 0xRRGGBB, or when `grey` one 8-bit level 0…255.
+struct FrameImage {
+    int width = 0, height = 0;
+    bool grey = false;
+    std::vector<std::uint32_t> pixels;
+};
+
+// How a lesson makes its frames: the methods' ids (the first is the default), and a size
+// the frame must have (0 × 0: any size).
+struct FrameMethods {
+    std::vector<std::string> ids;
+    int fixedWidth = 0, fixedHeight = 0;
+};
 
 // Why a parameter value was refused; the app words it.
 enum class ParamProblem { None, Unknown, NotAnInteger, OutOfRange, NotFinite };
@@ -63,6 +79,15 @@ public:
     // A click at `at` on the canvas of `step` (one whose options are clickable): the parameters
     // to run with next, or nothing when the click means nothing there.
     virtual std::optional<Params> click(const Params&, const Step& /*step*/, Vec2 /*at*/) const { return std::nullopt; }
+
+    // The lesson's own frame: none unless it says which methods make one.
+    virtual FrameMethods frameMethods() const { return {}; }
+    // The frame by `method` (one of frameMethods().ids) at width × height; parameters as for run.
+    virtual FrameImage frame(const Params&, const Scene&, std::string_view /*method*/, int /*width*/,
+                             int /*height*/) const
+    {
+        return {};
+    }
 
     bool takesScene() const { return !std::holds_alternative<NoScene>(defaultScene()); }
 

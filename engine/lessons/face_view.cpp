@@ -1,5 +1,6 @@
 #include "lessons/face_view.hpp"
 
+#include "algorithms/image_space.hpp"
 #include "models/face_scenes.hpp"
 #include "transforms/transform3d.hpp"
 
@@ -72,6 +73,20 @@ std::vector<Face> eyeFaces(const SeenScene& s, std::vector<std::size_t>* polygon
         if (polygon) polygon->push_back(f.polygon);
     }
     return out;
+}
+
+FrameImage FaceLessonProgram::frame(const Params& p, const Scene& scene, std::string_view method, int width,
+                                    int height) const
+{
+    const Viewer eye = viewerOf(p);
+    const std::vector<Face> faces = eyeFaces(seeScene(sceneToShow(scene, *this, p), eye));
+    const FrameSpec spec{width, height, eye.S, eye.d};
+    const FaceFrame shown = method == "raycast" ? raycastFrame(faces, spec) : zbufferFrame(faces, spec);
+    FrameImage im{width, height, false, {}};
+    im.pixels.reserve(shown.size());
+    for (const int k : shown)
+        im.pixels.push_back(k >= 0 && static_cast<std::size_t>(k) < faces.size() ? faces[static_cast<std::size_t>(k)].rgb : 0u);
+    return im;
 }
 
 } // namespace cg

@@ -51,4 +51,15 @@ SeenScene seeScene(const PolygonScene& scene, const Viewer& eye);
 // out); `polygon` gets, for each, its index in the scene.
 std::vector<Face> eyeFaces(const SeenScene& s, std::vector<std::size_t>* polygon = nullptr);
 
+// A lesson of L08–L10: its scene is made of polygons, and its frame is that scene as the eye
+// sees it, filled by the z-buffer or the ray cast (§2.3.3), each pixel in its face's colour
+// and black where there is none.
+class FaceLessonProgram : public LessonProgram {
+public:
+    Scene defaultScene() const override { return PolygonScene{}; }
+    FrameMethods frameMethods() const override { return {{"zbuffer", "raycast"}}; }
+    FrameImage frame(const Params& p, const Scene& scene, std::string_view method, int width,
+                     int height) const override;
+};
+
 } // namespace cg

@@ -89,7 +89,7 @@ void removedStep(Run& r)
     r.common(roles);
 }
 
-class BackfaceLesson final : public LessonProgram {
+class BackfaceLesson final : public FaceLessonProgram {
 public:
     std::string_view id() const override { return "L08"; }
 
@@ -102,7 +102,6 @@ public:
 
     std::vector<std::string> stepKinds() const override { return {"scene", "near_plane", "face", "removed"}; }
 
-    Scene defaultScene() const override { return PolygonScene{}; }
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {

@@ -193,7 +193,7 @@ void visibleStep(Run& r)
     recordSplitPoints(r, edges);
 }
 
-class HiddenLinesLesson final : public LessonProgram {
+class HiddenLinesLesson final : public FaceLessonProgram {
 public:
     std::string_view id() const override { return "L09"; }
 
@@ -210,7 +210,6 @@ public:
                 "pair_containment", "pair_depth",       "table",     "visible"};
     }
 
-    Scene defaultScene() const override { return PolygonScene{}; }
 
     void run(const Params& p, const Scene& scene, Recorder& rec) const override
     {

@@ -503,7 +503,7 @@ void imageSpaceSteps(Recorder& rec, const Viewer& eye, const PolygonScene& scene
 
 namespace {
 
-class ImageSpaceLesson final : public LessonProgram {
+class ImageSpaceLesson final : public FaceLessonProgram {
 public:
     std::string_view id() const override { return "L10"; }
 
@@ -526,7 +526,6 @@ public:
                 "sorted_middle", "fill_face",   "probe",         "compare"};
     }
 
-    Scene defaultScene() const override { return PolygonScene{}; }
 
     // A click on either frame of the probe step picks the pixel under it.
     std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
