@@ -19,6 +19,8 @@ add_library(cgstep_engine STATIC
   algorithms/sphere_image.cpp
   algorithms/sphere_shading.cpp
   algorithms/sphere_level.cpp
+  algorithms/sphere_mapping.cpp
+  algorithms/sphere_experiment.cpp
   algorithms/find_angle.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
@@ -37,6 +39,7 @@ add_library(cgstep_engine STATIC
   models/picture.cpp
   models/uv_sphere.cpp
   models/sphere_facets.cpp
+  models/digiimage_card.cpp
   models/wireframe.cpp
   lessons/l01_transforms2d.cpp
   lessons/l02_clipping.cpp
@@ -50,6 +53,8 @@ add_library(cgstep_engine STATIC
   lessons/face_records.cpp
   lessons/l10_image_space.cpp
   lessons/l11_light.cpp
+  lessons/l12_sphere.cpp
+  lessons/l12_survey.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

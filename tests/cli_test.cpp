@@ -604,7 +604,7 @@ TEST(Cli, NonFiniteValuesGetOneMessage)
 TEST(Cli, ControlCharactersAreShownVisibly)
 {
     expectLine({"trace", "L0\x1b[31m1\n"},
-               "cgstep: unknown lesson 'L0\\x1b[31m1\\n' (lessons: L01, L02, L03, L04, L05, L06, L07, L08, L09, L10, L11)\n");
+               "cgstep: unknown lesson 'L0\\x1b[31m1\\n' (lessons: L01, L02, L03, L04, L05, L06, L07, L08, L09, L10, L11, L12)\n");
     expectLine({"trace", "L01", "--set", "th\001eta=5"},
                "cgstep: L01 has no parameter 'th\\x01eta' (parameters: theta, sx, sy, L, M, mu, count)\n");
     expectLine({"trace", "L01", "--set", "theta=5\x1b[2J"},

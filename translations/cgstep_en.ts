@@ -426,6 +426,14 @@
         <source>Nothing to change on this step.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>— choose a figure —</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Figure:</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::PlaneView</name>

@@ -427,6 +427,14 @@
         <source>Nothing to change on this step.</source>
         <translation>ขั้นตอนนี้ไม่มีค่าให้ปรับ</translation>
     </message>
+    <message>
+        <source>— choose a figure —</source>
+        <translation>— เลือกรูป —</translation>
+    </message>
+    <message>
+        <source>Figure:</source>
+        <translation>รูป:</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::PlaneView</name>

@@ -104,20 +104,20 @@ QString usage()
 {
     return QStringLiteral(
         "Usage:\n"
-        "  cgstep [--lesson ID] [--step STEP] [--set NAME=VALUE]... [--scene FILE] [--lang th|en]\n"
+        "  cgstep [--lesson ID] [--step STEP] [--preset ID] [--set NAME=VALUE]... [--scene FILE] [--lang th|en]\n"
         "      Open the window (on the last lesson and step, or the ones given).\n"
         "  cgstep lessons [--lang th|en]\n"
         "      List the lessons: id and title.\n"
-        "  cgstep trace LESSON [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
+        "  cgstep trace LESSON [--preset ID] [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
         "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
         "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale N]\n"
-        "                [--presentation] [--set NAME=VALUE]... [--scene FILE]\n"
+        "                [--presentation] [--preset ID] [--set NAME=VALUE]... [--scene FILE]\n"
         "      Write one PNG of the whole window per step, named in step order; a warning on\n"
         "      stderr for each step whose screenshot would cut something off. --size is the\n"
         "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
         "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
         "  cgstep frame LESSON [--method METHOD] [--size WxH] [--scene FILE]\n"
-        "               [--out FILE.png] [--set NAME=VALUE]...\n"
+        "               [--out FILE.png] [--preset ID] [--set NAME=VALUE]...\n"
         "      Write the picture the lesson computes pixel by pixel, the image itself:\n"
         "      L08-L10 the polygon scene as the eye sees it, each pixel the colour of the face\n"
         "      it shows, black where none, by zbuffer (the default) or raycast; L11 the lit\n"
@@ -133,6 +133,8 @@ QString usage()
         "  -v, --version       show the version\n"
         "\n"
         "A STEP is a step's number (from 1) or its id; a LESSON is an id such as L01.\n"
+        "A preset ID sets the parameters of one of the thesis's figures (L12: fig3_5a to fig3_5d,\n"
+        "fig3_13a to fig3_13d, backlit); --set NAME=VALUE goes over it.\n"
         "A scene FILE is JSON: for L02 {\"window\": [xmin, ymin, xmax, ymax], \"segments\": [[x1, y1, x2, y2], ...]},\n"
         "for L03 {\"zooms\": [[xmin, ymin, xmax, ymax], ...]}. A choice is given by its id (--set display=hercules).\n"
         "Errors in the input print one line and exit with code 2, as does output that cannot be\n"
@@ -161,6 +163,24 @@ std::optional<cg::Scene> sceneOption(const Options& o, const Lesson& lesson, QSt
         return std::nullopt;
     }
     return readSceneFile(o.parser.value(o.scene), like, error);
+}
+
+// --set over --preset over `under` (a scene's view) over the defaults.
+std::optional<cg::Params> settingsOf(const Options& o, const Lesson& lesson, cg::Params under, QString* error)
+{
+    if (o.parser.isSet(o.preset)) {
+        const QString id = o.parser.value(o.preset).trimmed();
+        const auto preset = lesson.program->preset(id.toStdString());
+        if (!preset) {
+            QStringList ids;
+            for (const cg::Preset& p : lesson.program->presets()) ids << QString::fromStdString(p.id);
+            *error = refusal(QStringLiteral("--preset"), id, QStringLiteral("is not a preset of %1").arg(lesson.id),
+                             ids.isEmpty() ? QStringLiteral("none") : ids.join(QStringLiteral(", ")));
+            return std::nullopt;
+        }
+        for (const auto& [name, value] : preset->values) under[name] = value;
+    }
+    return parseSettings(lesson, o.parser.values(o.set), error, under);
 }
 
 // The frame a lesson computes itself, written as a PNG; its path on stdout.
@@ -193,7 +213,7 @@ int runFrame(const Options& o, const QStringList& args, const FrameOptions& f)
     }
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
-    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error, cg::sceneView(*scene));
+    const auto params = settingsOf(o, *lesson, cg::sceneView(*scene), &error);
     if (!params) return fail(error);
     const QImage image =
         frameImage(lesson->program->frame(*params, *scene, method.toStdString(), size.width(), size.height()));
@@ -232,7 +252,7 @@ int runTrace(const Options& o, const QStringList& args)
     if (!lesson) return fail(error);
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
-    const auto params = parseSettings(*lesson, o.parser.values(o.set), &error, cg::sceneView(*scene));
+    const auto params = settingsOf(o, *lesson, cg::sceneView(*scene), &error);
     if (!params) return fail(error);
     LessonSession session;
     session.open(lesson, *params, *scene);
@@ -299,11 +319,11 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
         // Only what is given: the lesson opens at its defaults, and each change runs it again.
         if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons->front(), &error))) return fail(error);
         const cg::Params view = scene ? cg::sceneView(*scene) : cg::Params{};
-        if ((o.parser.isSet(o.set) || !view.empty()) &&
-            !(params = parseSettings(*lessons->front(), o.parser.values(o.set), &error, view)))
+        if ((o.parser.isSet(o.set) || o.parser.isSet(o.preset) || !view.empty()) &&
+            !(params = settingsOf(o, *lessons->front(), view, &error)))
             return fail(error);
-    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene)) {
-        return fail(QStringLiteral("--set and --scene need one lesson, not 'all'"));
+    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene) || o.parser.isSet(o.preset)) {
+        return fail(QStringLiteral("--set, --preset and --scene need one lesson, not 'all'"));
     }
 
     // Batch mode: the language is set before any widget exists.
@@ -361,8 +381,8 @@ std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& ca
     if (!error->isEmpty()) return std::nullopt;
     if (w.lesson && o.parser.isSet(o.scene) && !(w.scene = sceneOption(o, *w.lesson, error))) return std::nullopt;
     const cg::Params view = w.scene ? cg::sceneView(*w.scene) : cg::Params{};
-    if (w.lesson && (o.parser.isSet(o.set) || !view.empty()) &&
-        !(w.params = parseSettings(*w.lesson, o.parser.values(o.set), error, view)))
+    if (w.lesson && (o.parser.isSet(o.set) || o.parser.isSet(o.preset) || !view.empty()) &&
+        !(w.params = settingsOf(o, *w.lesson, view, error)))
         return std::nullopt;
     return w;
 }

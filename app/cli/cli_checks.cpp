@@ -40,6 +40,7 @@ const ValueOption kValueOptions[] = {
     {&Options::lesson, QStringLiteral("a lesson id such as L01")},
     {&Options::step, QStringLiteral("a step's number from 1, or its id")},
     {&Options::set, QStringLiteral("NAME=VALUE")},
+    {&Options::preset, QStringLiteral("a preset of the lesson, such as fig3_13a")},
     {&Options::scene, QStringLiteral("a JSON scene file")},
     {&Options::out, QStringLiteral("a folder for the PNG files")},
     {&Options::size, kSizeAccepted},
@@ -161,7 +162,7 @@ QString checkFrameOptions(const Options& o, FrameOptions* f)
 Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    parser.addOptions({lessons, lang, lesson, step, set, scene, out, size, scale, method, json, presentation, measure,
+    parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, presentation, measure,
                        help, version});
 }
 

@@ -24,6 +24,7 @@ struct Options {
     QCommandLineOption lesson{QStringLiteral("lesson"), {}, QStringLiteral("ID")};
     QCommandLineOption step{QStringLiteral("step"), {}, QStringLiteral("STEP")};
     QCommandLineOption set{QStringLiteral("set"), {}, QStringLiteral("NAME=VALUE")};
+    QCommandLineOption preset{QStringLiteral("preset"), {}, QStringLiteral("ID")};
     QCommandLineOption scene{QStringLiteral("scene"), {}, QStringLiteral("FILE")};
     QCommandLineOption out{QStringLiteral("out"), {}, QStringLiteral("DIR")};
     QCommandLineOption size{QStringLiteral("size"), {}, QStringLiteral("WxH")};

@@ -40,6 +40,15 @@ ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent
 {
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(8, 4, 8, 8);
+    // A figure's configuration in one choice: it sets the parameters it names, nothing else.
+    auto* presets = new QHBoxLayout;
+    presetLabel_ = new QLabel(this);
+    preset_ = new QComboBox(this);
+    preset_->setObjectName(QStringLiteral("preset"));
+    presets->addWidget(presetLabel_);
+    presets->addWidget(preset_, 1);
+    outer->addLayout(presets);
+    connect(preset_, &QComboBox::activated, this, &ParamPanel::applyPreset);
     form_ = new QFormLayout;
     form_->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     // A label keeps to one line (a Thai label wrapped leaves orphans such as "x)"); when label
@@ -74,6 +83,7 @@ void ParamPanel::refresh()
     const QString lessonId = lesson ? lesson->id : QString();
     if (names != shown_ || lessonId != shownLesson_) rebuild(names);
     shownLesson_ = lessonId;
+    refreshPresets();
     for (Row& r : rows_) r.label->setText(labelFor(r.name));
     for (Row& r : rows_) {
         const double v = session_->param(r.name);
@@ -154,6 +164,41 @@ void ParamPanel::rebuild(const QStringList& names)
     none_->setVisible(names.isEmpty());
 }
 
+void ParamPanel::refreshPresets()
+{
+    const Lesson* lesson = session_->lesson();
+    const std::vector<cg::Preset> presets = lesson ? lesson->program->presets() : std::vector<cg::Preset>{};
+    const QString lang = Language::instance().current();
+    const QSignalBlocker b(preset_);
+    preset_->clear();
+    preset_->addItem(tr("— choose a figure —"));
+    int current = 0;
+    for (std::size_t i = 0; i < presets.size(); ++i) {
+        const QString key = QStringLiteral("preset.") + QString::fromStdString(presets[i].id);
+        preset_->addItem(lesson->hasLabel(QString(), key) ? lesson->label(QString(), key, lang)
+                                                           : QString::fromStdString(presets[i].id));
+        // The list names the figure the parameters are set to, if any.
+        bool all = true;
+        for (const auto& [name, value] : presets[i].values) all = all && session_->param(QString::fromStdString(name)) == value;
+        if (all && !current) current = static_cast<int>(i) + 1;
+    }
+    preset_->setCurrentIndex(current);
+    presetLabel_->setText(tr("Figure:"));
+    presetLabel_->setVisible(!presets.empty());
+    preset_->setVisible(!presets.empty());
+}
+
+void ParamPanel::applyPreset(int index)
+{
+    const Lesson* lesson = session_->lesson();
+    if (!lesson || index < 1) return;
+    const std::vector<cg::Preset> presets = lesson->program->presets();
+    if (static_cast<std::size_t>(index) > presets.size()) return;
+    cg::Params next = session_->params();
+    for (const auto& [name, value] : presets[static_cast<std::size_t>(index - 1)].values) next[name] = value;
+    session_->setParams(next);
+}
+
 QString ParamPanel::choiceLabel(const cg::ParamSpec& spec, std::size_t i) const
 {
     const QString id = QString::fromStdString(spec.choices[i]);
@@ -166,6 +211,10 @@ QStringList ParamPanel::shownTexts() const
 {
     QStringList out;
     if (!none_->isHidden()) out << none_->text();
+    if (!preset_->isHidden()) {
+        out << presetLabel_->text();
+        for (int i = 0; i < preset_->count(); ++i) out << preset_->itemText(i);
+    }
     for (const Row& r : rows_) {
         out << r.label->text();
         if (r.combo)
@@ -198,6 +247,7 @@ void ParamPanel::changeEvent(QEvent* e)
 void ParamPanel::retranslate()
 {
     none_->setText(tr("Nothing to change on this step."));
+    refreshPresets();
     for (Row& r : rows_) {
         r.label->setText(labelFor(r.name));
         if (r.combo)

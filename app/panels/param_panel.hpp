@@ -25,6 +25,8 @@ public:
     void refresh();
     QDoubleSpinBox* spinBox(const QString& name) const;
     QComboBox* comboBox(const QString& name) const;
+    // The list of the lesson's presets (the thesis's figures), hidden when it has none.
+    QComboBox* presetBox() const { return preset_; }
     int rowCount() const { return static_cast<int>(rows_.size()); }
     // Every word the panel shows: its labels, its choices, its note.
     QStringList shownTexts() const;
@@ -42,11 +44,16 @@ private:
         const cg::ParamSpec* spec = nullptr;
     };
     void rebuild(const QStringList& names);
+    void refreshPresets();
+    void applyPreset(int index);
     void retranslate();
     QString labelFor(const QString& name) const;
     QString choiceLabel(const cg::ParamSpec& spec, std::size_t i) const;
 
     LessonSession* session_;
+    QLabel* presetLabel_;
+    QComboBox* preset_;
+    QString presetsOf_; // the lesson whose presets the list holds
     QFormLayout* form_;
     QLabel* none_;
     QList<Row> rows_;

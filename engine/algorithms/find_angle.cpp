@@ -86,6 +86,22 @@ Mat4 thesisT5(double theta2Deg)
     return Mat4{{c, s, 0, 0, -s, c, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}};
 }
 
+Symbolic thesisT4Symbolic()
+{
+    return byRows({{"1", "0", "0", "0"},
+                   {"0", "cos\u03b8\u2081", "\u2212sin\u03b8\u2081", "0"},
+                   {"0", "sin\u03b8\u2081", "cos\u03b8\u2081", "0"},
+                   {"0", "0", "0", "1"}});
+}
+
+Symbolic thesisT5Symbolic()
+{
+    return byRows({{"cos\u03b8\u2082", "sin\u03b8\u2082", "0", "0"},
+                   {"\u2212sin\u03b8\u2082", "cos\u03b8\u2082", "0", "0"},
+                   {"0", "0", "1", "0"},
+                   {"0", "0", "0", "1"}});
+}
+
 FindAngle findAngleThesis(Vec3 R)
 {
     return makeAngles(thesisTheta1(R), thesisTheta2(R), false);

@@ -26,6 +26,9 @@ Mat4 thesisT4(double theta1Deg);
 // T5 as printed: the XY plane turned about Z, [[c,s,0,0], [−s,c,0,0], [0,0,1,0], [0,0,0,1]].
 // Under row vectors it takes (sin θ2, cos θ2, 0) to +Y.
 Mat4 thesisT5(double theta2Deg);
+// T4 and T5 as printed, with θ1 and θ2.
+Symbolic thesisT4Symbolic();
+Symbolic thesisT5Symbolic();
 
 // Find_Angle's answer: the two angles, their matrices, and the chain in the order applied.
 struct FindAngle {

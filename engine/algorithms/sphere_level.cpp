@@ -46,4 +46,26 @@ NewSystem newSystem(const SphereFacet& f)
             Mat4{{cp, 0, sp, 0, 0, 1, 0, 0, -sp, 0, cp, 0, 0, 0, 0, 1}}};
 }
 
+Symbolic newSystemT1Symbolic()
+{
+    const std::string minus = "\u2212";
+    return translate3Symbolic(minus + "x\u2081", minus + "y\u2081", minus + "z\u2081");
+}
+
+Symbolic newSystemT2Symbolic()
+{
+    return byRows({{"cos\u03b8", "\u2212sin\u03b8", "0", "0"},
+                   {"sin\u03b8", "cos\u03b8", "0", "0"},
+                   {"0", "0", "1", "0"},
+                   {"0", "0", "0", "1"}});
+}
+
+Symbolic newSystemT3Symbolic()
+{
+    return byRows({{"cos\u03c6", "0", "sin\u03c6", "0"},
+                   {"0", "1", "0", "0"},
+                   {"\u2212sin\u03c6", "0", "cos\u03c6", "0"},
+                   {"0", "0", "0", "1"}});
+}
+
 } // namespace cg

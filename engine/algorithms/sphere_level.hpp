@@ -35,5 +35,9 @@ struct NewSystem {
     Mat4 composite() const { return T1 * T2 * T3; }
 };
 NewSystem newSystem(const SphereFacet& f);
+// The three as the thesis prints them: T1 with −point[i, 1…3], T2 with θ, T3 with φ.
+Symbolic newSystemT1Symbolic();
+Symbolic newSystemT2Symbolic();
+Symbolic newSystemT3Symbolic();
 
 } // namespace cg

@@ -46,6 +46,13 @@ std::optional<ParamOrder> LessonProgram::breachedOrder(const Params& params) con
     return std::nullopt;
 }
 
+std::optional<Preset> LessonProgram::preset(std::string_view id) const
+{
+    for (Preset& p : presets())
+        if (p.id == id) return std::move(p);
+    return std::nullopt;
+}
+
 int LessonProgram::choiceIndex(std::string_view name, std::string_view choice) const
 {
     const ParamSpec* p = param(name);

@@ -40,6 +40,13 @@ struct FrameImage {
     std::vector<std::uint32_t> pixels;
 };
 
+// A named set of parameter values: a configuration of one of the thesis's figures. Its words
+// are the lesson's label `preset.ID`.
+struct Preset {
+    std::string id;
+    Params values;
+};
+
 // How a lesson makes its frames: the methods' ids (the first is the default), and a size
 // the frame must have (0 × 0: any size).
 struct FrameMethods {
@@ -79,6 +86,10 @@ public:
     // A click at `at` on the canvas of `step` (one whose options are clickable): the parameters
     // to run with next, or nothing when the click means nothing there.
     virtual std::optional<Params> click(const Params&, const Step& /*step*/, Vec2 /*at*/) const { return std::nullopt; }
+
+    // Configurations the user can pick by name; values not given keep theirs.
+    virtual std::vector<Preset> presets() const { return {}; }
+    std::optional<Preset> preset(std::string_view id) const;
 
     // The lesson's own frame: none unless it says which methods make one.
     virtual FrameMethods frameMethods() const { return {}; }

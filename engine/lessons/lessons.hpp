@@ -16,5 +16,6 @@ const LessonProgram& backfaceLesson();     // L08
 const LessonProgram& hiddenLinesLesson();  // L09
 const LessonProgram& imageSpaceLesson();   // L10
 const LessonProgram& lightLesson();        // L11
+const LessonProgram& sphereLesson();       // L12
 
 } // namespace cg

@@ -7,7 +7,7 @@ const std::vector<const LessonProgram*>& lessonPrograms()
     static const std::vector<const LessonProgram*> all = {
         &transforms2dLesson(), &clippingLesson(), &screenLesson(), &transforms3dLesson(),
         &axesLesson(),         &viewingLesson(),  &depthLesson(),  &backfaceLesson(), &hiddenLinesLesson(),
-        &imageSpaceLesson(),   &lightLesson(),
+        &imageSpaceLesson(),   &lightLesson(), &sphereLesson(),
     };
     return all;
 }

@@ -108,7 +108,10 @@ Action Soak::paramAction()
     QComboBox* combo = combos[k - spins.size()];
     const int i = chance(0.5) ? (chance(0.5) ? 0 : combo->count() - 1) : pick(combo->count());
     return {"choose " + str(combo->objectName()) + " " + std::to_string(i) + " (" + str(combo->itemText(i)) + ")",
-            [combo, i] { combo->setCurrentIndex(i); }};
+            [combo, i] {
+                combo->setCurrentIndex(i);
+                if (!combo->objectName().startsWith(QLatin1String("param_"))) emit combo->activated(i); // a preset
+            }};
 }
 
 // A number parameter at an end of its range, past it, by its slider, or typed (now and then badly).

@@ -123,7 +123,8 @@ void Soak::checkParams(const Lesson& lesson, std::vector<std::string>& out)
             out.push_back(str(spin->objectName()) + " shows " + num(spin->value()) + ", the session has " + num(v));
     }
     for (QComboBox* combo : window->paramPanel()->findChildren<QComboBox*>())
-        if (combo->currentIndex() != static_cast<int>(s->param(combo->objectName().mid(6))))
+        if (combo->objectName().startsWith(QLatin1String("param_")) &&
+            combo->currentIndex() != static_cast<int>(s->param(combo->objectName().mid(6))))
             out.push_back(str(combo->objectName()) + " shows choice " + std::to_string(combo->currentIndex()));
 }
 
