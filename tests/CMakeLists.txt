@@ -13,6 +13,7 @@ add_executable(engine_tests
   face_scenes_test.cpp
   face_test.cpp
   find_angle_test.cpp
+  sphere_experiment_test.cpp
   hidden_lines_test.cpp
   image_space_lesson_test.cpp
   image_space_test.cpp

@@ -304,6 +304,52 @@ TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
     }
 }
 
+// `frame L12` writes the card's frame memory as it is: 256 × 256, 8-bit grey, 255 around the
+// sphere; each method's pixels are the lesson's own show_frame pictures, cell for cell.
+TEST(Cli, FrameOfL12IsTheCardsMemory)
+{
+    const cg::LessonProgram* l12 = cg::findLessonProgram("L12");
+    cg::Recorder rec;
+    l12->run(l12->defaults(), l12->defaultScene(), rec);
+    const QTemporaryDir dir;
+    for (const char* method : {"thesis", "corrected", "direct"}) {
+        const cg::ImageRecord* shown = nullptr;
+        for (const cg::Record& r : rec.steps().back().records)
+            if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == std::string("monitor_") + method) shown = i;
+        ASSERT_TRUE(shown) << method;
+        const QString out = dir.filePath(QLatin1String(method) + QStringLiteral(".png"));
+        const Result r = cgstep({"frame", "L12", "--method", method, "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_EQ(r.out, QStringLiteral("L12: 256x256 %1 frame in %2\n").arg(QLatin1String(method), out));
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(256, 256));
+        EXPECT_TRUE(img.isGrayscale());
+        EXPECT_EQ(qGray(img.pixel(0, 0)), 255);
+        int differ = 0;
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x)
+                differ += static_cast<std::uint32_t>(qGray(img.pixel(x, y))) != (shown->rgb[static_cast<std::size_t>(y) * 256 + x] & 0xff);
+        EXPECT_EQ(differ, 0) << method;
+    }
+    expectLine({"frame", "L12", "--size", "128x128"},
+               "cgstep: --size '128x128' is not the size of L12's frame (accepted: 256x256)\n");
+    expectLine({"frame", "L12", "--method", "zbuffer"},
+               "cgstep: --method 'zbuffer' is not a method of L12's frame (accepted: thesis, corrected, direct)\n");
+}
+
+// --preset sets a figure's parameters, --set goes over them; an unknown one is refused by name.
+TEST(Cli, PresetsSetAFiguresParameters)
+{
+    const Result r = cgstep({"trace", "L12", "--preset", "fig3_13b", "--set", "facet=7", "--step", "model"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.startsWith(QStringLiteral(
+        "L12  facet=7 hidden=0 light_D=10 light_phi=50 light_theta=60 view_D=10 view_phi=56 view_theta=56\n")))
+        << r.out.toStdString();
+    expectLine({"trace", "L01", "--preset", "fig3_13b"}, "cgstep: --preset 'fig3_13b' is not a preset of L01 (accepted: none)\n");
+    expectRefused({"trace", "L12", "--preset", "fig9"}, {"'fig9'", "fig3_5a", "backlit"});
+    expectRefused({"export", "all", "--out", "/tmp/x", "--preset", "fig3_13a"}, {"--preset", "one lesson"});
+}
+
 TEST(Cli, FrameThatCannotBeWritten)
 {
     expectRefused({"frame", "L08", "--out", "/nonexistent/f.png"}, {"cannot write", "'/nonexistent/f.png'"});

@@ -67,11 +67,46 @@ const std::vector<Case>& cases()
           {"triangles", {"model=triangles"}, {}},
           {"two_boxes", {"model=two_boxes", "theta=-40"}, {}}}},
         {"L11", {{"default", {}, {}}, {"other", {"ka=0", "n=80", "light_theta=150", "light_phi=100", "size=32", "rings=4", "segments=6", "probe_column=0", "probe_row=0"}, {}}}},
+        {"L12",
+         {{"default", {}, {}},
+          {"fig3_13b", {"view_theta=56", "view_phi=56", "light_theta=60", "light_phi=50", "facet=389"}, {}},
+          {"backlit", {"light_theta=180", "light_phi=90", "hidden=no", "facet=1"}, {}}}},
         {"L10",
          {{"default", {}, {}},
           {"other", {"theta=30", "phi=80", "model=two_boxes", "columns=16", "size=32", "probe_column=10", "probe_row=20"}, {}}}},
     };
     return all;
+}
+
+// A drawing of hundreds of points (L12's 600 facets on every step) is kept as its count and
+// the sums of its coordinates: a change still shows, and the file stays small enough to read.
+QJsonValue summarised(const QJsonValue& v)
+{
+    constexpr qsizetype kMaxPoints = 256;
+    if (v.isArray()) {
+        QJsonArray out;
+        for (const QJsonValue& x : v.toArray()) out.append(summarised(x));
+        return out;
+    }
+    if (!v.isObject()) return v;
+    QJsonObject o = v.toObject();
+    for (const QString& k : o.keys()) {
+        const QJsonValue x = o[k];
+        if (k == QLatin1String("points") && x.isArray() && x.toArray().size() > kMaxPoints) {
+            QJsonArray sums;
+            for (const QJsonValue& p : x.toArray()) {
+                const QJsonArray c = p.toArray();
+                for (qsizetype i = 0; i < c.size(); ++i) {
+                    if (sums.size() <= i) sums.append(0.0);
+                    sums[i] = sums[i].toDouble() + c[i].toDouble();
+                }
+            }
+            o[k] = QJsonObject{{QStringLiteral("count"), x.toArray().size()}, {QStringLiteral("sums"), sums}};
+        } else {
+            o[k] = summarised(x);
+        }
+    }
+    return o;
 }
 
 QJsonObject traceOf(const Lesson& lesson, const GoldenRun& run)
@@ -88,7 +123,7 @@ QJsonObject traceOf(const Lesson& lesson, const GoldenRun& run)
     s.open(&lesson, params.value_or(cg::Params{}), scene.value_or(lesson.program->defaultScene()));
     // Through text and back, as the command's reader sees it.
     const QByteArray text = QJsonDocument(traceToJson(lesson.id, s.params(), s.steps())).toJson();
-    return QJsonDocument::fromJson(text).object();
+    return summarised(QJsonDocument::fromJson(text).object()).toObject();
 }
 
 bool sameNumber(double a, double b) { return std::abs(a - b) <= 1e-12 * std::max({1.0, std::abs(a), std::abs(b)}); }

@@ -146,6 +146,8 @@ TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
                     QStringLiteral("choice.%1.%2").arg(QString::fromStdString(p.name), QString::fromStdString(choice))))
                     << p.name << " " << choice;
         }
+        for (const cg::Preset& pr : l.program->presets())
+            EXPECT_TRUE(l.hasLabel({}, QStringLiteral("preset.") + QString::fromStdString(pr.id))) << pr.id;
     }
 }
 

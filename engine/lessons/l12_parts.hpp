@@ -10,8 +10,9 @@
 
 namespace cg::l12 {
 
-// The drawn facets faint in the world and on the screen, facet `index` in `role` with its number.
-void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye, Role role);
+// The drawn facets faint on the screen and (with `inWorld`) in the world, facet `index` in
+// `role` with its number.
+void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye, Role role, bool inWorld = true);
 
 void allFacetsStep(Recorder& rec, const SphereExperiment& e);
 void normalsStep(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye);

@@ -21,7 +21,7 @@ namespace cg {
 
 namespace {
 
-constexpr double kArrow = 1.1; // the length of a direction drawn from endpoint 1
+constexpr double kArrow = 1.3; // the length of a direction drawn from endpoint 1
 
 // A direction in a facet's system back in the world: p_new = (p − e)·M, so p − e = p_new·Mᵀ.
 Vec3 toWorld(Vec3 v, const Mat4& M)
@@ -53,25 +53,37 @@ struct Run {
           eye{in.viewTheta, in.viewPhi, in.viewD, e.view.d, e.view.S}
     {}
 
-    void sphere(Role chosen = Role::Subject) const { l12::drawSphere(rec, e, index, eye, chosen); }
-    // The facet's axes at endpoint 1 after `M` (T2·T3, then a Find_Angle chain), named `names`.
-    void axes(const std::string& name, const Mat4& M, Role role, std::vector<std::string> names) const
+    void sphere(Role chosen = Role::Subject) const { l12::drawSphere(rec, e, index, eye, chosen, true); }
+    // New_System's axes at endpoint 1, in the world.
+    void worldAxes(const std::string& name, Role role) const
     {
-        recordAxes(rec, name, f.endpoint1,
-                   {toWorld(toWorld({1, 0, 0}, M), turn), toWorld(toWorld({0, 1, 0}, M), turn),
-                    toWorld(toWorld({0, 0, 1}, M), turn)},
-                   0.7, 0.8, role, std::move(names));
+        recordAxes(rec, name, f.endpoint1, {toWorld({1, 0, 0}, turn), toWorld({0, 1, 0}, turn), toWorld({0, 0, 1}, turn)},
+                   0.7, 0.8, role, {"X\u2032", "Y\u2032", "Z\u2032"});
     }
-    // An arrow from endpoint 1 along a world direction, named at its tip.
-    void arrow(const std::string& name, Vec3 worldDir, Role role, const std::string& text) const
+    // Routines 2–6 are drawn as figs 3.8–3.12 draw them, in the facet's own system: its axes from
+    // endpoint 1 at the origin and the facet around it; the screen view keeps the sphere.
+    void facetSystem(Role axesRole = Role::Reference) const
     {
-        const Vec3 a = f.endpoint1, b = a + kArrow * unitOf(worldDir);
-        record3(rec, name, {a, b}, Shape::Arrows, role);
-        record3(rec, name + "_name", {a + 1.12 * kArrow * unitOf(worldDir)}, Shape::Labels, role, {text});
+        l12::drawSphere(rec, e, index, eye, Role::Result, false);
+        recordAxes(rec, "facet_axes", {}, {Vec3{1, 0, 0}, Vec3{0, 1, 0}, Vec3{0, 0, 1}}, 1.4, 1.55, axesRole,
+                   {"X\u2032", "Y\u2032", "Z\u2032"});
+        std::vector<Vec3> here;
+        for (Vec3 p : f.face.vertices) here.push_back(apply(p, ns.composite()));
+        record3(rec, "facet_here", here, Shape::Polygon, Role::Result);
     }
-    Vec3 lightDir() const { return e.light - f.endpoint1; }
-    Vec3 viewDir() const { return e.view.eye - f.endpoint1; }
-    Vec3 RWorld() const { return toWorld(s.R, turn); }
+    // The axes after a Find_Angle chain C, in the facet's system: C's columns.
+    void turnedAxes(const std::string& name, const Mat4& C, Role role, std::vector<std::string> names) const
+    {
+        recordAxes(rec, name, {}, {toWorld({1, 0, 0}, C), toWorld({0, 1, 0}, C), toWorld({0, 0, 1}, C)}, 1.0, 1.12, role,
+                   std::move(names));
+    }
+    // An arrow from the origin (endpoint 1) along a direction of the facet's system.
+    void arrow(const std::string& name, Vec3 dir, Role role, const std::string& text) const
+    {
+        record3(rec, name, {{}, kArrow * unitOf(dir)}, Shape::Arrows, role);
+        record3(rec, name + "_name", {1.12 * kArrow * unitOf(dir)}, Shape::Labels, role, {text});
+    }
+    Vec3 lightHere() const { return apply(e.light, ns.composite()); }
 };
 
 void points3(Recorder& rec, const std::string& name, std::vector<Vec3> pts)
@@ -116,7 +128,7 @@ void newSystemStep(Run& r)
     r.rec.decision("radius_on_z", {{"x", radius.x}, {"y", radius.y}, {"z", radius.z}}, onZ ? "on_z" : "off_z");
     r.sphere(Role::Result);
     recordWorldAxes(r.rec, 1.5);
-    r.axes("facet_axes", Mat4::identity(), Role::Subject, {"X\u2032", "Y\u2032", "Z\u2032"});
+    r.worldAxes("facet_axes", Role::Subject);
 }
 
 // Routines 2 and 3: the light in the facet's system, its mirror about Z, and R.
@@ -124,10 +136,9 @@ void reflectStep(Run& r)
 {
     r.rec.beginStep("reflect_z_axis");
     points3(r.rec, "light_points", {r.e.light, apply(r.e.light, r.ns.composite()), r.s.reflectedLight});
-    r.sphere(Role::Result);
-    r.axes("facet_axes", Mat4::identity(), Role::Reference, {"X\u2032", "Y\u2032", "Z\u2032"});
-    r.arrow("to_light", r.lightDir(), Role::Ghost, "L");
-    r.arrow("mirrored", r.RWorld(), Role::Subject, "L*");
+    r.facetSystem();
+    r.arrow("to_light", r.lightHere(), Role::Ghost, "L");
+    r.arrow("mirrored", r.s.R, Role::Subject, "L*");
 }
 
 void vectorReflectStep(Run& r)
@@ -136,10 +147,9 @@ void vectorReflectStep(Run& r)
     points3(r.rec, "R_vector", {r.s.R});
     r.rec.scalar("LdotN", r.s.direct.lightDotN, "L\u0302 \u00b7 N\u0302");
     r.rec.decision("lit_side", {{"facet", std::int64_t{r.index}}}, r.s.direct.lightDotN >= 0 ? "lit" : "behind");
-    r.sphere(Role::Result);
-    r.axes("facet_axes", Mat4::identity(), Role::Reference, {"X\u2032", "Y\u2032", "Z\u2032"});
-    r.arrow("to_light", r.lightDir(), Role::Ghost, "L");
-    r.arrow("R_arrow", r.RWorld(), Role::Subject, "R");
+    r.facetSystem();
+    r.arrow("to_light", r.lightHere(), Role::Ghost, "L");
+    r.arrow("R_arrow", r.s.R, Role::Subject, "R");
 }
 
 // Routine 4: the viewpoint from spherical to rectangular, then into the facet's system.
@@ -151,10 +161,9 @@ void viewpointStep(Run& r)
     r.rec.scalar("view_y", v.y, "D sin\u03c6 sin\u03b8");
     r.rec.scalar("view_z", v.z, "D cos\u03c6");
     points3(r.rec, "view_points", {v, r.s.view});
-    r.sphere(Role::Result);
-    r.axes("facet_axes", Mat4::identity(), Role::Reference, {"X\u2032", "Y\u2032", "Z\u2032"});
-    r.arrow("R_arrow", r.RWorld(), Role::Result, "R");
-    r.arrow("to_view", r.viewDir(), Role::Subject, "V");
+    r.facetSystem();
+    r.arrow("R_arrow", r.s.R, Role::Result, "R");
+    r.arrow("to_view", r.s.view, Role::Subject, "V");
 }
 
 // Routine 5: θ1, θ2, T4, T5 of one reading, and whether the chain takes R onto +Y.
@@ -167,7 +176,7 @@ void findAngleStep(Run& r, const FindAngleChain& c, bool corrected)
     if (corrected) {
         r.rec.matrix("T5" + tag, c.angles.T5, thesisT5Symbolic());
         r.rec.matrix("T4" + tag, c.angles.T4, thesisT4Symbolic());
-        r.rec.product("T5\u00b7T4", c.angles.chain, {"T5" + tag, "T4" + tag});
+        r.rec.product("T5\u00b7T4", c.angles.chain, {"T5", "T4"});
     } else {
         r.rec.matrix("T4", c.angles.T4, thesisT4Symbolic());
         r.rec.matrix("T5", c.angles.T5, thesisT5Symbolic());
@@ -177,9 +186,9 @@ void findAngleStep(Run& r, const FindAngleChain& c, bool corrected)
     const Vec3 u = unitOf(c.R);
     const char* outcome = length(c.R) == 0 ? "no_direction" : c.landsOnY() ? "lands" : "misses";
     r.rec.decision("lands_on_y" + tag, {{"x", u.x}, {"y", u.y}, {"z", u.z}}, outcome);
-    r.sphere(Role::Reference);
-    r.arrow("R_arrow", r.RWorld(), Role::Result, "R");
-    r.axes("turned_axes" + tag, c.angles.chain, Role::Subject, {"X\u2033", "Y\u2033", "Z\u2033"});
+    r.facetSystem(Role::Ghost);
+    r.arrow("R_arrow", r.s.R, Role::Result, "R");
+    r.turnedAxes("turned_axes" + tag, c.angles.chain, Role::Subject, {"X\u2033", "Y\u2033", "Z\u2033"});
 }
 
 // Routine 6: the viewpoint through T1·T2·T3 and each chain.
@@ -187,10 +196,11 @@ void viewpointRotateStep(Run& r)
 {
     r.rec.beginStep("viewpoint_rotate");
     points3(r.rec, "view_turned", {r.s.view, r.s.thesis.view, r.s.corrected.view});
-    r.sphere(Role::Reference);
-    r.arrow("to_view", r.viewDir(), Role::Subject, "V");
-    r.axes("turned_axes", r.s.thesis.angles.chain, Role::Ghost, {"", "Y\u2033", ""});
-    r.axes("turned_axes_corrected", r.s.corrected.angles.chain, Role::Result, {"", "Y\u2033", ""});
+    r.facetSystem(Role::Ghost);
+    r.arrow("R_arrow", r.s.R, Role::Reference, "R");
+    r.arrow("to_view", r.s.view, Role::Subject, "V");
+    r.turnedAxes("turned_axes", r.s.thesis.angles.chain, Role::Ghost, {"", "Y\u2033", ""});
+    r.turnedAxes("turned_axes_corrected", r.s.corrected.angles.chain, Role::Result, {"", "Y\u2033", ""});
 }
 
 // Three grey swatches side by side, each with its name under it.
@@ -232,8 +242,10 @@ void projectionStep(Run& r)
         r.rec.answer(a, {std::string(a) == "level_thesis"      ? double(r.s.thesis.projection.level)
                          : std::string(a) == "level_corrected" ? double(r.s.corrected.projection.level)
                                                                 : double(r.s.direct.level)});
-    swatches(r.rec, "levels", {r.s.thesis.projection.level, r.s.corrected.projection.level, r.s.direct.level},
-             {"{swatch.thesis}", "{swatch.corrected}", "{swatch.direct}"});
+    const std::vector<int> levels = {r.s.thesis.projection.level, r.s.corrected.projection.level, r.s.direct.level};
+    swatches(r.rec, "levels", levels,
+             {"{swatch.thesis}: " + std::to_string(levels[0]), "{swatch.corrected}: " + std::to_string(levels[1]),
+              "{swatch.direct}: " + std::to_string(levels[2])});
 }
 
 } // namespace

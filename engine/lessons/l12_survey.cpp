@@ -37,7 +37,23 @@ void picture(Recorder& rec, const std::string& name, std::vector<std::uint32_t> 
     rec.image({name, toneSide, toneSide, std::move(rgb), at, role});
 }
 
-std::vector<Vec2> rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+// A closed outline drawn as a line, so that it tints nothing inside it.
+std::vector<Vec2> rectangle(double x0, double y0, double x1, double y1)
+{
+    return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}, {x0, y0}};
+}
+
+// The edge of each picture, which the step fits (an image alone is not fitted).
+void pictureEdges(Recorder& rec, const std::vector<Rect>& at)
+{
+    std::vector<Vec2> pts;
+    for (const Rect& r : at) {
+        const auto e = rectangle(r.xmin, r.ymin, r.xmax, r.ymax);
+        pts.insert(pts.end(), e.begin(), e.begin() + 4);
+    }
+    rec.points("picture_edge", pts, Shape::Polygons, Role::Reference, 4);
+    rec.options().fit = {"picture_edge"};
+}
 
 // Facet `index`'s outline on TonePtr, moved and stretched onto a picture placed at `at`.
 void facetOutline(Recorder& rec, const std::string& name, const ToneMap& m, int index, const Rect& at, Role role)
@@ -63,7 +79,7 @@ int levelDifference(const SphereExperiment& e, std::size_t i)
 
 } // namespace
 
-void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye, Role role)
+void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye, Role role, bool inWorld)
 {
     if (!rec.tracing()) return;
     const SphereFacet& f = e.facets[static_cast<std::size_t>(index - 1)];
@@ -75,9 +91,9 @@ void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewe
     for (std::size_t i = 0; i < e.facets.size(); ++i)
         if (e.drawn[i] && static_cast<int>(i) + 1 != index) edgesOf(e.facets[i], edges);
     edgesOf(f, mine); // a hidden facet is still the one under study
-    recordEdges(rec, "sphere", edges, Role::Reference, &eye);
-    recordEdges(rec, "facet", mine, role, &eye);
-    record3(rec, "facet_number", {1.12 * f.centre}, Shape::Labels, role, {std::to_string(index)});
+    recordEdges(rec, "sphere", edges, Role::Reference, &eye, inWorld);
+    recordEdges(rec, "facet", mine, role, &eye, inWorld);
+    if (inWorld) record3(rec, "facet_number", {1.12 * f.centre}, Shape::Labels, role, {std::to_string(index)});
     recordScreenEdge(rec, eye.S);
 }
 
@@ -112,7 +128,8 @@ void allFacetsStep(Recorder& rec, const SphereExperiment& e)
         const std::uint32_t g = m.tone[k];
         rgb.push_back(bad ? 0xd00000u | (g / 3) << 8 | g / 3 : g * 0x010101u);
     }
-    picture(rec, "wrong_map", std::move(rgb), {0, 0, kSide, kSide}, Role::Result);
+    picture(rec, "wrong_map", std::move(rgb), {0, 0, kMonitorWidth, kSide}, Role::Result);
+    pictureEdges(rec, {{0, 0, kMonitorWidth, kSide}});
 }
 
 // The thesis's normal (the radius through endpoint 1) against the facet's own, at its centre.
@@ -189,7 +206,8 @@ void herculesStep(Recorder& rec, const SphereExperiment& e, int index)
     rec.scalar("ratio_x", double(toneSide) / herculesWidth, "256 / 720");
     rec.scalar("ratio_y", double(toneSide) / herculesHeight, "256 / 348");
     if (!rec.tracing()) return;
-    rec.points("hercules_edge", rectangle(0, 0, herculesWidth, herculesHeight), Shape::Polygon, Role::Reference);
+    rec.points("hercules_edge", rectangle(0, 0, herculesWidth, herculesHeight), Shape::Polyline, Role::Reference);
+    rec.options().fit = {"hercules_edge"};
     std::vector<Vec2> edges, mine;
     for (std::size_t i = 0; i < e.facets.size(); ++i) {
         const bool chosen = static_cast<int>(i) + 1 == index;
@@ -220,8 +238,9 @@ void toneStep(Recorder& rec, const SphereExperiment& e, int index)
     rec.scalar("cells_filled", static_cast<double>(filled));
     if (!rec.tracing()) return;
     picture(rec, "tone", greys(m.tone), {0, 0, kSide, kSide}, Role::Result);
+    pictureEdges(rec, {{0, 0, kSide, kSide}});
     if (m.xmax >= m.xmin)
-        rec.points("bounding_box", rectangle(m.xmin, m.ymin, m.xmax + 1, m.ymax + 1), Shape::Polygon, Role::Subject);
+        rec.points("bounding_box", rectangle(m.xmin, m.ymin, m.xmax + 1, m.ymax + 1), Shape::Polyline, Role::Subject);
     facetOutline(rec, "tone_facet", m, index, {0, 0, kSide, kSide}, Role::Subject);
 }
 
@@ -239,7 +258,8 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
         rec.scalar("port_300", card.lastCommand());
         if (!rec.tracing()) return;
         picture(rec, "card_memory", greys(card.memory()), memory, Role::Result);
-        rec.points("card_edge", rectangle(0, 0, kSide, kSide), Shape::Polygon, Role::Subject);
+        rec.points("card_edge", rectangle(0, 0, kSide, kSide), Shape::Polyline, Role::Subject);
+        rec.options().fit = {"card_edge"};
     };
     mappingToImage2(card, m.tone, [&](int stage) {
         const std::string port = hexByte(DigiImageCard::controlPort);
@@ -267,6 +287,7 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
     const std::vector<std::uint8_t> direct = digiImageFrame(e, LevelMethod::Direct);
     const std::array<LevelMethod, 3> ways = {LevelMethod::Thesis, LevelMethod::Corrected, LevelMethod::Direct};
     std::vector<Vec2> names;
+    std::vector<Rect> monitors;
     for (std::size_t k = 0; k < ways.size(); ++k) {
         const std::vector<std::uint8_t> frame = k == 0 ? card.memory() : digiImageFrame(e, ways[k]);
         int differ = 0;
@@ -278,12 +299,14 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
         }
         const double x0 = static_cast<double>(k) * (kMonitorWidth + kMonitorGap);
         const Rect at{x0, 0, x0 + kMonitorWidth, kSide};
+        monitors.push_back(at);
         if (!rec.tracing()) continue;
         picture(rec, "monitor_" + id, greys(frame), at, Role::Result);
         facetOutline(rec, "monitor_facet", m, index, at, Role::Subject);
         names.push_back({x0 + kMonitorWidth / 2, kSide + 14});
     }
     if (rec.tracing()) {
+        pictureEdges(rec, monitors);
         PointsRecord p{"monitor_names", 2, {}, Shape::Labels, Role::Subject};
         for (Vec2 v : names) p.points.push_back(Vec3{v.x, v.y, 0});
         p.texts = {"{swatch.thesis}", "{swatch.corrected}", "{swatch.direct}"};
@@ -301,7 +324,9 @@ std::optional<int> facetAtClick(const SphereExperiment& e, const Step& step, Vec
         const double k = std::floor(at.x / (kMonitorWidth + kMonitorGap));
         cx = (at.x - k * (kMonitorWidth + kMonitorGap)) * kSide / kMonitorWidth;
         if (k < 0 || k > 2 || cx > kSide) return std::nullopt;
-    } else if (step.kind != "all_facets" && step.kind != "tone_ptr" && step.kind != "copy_tone") {
+    } else if (step.kind == "all_facets") {
+        cx = at.x * kSide / kMonitorWidth;
+    } else if (step.kind != "tone_ptr" && step.kind != "copy_tone") {
         return std::nullopt;
     }
     if (cx < 0 || cy < 0 || cx >= kSide || cy >= kSide) return std::nullopt;

@@ -39,10 +39,10 @@ void recordWorldAxes(Recorder& rec, double length)
 }
 
 void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Role role,
-                 const Viewer* viewer)
+                 const Viewer* viewer, bool inWorld)
 {
     if (!rec.tracing()) return;
-    record3(rec, name, edgePoints, Shape::Segments, role);
+    if (inWorld) record3(rec, name, edgePoints, Shape::Segments, role);
     if (!viewer) return;
     rec.points(name, projectSegments(applyAll(edgePoints, viewer->v().T), viewer->d, viewer->near()), Shape::Segments,
                role);

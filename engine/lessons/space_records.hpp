@@ -27,10 +27,10 @@ StepOptions spaceStep();
 // The X, Y, Z axes from the origin, `length` long, with their names at the tips.
 void recordWorldAxes(Recorder& rec, double length);
 
-// `points` as a 3D record, and, with a viewer, as its 2D screen picture under the same name:
-// each edge through T, cut at the near plane, then (d·Xe/Ze, d·Ye/Ze).
+// `points` as a 3D record (unless not `inWorld`), and, with a viewer, as its 2D screen picture
+// under the same name: each edge through T, cut at the near plane, then (d·Xe/Ze, d·Ye/Ze).
 void recordEdges(Recorder& rec, const std::string& name, const std::vector<Vec3>& edgePoints, Role role,
-                 const Viewer* viewer);
+                 const Viewer* viewer, bool inWorld = true);
 
 // The same for a wireframe whose vertices are at `at` (the house moved by some matrix).
 void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w, const std::vector<Vec3>& at,
