@@ -52,14 +52,14 @@ struct Run {
         record3(rec, "light_and_eye", {light, f.at}, Shape::Markers, Role::Subject, {"L", "E"});
         record3(rec, "to_light_and_eye", {{0, 0, 0}, light, {0, 0, 0}, f.at}, Shape::Segments, Role::Ghost);
     }
-    // Intensities as grey on the screen square: black where the sphere is not, white at `brightest`.
+    // Intensities as grey on the screen square: black where the sphere is not, white at `white`.
     void image(const std::string& name, const std::vector<double>& values, const std::vector<bool>& covered,
-               const Rect& at) const
+               const Rect& at, double white) const
     {
         if (!rec.tracing()) return;
         ImageRecord im{name, frame.width, frame.height, {}, at, Role::Result};
         for (std::size_t i = 0; i < values.size(); ++i) {
-            const double g = covered[i] ? std::clamp(values[i] / brightest, 0.0, 1.0) : 0;
+            const double g = covered[i] ? std::clamp(values[i] / white, 0.0, 1.0) : 0;
             const auto level = static_cast<std::uint32_t>(std::lround(covered[i] ? 40 + 215 * g : 0));
             im.rgb.push_back(level << 16 | level << 8 | level);
         }
@@ -67,12 +67,35 @@ struct Run {
     }
 };
 
-void termStep(Run& r, const SphereImage& im, const char* kind, const std::vector<double>& values)
+// The largest of `values` on the sphere, or 0 where it has none.
+double largestOn(const SphereImage& im, const std::vector<double>& values)
+{
+    double most = 0;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        if (im.covered[i]) most = std::max(most, values[i]);
+    return most;
+}
+
+// One term alone, white at its own largest value on the sphere (`formula` says what that is), so
+// that a term much fainter than the sum (the highlight) is still the boldest thing on its step.
+void termStep(Run& r, const SphereImage& im, const char* kind, const std::vector<double>& values, const char* formula)
 {
     r.rec.beginStep(kind);
+    const double white = largestOn(im, values);
+    r.rec.scalar("white", white, formula);
+    r.diagram();
+    // A term that is 0 everywhere (ks = 0) stays the sphere's darkest grey, not a division by 0.
+    r.image(std::string(kind) + "_image", values, im.covered, r.screen(), std::max(white, 1e-300));
+    recordScreenEdge(r.rec, r.eye.S);
+}
+
+// The sum, white at the brightest any point could be, so that the sum's own light is seen.
+void totalStep(Run& r, const SphereImage& im)
+{
+    r.rec.beginStep("total");
     r.rec.scalar("brightest", r.brightest, "Ia\u00b7ka + Ip\u00b7(kd + ks) / (D \u2212 1 + k)");
     r.diagram();
-    r.image(std::string(kind) + "_image", values, im.covered, r.screen());
+    r.image("total_image", im.total, im.covered, r.screen(), r.brightest);
     recordScreenEdge(r.rec, r.eye.S);
 }
 
@@ -83,7 +106,7 @@ void pixelStep(Run& r, const SphereImage& im, const Params& p)
     const int row = std::min(static_cast<int>(p.at("probe_row")), r.frame.height - 1);
     r.rec.beginStep("pixel");
     r.rec.options().clickable = true;
-    r.image("total_image", im.total, im.covered, r.screen());
+    r.image("total_image", im.total, im.covered, r.screen(), r.brightest);
     recordScreenEdge(r.rec, r.eye.S);
     const Vec2 s = r.frame.pixelCentre(col, row);
     const std::array<Vec2, 1> at = {s};
@@ -168,14 +191,14 @@ void shadingsStep(Run& r, const SphereImage& exact, const Params& p)
     for (std::size_t k = 0; k < ways.size(); ++k) {
         const SphereImage im = shadedSphereImage(mesh, ways[k].second, r.v, r.light, r.c, r.frame);
         const Rect at = cell(k);
-        r.image(std::string(ways[k].first) + "_image", im.total, im.covered, at);
+        r.image(std::string(ways[k].first) + "_image", im.total, im.covered, at, r.brightest);
         frames.insert(frames.end(), {{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}});
         const double err = meanError(im, exact, r.brightest);
         r.rec.scalar(std::string(ways[k].first) + "_error", err, "\u03a3|I \u2212 I\u2080| / (N \u00b7 max I)");
         r.rec.answer(std::string(ways[k].first) + "_error", {err});
     }
     const Rect at = cell(3);
-    r.image("exact_image", exact.total, exact.covered, at);
+    r.image("exact_image", exact.total, exact.covered, at, r.brightest);
     r.rec.points("shaded_frames", frames, Shape::Polygons, Role::Result, 4);
     const std::array<Vec2, 4> exactFrame = {{{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}}};
     r.rec.points("exact_frame", exactFrame, Shape::Polygon, Role::Reference);
@@ -225,10 +248,10 @@ public:
         rec.setStepDefaults(spaceStep());
         Run r(rec, p);
         const SphereImage exact = exactSphereImage(r.v, r.light, r.c, r.frame);
-        termStep(r, exact, "ambient", exact.ambient);
-        termStep(r, exact, "diffuse", exact.diffuse);
-        termStep(r, exact, "specular", exact.specular);
-        termStep(r, exact, "total", exact.total);
+        termStep(r, exact, "ambient", exact.ambient, "Ia\u00b7ka");
+        termStep(r, exact, "diffuse", exact.diffuse, "max(Ip\u00b7kd\u00b7(L\u0302\u00b7N\u0302) / (r + k))");
+        termStep(r, exact, "specular", exact.specular, "max(Ip\u00b7ks\u00b7(R\u0302\u00b7V\u0302)^n / (r + k))");
+        totalStep(r, exact);
         pixelStep(r, exact, p);
         distanceStep(r);
         shadingsStep(r, exact, p);
