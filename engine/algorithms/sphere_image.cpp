@@ -35,20 +35,29 @@ void SphereImage::set(std::size_t i, const ShadingTerms& t)
     covered[i] = true;
 }
 
-SphereImage exactSphereImage(const ViewingTransform& view, Vec3 light, const LightCoefficients& c,
-                             const FrameSpec& frame)
+void visitExactSphere(const ViewingTransform& view, Vec3 light, const FrameSpec& frame, const PixelVisit& visit)
 {
-    const std::size_t n = static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height);
-    SphereImage im = SphereImage::blank(n);
     // In eye space: the sphere's centre, the light, and the eye at the origin.
     const Vec3 centre = apply(Vec3{0, 0, 0}, view.T), lightEye = apply(light, view.T);
+    Vec3 point; // the pixel's, set before each visit: one shader for every pixel, none made per pixel
+    const PixelShader shadeWith = [&](const LightCoefficients& c) {
+        return shade(point, point - centre, lightEye, {0, 0, 0}, c);
+    };
     for (int row = 0; row < frame.height; ++row)
         for (int col = 0; col < frame.width; ++col) {
             const auto p = rayMeetsSphere(frame.pixelCentre(col, row), frame.d, centre, 1);
             if (!p) continue;
-            im.set(static_cast<std::size_t>(row) * static_cast<std::size_t>(frame.width) + static_cast<std::size_t>(col),
-                   shade(*p, *p - centre, lightEye, {0, 0, 0}, c));
+            point = *p;
+            visit(static_cast<std::size_t>(row) * static_cast<std::size_t>(frame.width) + static_cast<std::size_t>(col),
+                  shadeWith);
         }
+}
+
+SphereImage exactSphereImage(const ViewingTransform& view, Vec3 light, const LightCoefficients& c,
+                             const FrameSpec& frame)
+{
+    SphereImage im = SphereImage::blank(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+    visitExactSphere(view, light, frame, [&](std::size_t i, const PixelShader& shadeWith) { im.set(i, shadeWith(c)); });
     return im;
 }
 

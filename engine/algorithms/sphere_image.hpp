@@ -8,6 +8,7 @@
 #include "algorithms/shading.hpp"
 #include "transforms/viewing.hpp"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -24,9 +25,20 @@ struct SphereImage {
     void set(std::size_t i, const ShadingTerms& t);
 };
 
+// The shading rule at one pixel's point with any coefficients: the point, its normal and the
+// light stay, the coefficients change (§2.4's one equation per colour channel).
+using PixelShader = std::function<ShadingTerms(const LightCoefficients&)>;
+// Called for each pixel a sphere covers, i = row · width + column, row 0 at the top.
+using PixelVisit = std::function<void(std::size_t i, const PixelShader& shadeWith)>;
+
 // The unit sphere at the origin seen through `view` (eye space: the eye at the origin, looking
-// along +Ze, the screen at Ze = frame.d), lit by a point source at `light` (world coordinates).
-// A pixel whose ray misses the sphere has every term 0 and is not covered.
+// along +Ze, the screen at Ze = frame.d), lit by a point source at `light` (world coordinates):
+// `visit` for each pixel whose ray meets it, with the rule at the point met and its true normal.
+// The visitor keeps what it needs, so that a frame of millions of pixels need not hold every term.
+void visitExactSphere(const ViewingTransform& view, Vec3 light, const FrameSpec& frame, const PixelVisit& visit);
+
+// Every term of every pixel of that sphere with the coefficients c. A pixel whose ray misses the
+// sphere has every term 0 and is not covered.
 SphereImage exactSphereImage(const ViewingTransform& view, Vec3 light, const LightCoefficients& c,
                              const FrameSpec& frame);
 

@@ -100,21 +100,30 @@ ShadingTerms shadeAt(const Scene& s, std::size_t f, Vec3 p, SphereShading how, c
 
 } // namespace
 
-SphereImage shadedSphereImage(const SphereMesh& mesh, SphereShading how, const ViewingTransform& view, Vec3 light,
-                              const LightCoefficients& c, const FrameSpec& frame)
+void visitShadedSphere(const SphereMesh& mesh, SphereShading how, const ViewingTransform& view, Vec3 light,
+                       const FrameSpec& frame, const PixelVisit& visit)
 {
     const Scene s = toEye(mesh, view, light);
     const FaceFrame faces = zbufferFrame(s.eye, frame);
-    const std::size_t n = faces.size();
-    SphereImage im = SphereImage::blank(n);
+    std::size_t facet = 0; // the pixel's facet and point, set before each visit
+    Vec3 point;
+    const PixelShader shadeWith = [&](const LightCoefficients& c) { return shadeAt(s, facet, point, how, c); };
     for (int row = 0; row < frame.height; ++row)
         for (int col = 0; col < frame.width; ++col) {
             const std::size_t i = static_cast<std::size_t>(row * frame.width + col);
             if (faces[i] < 0) continue;
-            const auto f = static_cast<std::size_t>(faces[i]);
-            const Vec3 p = onFacetPlane(s.eye[f], frame.pixelCentre(col, row), frame.d);
-            im.set(i, shadeAt(s, f, p, how, c));
+            facet = static_cast<std::size_t>(faces[i]);
+            point = onFacetPlane(s.eye[facet], frame.pixelCentre(col, row), frame.d);
+            visit(i, shadeWith);
         }
+}
+
+SphereImage shadedSphereImage(const SphereMesh& mesh, SphereShading how, const ViewingTransform& view, Vec3 light,
+                              const LightCoefficients& c, const FrameSpec& frame)
+{
+    SphereImage im = SphereImage::blank(static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+    visitShadedSphere(mesh, how, view, light, frame,
+                      [&](std::size_t i, const PixelShader& shadeWith) { im.set(i, shadeWith(c)); });
     return im;
 }
 

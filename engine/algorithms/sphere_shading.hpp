@@ -15,6 +15,11 @@ namespace cg {
 
 enum class SphereShading { FlatEndpoint1, FlatCentre, Gouraud, PerPixel };
 
+// `mesh` seen through `view` and lit from `light` (world): `visit` for each pixel a facet covers,
+// with the rule as `how` applies it there, as visitExactSphere does for the true sphere.
+void visitShadedSphere(const SphereMesh& mesh, SphereShading how, const ViewingTransform& view, Vec3 light,
+                       const FrameSpec& frame, const PixelVisit& visit);
+
 // The intensities of `mesh` seen through `view` and lit from `light` (world), as exactSphereImage
 // gives them for the true sphere: each term, their sum, and which pixels a facet covers.
 SphereImage shadedSphereImage(const SphereMesh& mesh, SphereShading how, const ViewingTransform& view, Vec3 light,
