@@ -19,6 +19,7 @@ add_library(cgstep_engine STATIC
   algorithms/sphere_image.cpp
   algorithms/sphere_shading.cpp
   algorithms/sphere_level.cpp
+  algorithms/subtractive.cpp
   algorithms/find_angle.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp

@@ -31,6 +31,7 @@ add_executable(engine_tests
   sphere_image_test.cpp
   sphere_shading_test.cpp
   sphere_facets_test.cpp
+  subtractive_test.cpp
   transform2d_test.cpp
   transform3d_test.cpp
   viewing_test.cpp
