@@ -51,6 +51,7 @@ add_library(cgstep_engine STATIC
   lessons/face_records.cpp
   lessons/l10_image_space.cpp
   lessons/l11_light.cpp
+  lessons/light_setup.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

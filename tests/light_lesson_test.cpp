@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 namespace cg {
 
@@ -69,6 +70,69 @@ TEST(LightLesson, TheCentrePixelHeadOn)
     const std::vector<double> total = answer(rec.answers(), "pixel_total");
     ASSERT_EQ(total.size(), 1u);
     EXPECT_NEAR(total[0], 2.6, 1e-12);
+}
+
+// Head on, with a surface of three channels: cyan with no diffuse part (kd_c = 0), magenta half,
+// yellow whole. At the nearest point Ic = Ia·ka_c + Ip·ks/(r + k) = 0.1 + 12·0.4/5 = 1.06, Im =
+// 0.15 + 12·(0.5 + 0.4)/5 = 2.31 and Iy = 0 + 12·(1 + 0.4)/5 = 3.36.
+Params headOnInColour()
+{
+    Params p = kHeadOn;
+    for (const auto& [name, v] : {std::pair{"ka_c", 0.1}, {"kd_c", 0.0}, {"ka_m", 0.15}, {"kd_m", 0.5}, {"ka_y", 0.0},
+                                  {"kd_y", 1.0}})
+        p[name] = v;
+    return p;
+}
+
+TEST(LightLesson, ThePixelInEachChannelHeadOn)
+{
+    const LessonProgram* l11 = findLessonProgram("L11");
+    Recorder rec = Recorder::silent();
+    l11->run(l11->withDefaults(headOnInColour()), l11->defaultScene(), rec);
+    EXPECT_NEAR(answer(rec.answers(), "Ic").at(0), 1.06, 1e-12);
+    EXPECT_NEAR(answer(rec.answers(), "Im").at(0), 2.31, 1e-12);
+    EXPECT_NEAR(answer(rec.answers(), "Iy").at(0), 3.36, 1e-12);
+}
+
+// Every channel is brightest at the nearest point, so W = Iy = 3.36 there, and the centre pixel
+// is R = 1.06/3.36 · 255 = 80.4 → 0x50, G = 2.31/3.36 · 255 = 175.3 → 0xaf, B = 255: in the
+// colour image; each channel's picture has its own ink alone.
+TEST(LightLesson, TheCentrePixelInColourHeadOn)
+{
+    const std::vector<Step> steps = test::runLesson("L11", headOnInColour());
+    const Step* colour = test::findStep(steps, "colour");
+    ASSERT_TRUE(colour);
+    EXPECT_NEAR(test::findRecord<ScalarRecord>(*colour, "colour_white")->value, 3.36, 1e-12);
+    const std::size_t centre = 32 * 65 + 32;
+    EXPECT_EQ(test::findRecord<ImageRecord>(*colour, "colour_image")->rgb.at(centre), 0x50afffu);
+    const Step* channels = test::findStep(steps, "channels");
+    ASSERT_TRUE(channels);
+    for (const auto& [name, rgb] : {std::pair{"channel_image.c", 0x50ffffu}, {"channel_image.m", 0xffafffu},
+                                    {"channel_image.y", 0xffffffu}}) {
+        const auto* im = test::findRecord<ImageRecord>(*channels, name);
+        ASSERT_TRUE(im) << name;
+        EXPECT_EQ(im->rgb.at(centre), rgb) << name;
+        EXPECT_EQ(im->rgb.at(0), 0u) << name; // a corner misses the sphere: black
+    }
+}
+
+// With no diffuse part and no highlight (kd_c = ks = 0) the cyan channel is its ambient part alone,
+// Ia·ka_c, the same everywhere: one colour over the whole sphere.
+TEST(LightLesson, AChannelWithoutDiffuseIsFlat)
+{
+    Params p = headOnInColour();
+    p["ks"] = 0;
+    p["light_theta"] = 30; // lit from the side, so that the other channels are not flat
+    const std::vector<Step> steps = test::runLesson("L11", p);
+    const Step* channels = test::findStep(steps, "channels");
+    ASSERT_TRUE(channels);
+    std::set<std::uint32_t> cyan, magenta;
+    for (const std::uint32_t rgb : test::findRecord<ImageRecord>(*channels, "channel_image.c")->rgb)
+        if (rgb) cyan.insert(rgb);
+    for (const std::uint32_t rgb : test::findRecord<ImageRecord>(*channels, "channel_image.m")->rgb)
+        if (rgb) magenta.insert(rgb);
+    EXPECT_EQ(cyan.size(), 1u);
+    EXPECT_GT(magenta.size(), 10u);
 }
 
 // Per pixel errs less than Gouraud, and Gouraud less than flat, at the lesson's defaults.

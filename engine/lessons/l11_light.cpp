@@ -5,9 +5,9 @@
 #include "lessons/lessons.hpp"
 
 #include "algorithms/sphere_shading.hpp"
-#include "core/text.hpp"
+#include "algorithms/subtractive.hpp"
+#include "lessons/light_setup.hpp"
 #include "lessons/space_records.hpp"
-#include "transforms/spherical.hpp"
 #include "transforms/transform3d.hpp"
 
 #include <algorithm>
@@ -17,25 +17,11 @@ namespace cg {
 
 namespace {
 
-// What every step of a run shares: the eye, the light, the coefficients, the frame.
-struct Run {
+// What every step of a run shares: the light setup, and the recorder it is shown by.
+struct Run : LightSetup {
     Recorder& rec;
-    Viewer eye;
-    ViewingTransform v;
-    EyeFrame f;
-    Vec3 light;
-    LightCoefficients c;
-    FrameSpec frame;
-    double brightest; // Ia·ka + Ip·(kd + ks)/(D − 1 + k): no point can be brighter; the grey scale's white
 
-    Run(Recorder& r, const Params& p)
-        : rec(r), eye{p.at("theta"), p.at("phi"), p.at("D"), p.at("d"), p.at("S")}, v(eye.v()), f(eyeFrame(v)),
-          light(toRectangular({p.at("light_D"), p.at("light_theta"), p.at("light_phi")})),
-          c{p.at("Ia"), p.at("ka"), p.at("Ip"), p.at("kd"), p.at("ks"), p.at("n"), p.at("k")},
-          frame{static_cast<int>(p.at("size")), static_cast<int>(p.at("size")), eye.S, eye.d},
-          // No light at all (Ia·ka = Ip = 0) still needs a scale: then everything is black.
-          brightest(std::max(1e-12, c.Ia * c.ka + c.Ip * (c.kd + c.ks) / (eye.D - 1 + c.k)))
-    {}
+    Run(Recorder& r, const Params& p) : LightSetup(p), rec(r) {}
     Rect screen() const { return {-eye.S, -eye.S, eye.S, eye.S}; }
     // The sphere, the light and the eye in the world, with their spherical angles' lines.
     void diagram() const
@@ -99,6 +85,75 @@ void totalStep(Run& r, const SphereImage& im)
     recordScreenEdge(r.rec, r.eye.S);
 }
 
+// The steps of the colour channels draw these: the screen's colour of a print with only some of
+// the inks, each channel sending back Ic, Im, Iy of `white`; a channel left out needs no ink.
+ChannelColour printed(double white, std::array<bool, 3> inked)
+{
+    return [white, inked](double Ic, double Im, double Iy) {
+        return subtractiveColour(inked[0] ? Ic : white, inked[1] ? Im : white, inked[2] ? Iy : white, white);
+    };
+}
+
+void recordColourWhite(Run& r)
+{
+    r.rec.scalar("colour_white", r.colourWhite, "max(Ic, Im, Iy)");
+}
+
+// The three channels side by side, each printed with its own ink alone: white where the channel
+// sends back all of white, its full ink where it sends back nothing.
+void channelsStep(Run& r, const Params& p)
+{
+    r.rec.beginStep("channels");
+    r.rec.options().view = ViewKind::Plane;
+    r.rec.options().frame = {};
+    r.rec.options().fit = {"channel_frames", "channel_names"};
+    recordColourWhite(r);
+    const double S = r.eye.S, gap = 0.25 * S;
+    std::vector<Vec2> frames, names;
+    for (std::size_t k = 0; k < kChannels.size(); ++k) {
+        const double x0 = -3 * S - gap + static_cast<double>(k) * (2 * S + gap);
+        const Rect at{x0, -S, x0 + 2 * S, S};
+        std::array<bool, 3> inked{};
+        inked[k] = true;
+        if (r.rec.tracing())
+            r.rec.image({std::string("channel_image.") + kChannels[k], r.frame.width, r.frame.height,
+                         channelPixels(r, p, "exact", r.frame.width, r.frame.height, printed(r.colourWhite, inked)),
+                         at, Role::Result});
+        frames.insert(frames.end(), {{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}});
+        names.push_back({x0 + S, S + 0.2 * S});
+    }
+    r.rec.points("channel_frames", frames, Shape::Polygons, Role::Result, 4);
+    PointsRecord words{"channel_names", 2, {}, Shape::Labels, Role::Result};
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        words.points.emplace_back(Vec3{names[k].x, names[k].y, 0});
+        words.texts.push_back(std::string("{channel.") + kChannels[k] + "}");
+    }
+    r.rec.points(std::move(words));
+}
+
+// The three inks printed one over another: the sphere in colour, as the frame writes it.
+void colourStep(Run& r, const Params& p)
+{
+    r.rec.beginStep("colour");
+    recordColourWhite(r);
+    r.diagram();
+    if (r.rec.tracing())
+        r.rec.image({"colour_image", r.frame.width, r.frame.height,
+                     channelPixels(r, p, "exact", r.frame.width, r.frame.height, printed(r.colourWhite, {true, true, true})),
+                     r.screen(), Role::Result});
+    recordScreenEdge(r.rec, r.eye.S);
+}
+
+// One pixel's intensity in each channel, Ic, Im and Iy.
+void channelValues(Run& r, const std::array<double, 3>& I)
+{
+    for (std::size_t k = 0; k < I.size(); ++k) {
+        const std::string x = kChannels[k], name = "I" + x;
+        r.rec.scalar(name, I[k], "Ia\u00b7ka_" + x + " + Id_" + x + " + Is");
+        r.rec.answer(name, {I[k]});
+    }
+}
+
 // One pixel, chosen by a click or by its column and row: its point, L̂, N̂, R̂, V̂ and every term.
 void pixelStep(Run& r, const SphereImage& im, const Params& p)
 {
@@ -118,6 +173,7 @@ void pixelStep(Run& r, const SphereImage& im, const Params& p)
         r.rec.decision("ray", {{"column", std::int64_t{col}}, {"row", std::int64_t{row}}}, "misses");
         r.rec.scalar("pixel_total", 0, "Ia\u00b7ka + Id + Is");
         r.rec.answer("pixel_total", {0});
+        channelValues(r, {0, 0, 0});
         r.diagram();
         return;
     }
@@ -135,6 +191,10 @@ void pixelStep(Run& r, const SphereImage& im, const Params& p)
     r.rec.scalar("specular", t.specular, "Ip\u00b7ks\u00b7(R\u0302\u00b7V\u0302)^n / (r + k)");
     r.rec.scalar("pixel_total", t.total, "Ia\u00b7ka + Id + Is");
     r.rec.answer("pixel_total", {t.total});
+    // The same point in each channel: the one rule with that channel's ka and kd.
+    std::array<double, 3> I{};
+    for (std::size_t k = 0; k < I.size(); ++k) I[k] = shade(P, P, r.light, r.f.at, r.channels[k]).total;
+    channelValues(r, I);
     r.diagram();
     record3(r.rec, "pixel_vectors", {P, P + t.L, P, P + t.N, P, P + t.R, P, P + t.V}, Shape::Arrows, Role::Subject);
     record3(r.rec, "pixel_vector_names", {P + 1.15 * t.L, P + 1.15 * t.N, P + 1.15 * t.R, P + 1.15 * t.V}, Shape::Labels,
@@ -222,14 +282,19 @@ public:
             {"S", ParamKind::Real, 0.1, 50, 1.3, 0.1},      {"size", ParamKind::Integer, 16, 160, 96, 8},
             {"probe_column", ParamKind::Integer, 0, 159, 40, 1}, {"probe_row", ParamKind::Integer, 0, 159, 36, 1},
             {"rings", ParamKind::Integer, 2, 60, 8, 1},     {"segments", ParamKind::Integer, 3, 90, 12, 1},
+            // Each channel's own surface; ks, like the light, is one for all three.
+            {"ka_c", ParamKind::Real, 0, 1, 0.25, 0.05},    {"kd_c", ParamKind::Real, 0, 1, 0.85, 0.05},
+            {"ka_m", ParamKind::Real, 0, 1, 0.15, 0.05},    {"kd_m", ParamKind::Real, 0, 1, 0.5, 0.05},
+            {"ka_y", ParamKind::Real, 0, 1, 0.05, 0.05},    {"kd_y", ParamKind::Real, 0, 1, 0.15, 0.05},
         };
         return specs;
     }
 
     std::vector<std::string> stepKinds() const override
     {
-        return {"ambient", "diffuse", "specular", "total", "pixel", "distance", "shadings"};
+        return {"ambient", "diffuse", "specular", "total", "channels", "colour", "pixel", "distance", "shadings"};
     }
+
 
     // A click on the pixel step's image picks the pixel under it.
     std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
@@ -252,6 +317,8 @@ public:
         termStep(r, exact, "diffuse", exact.diffuse, "max(Ip\u00b7kd\u00b7(L\u0302\u00b7N\u0302) / (r + k))");
         termStep(r, exact, "specular", exact.specular, "max(Ip\u00b7ks\u00b7(R\u0302\u00b7V\u0302)^n / (r + k))");
         totalStep(r, exact);
+        channelsStep(r, p);
+        colourStep(r, p);
         pixelStep(r, exact, p);
         distanceStep(r);
         shadingsStep(r, exact, p);
