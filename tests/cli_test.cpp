@@ -304,6 +304,54 @@ TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
     }
 }
 
+// L11's colour step shows the exact sphere in colour at its image size (96 × 96 at the
+// defaults): `frame L11` at that size, by its default method, writes the same pixels.
+TEST(Cli, FrameOfL11IsTheColourStepsImage)
+{
+    const cg::LessonProgram* l11 = cg::findLessonProgram("L11");
+    ASSERT_TRUE(l11);
+    cg::Recorder rec;
+    l11->run(l11->defaults(), l11->defaultScene(), rec);
+    const cg::ImageRecord* shown = nullptr;
+    for (const cg::Step& s : rec.steps())
+        for (const cg::Record& r : s.records)
+            if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == "colour_image") shown = i;
+    ASSERT_TRUE(shown);
+    const QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("l11.png"));
+    const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
+    const Result r = cgstep({"frame", "L11", "--size", size, "--out", out});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_EQ(r.out, QStringLiteral("L11: %1 exact frame in %2\n").arg(size, out));
+    const QImage img(out);
+    ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
+    int differ = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            differ += (img.pixel(x, y) & 0xffffff) != shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
+    EXPECT_EQ(differ, 0);
+}
+
+// Every method of L11 at any size: the faceted sphere's three shadings and the exact one, a
+// coloured middle and black corners; a method of another lesson is refused, naming L11's.
+TEST(Cli, FrameOfL11ByEachMethod)
+{
+    const QTemporaryDir dir;
+    for (const char* method : {"exact", "flat", "gouraud", "per_pixel"}) {
+        const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
+        const Result r = cgstep({"frame", "L11", "--method", method, "--size", "48x32", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_EQ(r.out, QStringLiteral("L11: 48x32 %1 frame in %2\n").arg(QLatin1String(method), out));
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(48, 32)) << method;
+        EXPECT_EQ(img.pixel(0, 0) & 0xffffff, 0u) << method;
+        EXPECT_NE(img.pixel(24, 16) & 0xffffff, 0u) << method;
+    }
+    expectLine(
+        {"frame", "L11", "--method", "zbuffer"},
+        "cgstep: --method 'zbuffer' is not a method of L11's frame (accepted: exact, flat, gouraud, per_pixel)\n");
+}
+
 TEST(Cli, FrameThatCannotBeWritten)
 {
     expectRefused({"frame", "L08", "--out", "/nonexistent/f.png"}, {"cannot write", "'/nonexistent/f.png'"});

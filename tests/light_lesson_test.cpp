@@ -96,7 +96,7 @@ TEST(LightLesson, ThePixelInEachChannelHeadOn)
 
 // Every channel is brightest at the nearest point, so W = Iy = 3.36 there, and the centre pixel
 // is R = 1.06/3.36 · 255 = 80.4 → 0x50, G = 2.31/3.36 · 255 = 175.3 → 0xaf, B = 255: in the
-// colour image; each channel's picture has its own ink alone.
+// colour image and in the frame; each channel's picture has its own ink alone.
 TEST(LightLesson, TheCentrePixelInColourHeadOn)
 {
     const std::vector<Step> steps = test::runLesson("L11", headOnInColour());
@@ -114,6 +114,9 @@ TEST(LightLesson, TheCentrePixelInColourHeadOn)
         EXPECT_EQ(im->rgb.at(centre), rgb) << name;
         EXPECT_EQ(im->rgb.at(0), 0u) << name; // a corner misses the sphere: black
     }
+    const LessonProgram* l11 = findLessonProgram("L11");
+    const FrameImage frame = l11->frame(l11->withDefaults(headOnInColour()), l11->defaultScene(), "exact", 65, 65);
+    EXPECT_EQ(frame.pixels.at(centre), 0x50afffu);
 }
 
 // With no diffuse part and no highlight (kd_c = ks = 0) the cyan channel is its ambient part alone,
@@ -133,6 +136,43 @@ TEST(LightLesson, AChannelWithoutDiffuseIsFlat)
         if (rgb) magenta.insert(rgb);
     EXPECT_EQ(cyan.size(), 1u);
     EXPECT_GT(magenta.size(), 10u);
+}
+
+// The frame is the lesson's own picture: at the lesson's image size the exact frame has the
+// colour step's pixels, and every method fills the size asked for, black in the corners.
+TEST(LightLesson, TheFrameIsTheColourStepsImage)
+{
+    const LessonProgram* l11 = findLessonProgram("L11");
+    const std::vector<std::string> methods = {"exact", "flat", "gouraud", "per_pixel"};
+    EXPECT_EQ(l11->frameMethods().ids, methods);
+    EXPECT_EQ(l11->frameMethods().fixedWidth, 0);
+    const std::vector<Step> steps = test::runLesson("L11", {{"size", 72}});
+    const auto* shown = test::findRecord<ImageRecord>(*test::findStep(steps, "colour"), "colour_image");
+    ASSERT_TRUE(shown);
+    const FrameImage exact = l11->frame(l11->withDefaults({{"size", 72}}), l11->defaultScene(), "exact", 72, 72);
+    EXPECT_FALSE(exact.grey);
+    EXPECT_EQ(exact.pixels, shown->rgb);
+    for (const std::string& m : methods) {
+        const FrameImage f = l11->frame(l11->defaults(), l11->defaultScene(), m, 40, 24);
+        EXPECT_EQ(f.width, 40) << m;
+        EXPECT_EQ(f.height, 24) << m;
+        ASSERT_EQ(f.pixels.size(), 40u * 24u) << m;
+        EXPECT_EQ(f.pixels.front(), 0u) << m;
+        EXPECT_EQ(f.pixels.back(), 0u) << m;
+    }
+}
+
+// Flat shading gives each facet one colour: no more colours than facets, and black.
+TEST(LightLesson, TheFlatFrameHasAColourPerFacet)
+{
+    const LessonProgram* l11 = findLessonProgram("L11");
+    const Params p = l11->withDefaults({{"rings", 4}, {"segments", 6}});
+    const FrameImage flat = l11->frame(p, l11->defaultScene(), "flat", 128, 128);
+    const std::set<std::uint32_t> colours(flat.pixels.begin(), flat.pixels.end());
+    EXPECT_LE(colours.size(), 4u * 6u + 1);
+    EXPECT_GE(colours.size(), 6u);
+    const FrameImage smooth = l11->frame(p, l11->defaultScene(), "per_pixel", 128, 128);
+    EXPECT_GT(std::set<std::uint32_t>(smooth.pixels.begin(), smooth.pixels.end()).size(), 100u);
 }
 
 // Per pixel errs less than Gouraud, and Gouraud less than flat, at the lesson's defaults.

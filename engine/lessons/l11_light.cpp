@@ -94,6 +94,13 @@ ChannelColour printed(double white, std::array<bool, 3> inked)
     };
 }
 
+// The sphere in colour by `method`: what the colour step shows and the frame writes.
+std::vector<std::uint32_t> inColour(const LightSetup& s, const Params& p, std::string_view method, int width,
+                                    int height)
+{
+    return channelPixels(s, p, method, width, height, printed(s.colourWhite, {true, true, true}));
+}
+
 void recordColourWhite(Run& r)
 {
     r.rec.scalar("colour_white", r.colourWhite, "max(Ic, Im, Iy)");
@@ -139,8 +146,7 @@ void colourStep(Run& r, const Params& p)
     r.diagram();
     if (r.rec.tracing())
         r.rec.image({"colour_image", r.frame.width, r.frame.height,
-                     channelPixels(r, p, "exact", r.frame.width, r.frame.height, printed(r.colourWhite, {true, true, true})),
-                     r.screen(), Role::Result});
+                     inColour(r, p, "exact", r.frame.width, r.frame.height), r.screen(), Role::Result});
     recordScreenEdge(r.rec, r.eye.S);
 }
 
@@ -295,6 +301,12 @@ public:
         return {"ambient", "diffuse", "specular", "total", "channels", "colour", "pixel", "distance", "shadings"};
     }
 
+    // The lit sphere in colour, exact or faceted, at any size.
+    FrameMethods frameMethods() const override { return {sphereMethods()}; }
+    FrameImage frame(const Params& p, const Scene&, std::string_view method, int width, int height) const override
+    {
+        return {width, height, false, inColour(LightSetup(p), p, method, width, height)};
+    }
 
     // A click on the pixel step's image picks the pixel under it.
     std::optional<Params> click(const Params& p, const Step& step, Vec2 at) const override
