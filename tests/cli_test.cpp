@@ -1,6 +1,7 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
 #include "core/program.hpp"
+#include "records.hpp"
 
 #include <QDir>
 #include <QFile>
@@ -274,6 +275,25 @@ TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
     EXPECT_EQ(frames[0].pixel(127, 95) & 0xffffff, 0u);
 }
 
+namespace {
+
+// How many pixels of the frame written to `file` are not the lesson's image `shown`, each of its
+// pixels read through `asFramed` (the frame's colour for what the lesson shows).
+int pixelsNotAsShown(const QString& file, const cg::ImageRecord& shown, QRgb (*asFramed)(QRgb) = nullptr)
+{
+    const QImage img(file);
+    if (img.size() != QSize(shown.width, shown.height)) return shown.width * shown.height;
+    int differ = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QRgb lesson = shown.rgb[static_cast<std::size_t>(y) * shown.width + x];
+            differ += (img.pixel(x, y) & 0xffffff) != (asFramed ? asFramed(lesson) : lesson);
+        }
+    return differ;
+}
+
+} // namespace
+
 // L10's own last step shows the z-buffer's and the ray cast's frames at its defaults (64 × 64):
 // `frame L10` at that size writes the same pixels by each method, black where L10 shows white.
 TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
@@ -292,15 +312,8 @@ TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
         const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
         const Result r = cgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
-        const QImage img(out);
-        ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
-        int differ = 0;
-        for (int y = 0; y < img.height(); ++y)
-            for (int x = 0; x < img.width(); ++x) {
-                const QRgb lesson = shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
-                differ += (img.pixel(x, y) & 0xffffff) != (lesson == 0xffffff ? 0u : lesson);
-            }
-        EXPECT_EQ(differ, 0) << method;
+        EXPECT_EQ(pixelsNotAsShown(out, *shown, [](QRgb lesson) { return lesson == 0xffffff ? 0u : lesson; }), 0)
+            << method;
     }
 }
 
@@ -312,10 +325,9 @@ TEST(Cli, FrameOfL11IsTheColourStepsImage)
     ASSERT_TRUE(l11);
     cg::Recorder rec;
     l11->run(l11->defaults(), l11->defaultScene(), rec);
-    const cg::ImageRecord* shown = nullptr;
-    for (const cg::Step& s : rec.steps())
-        for (const cg::Record& r : s.records)
-            if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == "colour_image") shown = i;
+    const cg::Step* colour = cg::test::findStep(rec.steps(), "colour");
+    ASSERT_TRUE(colour);
+    const auto* shown = cg::test::findRecord<cg::ImageRecord>(*colour, "colour_image");
     ASSERT_TRUE(shown);
     const QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("l11.png"));
@@ -323,13 +335,7 @@ TEST(Cli, FrameOfL11IsTheColourStepsImage)
     const Result r = cgstep({"frame", "L11", "--size", size, "--out", out});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_EQ(r.out, QStringLiteral("L11: %1 exact frame in %2\n").arg(size, out));
-    const QImage img(out);
-    ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
-    int differ = 0;
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x)
-            differ += (img.pixel(x, y) & 0xffffff) != shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
-    EXPECT_EQ(differ, 0);
+    EXPECT_EQ(pixelsNotAsShown(out, *shown), 0);
 }
 
 // Every method of L11 at any size: the faceted sphere's three shadings and the exact one, a
