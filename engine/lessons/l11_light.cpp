@@ -1,7 +1,9 @@
 // L11 · Light (§2.4, figs 2.23, 2.24): a unit sphere lit by ambient light and a point source,
 // each term of I = Ia·ka + Ip·[kd·(L̂·N̂) + ks·(R̂·V̂)^n]/(r + k) as its own image, then their
-// sum; one pixel's vectors and numbers; 1/r² against 1/(r + k); and a faceted sphere shaded flat,
-// by Gouraud and per pixel beside the exact one, so that the facets' edges can be seen to go.
+// sum; the same rule in the cyan, magenta and yellow channels, each printed in its ink, then the
+// three inks together; one pixel's vectors and numbers; 1/r² against 1/(r + k); and a faceted
+// sphere shaded flat, by Gouraud and per pixel beside the exact one, so that the facets' edges can
+// be seen to go. Its frame is the sphere in colour, exact or faceted.
 #include "lessons/lessons.hpp"
 
 #include "algorithms/sphere_shading.hpp"
@@ -85,8 +87,9 @@ void totalStep(Run& r, const SphereImage& im)
     recordScreenEdge(r.rec, r.eye.S);
 }
 
-// The steps of the colour channels draw these: the screen's colour of a print with only some of
-// the inks, each channel sending back Ic, Im, Iy of `white`; a channel left out needs no ink.
+// The screen's colour of a print with the inks `inked` only, its channels sending back Ic, Im, Iy
+// of `white`: a channel left out is printed with none of its ink, as if it sent back all of white,
+// so that one channel's picture is its own ink alone on white paper.
 ChannelColour printed(double white, std::array<bool, 3> inked)
 {
     return [white, inked](double Ic, double Im, double Iy) {
@@ -101,6 +104,8 @@ std::vector<std::uint32_t> inColour(const LightSetup& s, const Params& p, std::s
     return channelPixels(s, p, method, width, height, printed(s.colourWhite, {true, true, true}));
 }
 
+// What white means on the colour steps: the three channels share it, so that their shares of
+// the light, and so the hue, stay as the surface makes them.
 void recordColourWhite(Run& r)
 {
     r.rec.scalar("colour_white", r.colourWhite, "max(Ic, Im, Iy)");
