@@ -21,6 +21,7 @@ add_library(cgstep_engine STATIC
   algorithms/sphere_level.cpp
   algorithms/sphere_mapping.cpp
   algorithms/sphere_experiment.cpp
+  algorithms/subtractive.cpp
   algorithms/find_angle.cpp
   core/matrix.hpp
   algorithms/nest_square.cpp
@@ -55,6 +56,7 @@ add_library(cgstep_engine STATIC
   lessons/l11_light.cpp
   lessons/l12_sphere.cpp
   lessons/l12_survey.cpp
+  lessons/light_setup.cpp
   lessons/face_view.cpp
   lessons/space_records.cpp
   lessons/registry.cpp

@@ -1,6 +1,7 @@
 // The command line, run as a user runs it: help, version, lessons, trace, and bad input
 // answered with one line on stderr that names it and exit code 2.
 #include "core/program.hpp"
+#include "records.hpp"
 
 #include <QDir>
 #include <QFile>
@@ -274,6 +275,25 @@ TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
     EXPECT_EQ(frames[0].pixel(127, 95) & 0xffffff, 0u);
 }
 
+namespace {
+
+// How many pixels of the frame written to `file` are not the lesson's image `shown`, each of its
+// pixels read through `asFramed` (the frame's colour for what the lesson shows).
+int pixelsNotAsShown(const QString& file, const cg::ImageRecord& shown, QRgb (*asFramed)(QRgb) = nullptr)
+{
+    const QImage img(file);
+    if (img.size() != QSize(shown.width, shown.height)) return shown.width * shown.height;
+    int differ = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const QRgb lesson = shown.rgb[static_cast<std::size_t>(y) * shown.width + x];
+            differ += (img.pixel(x, y) & 0xffffff) != (asFramed ? asFramed(lesson) : lesson);
+        }
+    return differ;
+}
+
+} // namespace
+
 // L10's own last step shows the z-buffer's and the ray cast's frames at its defaults (64 × 64):
 // `frame L10` at that size writes the same pixels by each method, black where L10 shows white.
 TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
@@ -292,15 +312,8 @@ TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
         const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
         const Result r = cgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
-        const QImage img(out);
-        ASSERT_EQ(img.size(), QSize(shown->width, shown->height));
-        int differ = 0;
-        for (int y = 0; y < img.height(); ++y)
-            for (int x = 0; x < img.width(); ++x) {
-                const QRgb lesson = shown->rgb[static_cast<std::size_t>(y) * shown->width + x];
-                differ += (img.pixel(x, y) & 0xffffff) != (lesson == 0xffffff ? 0u : lesson);
-            }
-        EXPECT_EQ(differ, 0) << method;
+        EXPECT_EQ(pixelsNotAsShown(out, *shown, [](QRgb lesson) { return lesson == 0xffffff ? 0u : lesson; }), 0)
+            << method;
     }
 }
 
@@ -325,11 +338,7 @@ TEST(Cli, FrameOfL12IsTheCardsMemory)
         ASSERT_EQ(img.size(), QSize(256, 256));
         EXPECT_TRUE(img.isGrayscale());
         EXPECT_EQ(qGray(img.pixel(0, 0)), 255);
-        int differ = 0;
-        for (int y = 0; y < 256; ++y)
-            for (int x = 0; x < 256; ++x)
-                differ += static_cast<std::uint32_t>(qGray(img.pixel(x, y))) != (shown->rgb[static_cast<std::size_t>(y) * 256 + x] & 0xff);
-        EXPECT_EQ(differ, 0) << method;
+        EXPECT_EQ(pixelsNotAsShown(out, *shown), 0) << method;
     }
     expectLine({"frame", "L12", "--size", "128x128"},
                "cgstep: --size '128x128' is not the size of L12's frame (accepted: 256x256)\n");
@@ -348,6 +357,47 @@ TEST(Cli, PresetsSetAFiguresParameters)
     expectLine({"trace", "L01", "--preset", "fig3_13b"}, "cgstep: --preset 'fig3_13b' is not a preset of L01 (accepted: none)\n");
     expectRefused({"trace", "L12", "--preset", "fig9"}, {"'fig9'", "fig3_5a", "backlit"});
     expectRefused({"export", "all", "--out", "/tmp/x", "--preset", "fig3_13a"}, {"--preset", "one lesson"});
+}
+
+// L11's colour step shows the exact sphere in colour at its image size (96 × 96 at the
+// defaults): `frame L11` at that size, by its default method, writes the same pixels.
+TEST(Cli, FrameOfL11IsTheColourStepsImage)
+{
+    const cg::LessonProgram* l11 = cg::findLessonProgram("L11");
+    ASSERT_TRUE(l11);
+    cg::Recorder rec;
+    l11->run(l11->defaults(), l11->defaultScene(), rec);
+    const cg::Step* colour = cg::test::findStep(rec.steps(), "colour");
+    ASSERT_TRUE(colour);
+    const auto* shown = cg::test::findRecord<cg::ImageRecord>(*colour, "colour_image");
+    ASSERT_TRUE(shown);
+    const QTemporaryDir dir;
+    const QString out = dir.filePath(QStringLiteral("l11.png"));
+    const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
+    const Result r = cgstep({"frame", "L11", "--size", size, "--out", out});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_EQ(r.out, QStringLiteral("L11: %1 exact frame in %2\n").arg(size, out));
+    EXPECT_EQ(pixelsNotAsShown(out, *shown), 0);
+}
+
+// Every method of L11 at any size: the faceted sphere's three shadings and the exact one, a
+// coloured middle and black corners; a method of another lesson is refused, naming L11's.
+TEST(Cli, FrameOfL11ByEachMethod)
+{
+    const QTemporaryDir dir;
+    for (const char* method : {"exact", "flat", "gouraud", "per_pixel"}) {
+        const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
+        const Result r = cgstep({"frame", "L11", "--method", method, "--size", "48x32", "--out", out});
+        ASSERT_EQ(r.code, 0) << r.err.toStdString();
+        EXPECT_EQ(r.out, QStringLiteral("L11: 48x32 %1 frame in %2\n").arg(QLatin1String(method), out));
+        const QImage img(out);
+        ASSERT_EQ(img.size(), QSize(48, 32)) << method;
+        EXPECT_EQ(img.pixel(0, 0) & 0xffffff, 0u) << method;
+        EXPECT_NE(img.pixel(24, 16) & 0xffffff, 0u) << method;
+    }
+    expectLine(
+        {"frame", "L11", "--method", "zbuffer"},
+        "cgstep: --method 'zbuffer' is not a method of L11's frame (accepted: exact, flat, gouraud, per_pixel)\n");
 }
 
 TEST(Cli, FrameThatCannotBeWritten)
