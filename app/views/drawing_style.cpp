@@ -133,6 +133,19 @@ std::vector<Style> Palette::stepStyles(const cg::Step& step) const
         out.push_back(s);
         seen.push_back(p);
     }
+    // The names at a drawing's tips (NAME_name, NAME_names) are written in that drawing's colour.
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+        if (seen[i]->shape != cg::Shape::Labels) continue;
+        const std::string& n = seen[i]->name;
+        for (const char* suffix : {"_names", "_name"}) {
+            const std::string tail(suffix);
+            if (n.size() <= tail.size() || n.compare(n.size() - tail.size(), tail.size(), tail) != 0) continue;
+            const std::string owner = n.substr(0, n.size() - tail.size());
+            for (std::size_t j = 0; j < seen.size(); ++j)
+                if (seen[j]->name == owner && seen[j]->dim == seen[i]->dim) out[i].colour = out[j].colour;
+            break;
+        }
+    }
     return out;
 }
 

@@ -273,6 +273,11 @@ void shadingsStep(Run& r, const SphereImage& exact, const Params& p)
     r.rec.points("shaded_frames", frames, Shape::Polygons, Role::Result, 4);
     const std::array<Vec2, 4> exactFrame = {{{at.xmin, at.ymin}, {at.xmax, at.ymin}, {at.xmax, at.ymax}, {at.xmin, at.ymax}}};
     r.rec.points("exact_frame", exactFrame, Shape::Polygon, Role::Reference);
+    // Each picture's name under it: the four thumbnails of the legend look alike.
+    PointsRecord names{"shading_names", 2, {}, Shape::Labels, Role::Subject};
+    for (std::size_t k = 0; k < 4; ++k) names.points.push_back(Vec3{cell(k).xmin, cell(k).ymin - 0.08 * S, 0});
+    names.texts = {"{shading.flat}", "{shading.gouraud}", "{shading.per_pixel}", "{shading.exact}"};
+    r.rec.points(std::move(names));
     r.rec.scalar("facets", static_cast<double>(mesh.facets.size()));
 }
 

@@ -16,7 +16,7 @@ void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewe
 
 void allFacetsStep(Recorder& rec, const SphereExperiment& e);
 void normalsStep(Recorder& rec, const SphereExperiment& e, int index, const Viewer& eye);
-void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const Viewer& eye);
+void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const SphereExperimentInput& in, const Viewer& eye);
 void herculesStep(Recorder& rec, const SphereExperiment& e, int index);
 void toneStep(Recorder& rec, const SphereExperiment& e, int index);
 void cardSteps(Recorder& rec, const SphereExperiment& e, int index);

@@ -199,8 +199,9 @@ void viewpointRotateStep(Run& r)
     r.facetSystem(Role::Ghost);
     r.arrow("R_arrow", r.s.R, Role::Reference, "R");
     r.arrow("to_view", r.s.view, Role::Subject, "V");
-    r.turnedAxes("turned_axes", r.s.thesis.angles.chain, Role::Ghost, {"", "Y\u2033", ""});
-    r.turnedAxes("turned_axes_corrected", r.s.corrected.angles.chain, Role::Result, {"", "Y\u2033", ""});
+    // Only the Y″ of each reading: the axis the level is measured along.
+    r.arrow("y_thesis", toWorld({0, 1, 0}, r.s.thesis.angles.chain), Role::Ghost, "Y\u2033");
+    r.arrow("y_corrected", toWorld({0, 1, 0}, r.s.corrected.angles.chain), Role::Result, "Y\u2033");
 }
 
 // Three grey swatches side by side, each with its name under it.
@@ -217,11 +218,14 @@ void swatches(Recorder& rec, const std::string& name, const std::vector<int>& le
     im.at = {0, 0, 2.0 * n - 1, 1};
     rec.image(std::move(im));
     std::vector<Vec2> at;
-    for (int k = 0; k < n; ++k) at.push_back({2.0 * k + 0.5, -0.25});
+    for (int k = 0; k < n; ++k) at.push_back({2.0 * k, -0.3});
     PointsRecord p{name + "_names", 2, {}, Shape::Labels, Role::Subject};
     for (Vec2 v : at) p.points.push_back(Vec3{v.x, v.y, 0});
     p.texts = std::move(names);
     rec.points(std::move(p));
+    const std::vector<Vec2> edge = {{-0.5, -0.8}, {2.0 * n - 0.5, -0.8}, {2.0 * n - 0.5, 1.3}, {-0.5, 1.3}, {-0.5, -0.8}};
+    rec.points(name + "_edge", edge, Shape::Polyline, Role::Reference);
+    rec.options().fit = {name + "_edge"};
 }
 
 // Routine 7: the new Y component of the viewpoint over its length, as a level; and the direct R̂ · V̂.
@@ -334,7 +338,7 @@ public:
         projectionStep(r);
         l12::allFacetsStep(rec, r.e);
         l12::normalsStep(rec, r.e, r.index, r.eye);
-        l12::litFromBehindStep(rec, r.e, r.eye);
+        l12::litFromBehindStep(rec, r.e, in, r.eye);
         l12::herculesStep(rec, r.e, r.index);
         l12::toneStep(rec, r.e, r.index);
         l12::cardSteps(rec, r.e, r.index);

@@ -15,6 +15,14 @@ namespace {
 // the card's monitor 4:3, side by side with a gap.
 constexpr double kSide = toneSide, kMonitorWidth = toneSide * 4.0 / 3.0, kMonitorGap = 40;
 
+// show_frame's four monitors, two by two (y down): printed, corrected; direct, the difference.
+Rect monitorAt(std::size_t k)
+{
+    const double x0 = static_cast<double>(k % 2) * (kMonitorWidth + kMonitorGap);
+    const double y0 = static_cast<double>(k / 2) * (kSide + 2 * kMonitorGap);
+    return {x0, y0, x0 + kMonitorWidth, y0 + kSide};
+}
+
 StepOptions pictureStep(bool clickable)
 {
     StepOptions o;
@@ -115,6 +123,7 @@ void allFacetsStep(Recorder& rec, const SphereExperiment& e)
     rec.scalar("misses_corrected", missesCorrected);
     rec.scalar("drawn", drawnCount);
     rec.scalar("wrong_levels", wrong);
+    rec.scalar("right_levels", drawnCount - wrong);
     rec.scalar("corrected_worst", correctedWorst);
     rec.answer("misses", {double(misses)});
     rec.answer("wrong_levels", {double(wrong)});
@@ -126,7 +135,9 @@ void allFacetsStep(Recorder& rec, const SphereExperiment& e)
         const int f = m.facet[k];
         const bool bad = f > 0 && levelDifference(e, static_cast<std::size_t>(f - 1)) > 1;
         const std::uint32_t g = m.tone[k];
-        rgb.push_back(bad ? 0xd00000u | (g / 3) << 8 | g / 3 : g * 0x010101u);
+        // Red tint: the level still reads as lightness, the red says the printed chain is off.
+        const std::uint32_t red = std::min<std::uint32_t>(255, 110 + g * 145 / 255), other = g * 3 / 5;
+        rgb.push_back(bad ? red << 16 | other << 8 | other : g * 0x010101u);
     }
     picture(rec, "wrong_map", std::move(rgb), {0, 0, kMonitorWidth, kSide}, Role::Result);
     pictureEdges(rec, {{0, 0, kMonitorWidth, kSide}});
@@ -153,46 +164,64 @@ void normalsStep(Recorder& rec, const SphereExperiment& e, int index, const View
     rec.scalar("normal_mean", n ? sum / n : 0);
     rec.scalar("normal_worst", worst);
     drawSphere(rec, e, index, eye, Role::Result);
-    record3(rec, "normal_endpoint1", {f.endpoint1, 1.6 * f.endpoint1}, Shape::Arrows, Role::Ghost);
-    record3(rec, "normal_centre", {f.centre, f.centre + 0.6 * f.normal}, Shape::Arrows, Role::Subject);
-    record3(rec, "normal_names", {1.7 * f.endpoint1, f.centre + 0.7 * f.normal}, Shape::Labels, Role::Subject,
-            {"N\u2081", "Nc"});
+    // Long enough that the angle between them shows: 1.5 radii each.
+    record3(rec, "normal_endpoint1", {f.endpoint1, 2.5 * f.endpoint1}, Shape::Arrows, Role::Result);
+    record3(rec, "normal_endpoint1_name", {2.65 * f.endpoint1}, Shape::Labels, Role::Result, {"N\u2081"});
+    record3(rec, "normal_centre", {f.centre, f.centre + 1.5 * f.normal}, Shape::Arrows, Role::Subject);
+    record3(rec, "normal_centre_name", {f.centre + 1.65 * f.normal}, Shape::Labels, Role::Subject, {"Nc"});
 }
 
-// A facet the light reaches from behind (L̂ · N̂ < 0) that still comes out bright: the brightest.
-void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const Viewer& eye)
+namespace {
+
+// The drawn facets lit from behind (L̂ · N̂ < 0) that still come out bright, and the brightest.
+struct Behind {
+    int count = 0, brightest = 0; // brightest: its facet number, 0 for none
+};
+
+Behind litFromBehind(const SphereExperiment& e)
 {
-    int count = 0, best = 0;
+    Behind b;
     for (std::size_t i = 0; i < e.facets.size(); ++i) {
         const DirectLevel& d = e.steps[i].direct;
         if (!e.drawn[i] || d.lightDotN >= 0 || d.level == 0) continue;
-        ++count;
-        if (!best || d.level > e.steps[static_cast<std::size_t>(best - 1)].direct.level) best = static_cast<int>(i) + 1;
+        ++b.count;
+        if (!b.brightest || d.level > e.steps[static_cast<std::size_t>(b.brightest - 1)].direct.level)
+            b.brightest = static_cast<int>(i) + 1;
     }
-    rec.beginStep("lit_from_behind", {}, {{"example", best ? std::to_string(best) : "\u2014"}});
-    rec.scalar("behind_bright", count);
-    rec.answer("behind_bright", {double(count)});
-    rec.decision("behind_but_bright", {{"count", std::int64_t{count}}}, best ? "found" : "none");
-    if (!best) {
-        // None: the light and the eye, from the centre, say why.
-        drawSphere(rec, e, 1, eye, Role::Reference);
-        record3(rec, "light_and_view", {{}, 1.6 * unitOf(e.light), {}, 1.6 * unitOf(e.view.eye)}, Shape::Arrows,
-                Role::Subject);
-        record3(rec, "light_and_view_names", {1.75 * unitOf(e.light), 1.75 * unitOf(e.view.eye)}, Shape::Labels,
-                Role::Subject, {"L", "V"});
-        return;
-    }
-    drawSphere(rec, e, best, eye, Role::Subject);
-    const SphereFacet& f = e.facets[static_cast<std::size_t>(best - 1)];
-    const DirectLevel& d = e.steps[static_cast<std::size_t>(best - 1)].direct;
+    return b;
+}
+
+} // namespace
+
+// A facet the light reaches from behind that still comes out bright. When the light given has
+// none, the step shows the case with the light straight behind the sphere, opposite the eye.
+void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const SphereExperimentInput& in, const Viewer& eye)
+{
+    const Behind here = litFromBehind(e);
+    SphereExperimentInput opposite = in;
+    opposite.lightTheta = in.viewTheta + 180;
+    opposite.lightPhi = 180 - in.viewPhi;
+    const SphereExperiment other = here.count ? SphereExperiment{} : runSphereExperiment(opposite);
+    const SphereExperiment& shown = here.count ? e : other;
+    const Behind b = here.count ? here : litFromBehind(other);
+    rec.beginStep("lit_from_behind", {}, {{"example", b.brightest ? std::to_string(b.brightest) : "\u2014"}});
+    rec.scalar("behind_bright", here.count);
+    rec.answer("behind_bright", {double(here.count)});
+    rec.decision("behind_but_bright", {{"count", std::int64_t{here.count}}}, here.count ? "found" : "found_opposite");
+    if (!here.count) rec.scalar("behind_bright_opposite", b.count);
+    if (!b.brightest) return;
+    drawSphere(rec, shown, b.brightest, eye, Role::Subject);
+    const SphereFacet& f = shown.facets[static_cast<std::size_t>(b.brightest - 1)];
+    const DirectLevel& d = shown.steps[static_cast<std::size_t>(b.brightest - 1)].direct;
     rec.scalar("example_LdotN", d.lightDotN, "L\u0302 \u00b7 N\u0302");
     rec.scalar("example_level", d.level);
-    const Vec3 P = f.endpoint1;
-    const Vec3 L = P + 1.1 * ((1 / length(e.light - P)) * (e.light - P));
-    record3(rec, "behind_vectors", {P, L, P, P + 0.9 * f.endpoint1, P, P + 1.1 * d.R, P, P + 1.1 * d.V}, Shape::Arrows,
+    const Vec3 P = f.endpoint1, L = unitOf(shown.light - P);
+    record3(rec, "behind_light", {P, P + 1.3 * L}, Shape::Arrows, Role::Ghost);
+    record3(rec, "behind_light_name", {P + 1.45 * L}, Shape::Labels, Role::Ghost, {"L"});
+    record3(rec, "behind_vectors", {P, P + 0.9 * f.endpoint1, P, P + 1.3 * d.R, P, P + 1.3 * d.V}, Shape::Arrows,
             Role::Result);
-    record3(rec, "behind_names", {L, P + 1.0 * f.endpoint1, P + 1.2 * d.R, P + 1.2 * d.V}, Shape::Labels, Role::Result,
-            {"L", "N", "R", "V"});
+    record3(rec, "behind_vectors_names", {P + 1.0 * f.endpoint1, P + 1.45 * d.R, P + 1.45 * d.V}, Shape::Labels,
+            Role::Result, {"N", "R", "V"});
 }
 
 // Routine 8.1: the facets on the 720 × 348 Hercules screen, x stretched by SCF.
@@ -286,10 +315,11 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
                  card.showing() ? "showing" : "not_showing");
     const std::vector<std::uint8_t> direct = digiImageFrame(e, LevelMethod::Direct);
     const std::array<LevelMethod, 3> ways = {LevelMethod::Thesis, LevelMethod::Corrected, LevelMethod::Direct};
-    std::vector<Vec2> names;
     std::vector<Rect> monitors;
+    std::vector<std::uint8_t> thesis;
     for (std::size_t k = 0; k < ways.size(); ++k) {
         const std::vector<std::uint8_t> frame = k == 0 ? card.memory() : digiImageFrame(e, ways[k]);
+        if (k == 0) thesis = frame;
         int differ = 0;
         for (std::size_t c = 0; c < frame.size(); ++c) differ += frame[c] != direct[c];
         const std::string id = levelMethodId(ways[k]);
@@ -297,21 +327,23 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
             rec.scalar("differ_" + id, differ);
             rec.answer("differ_" + id, {double(differ)});
         }
-        const double x0 = static_cast<double>(k) * (kMonitorWidth + kMonitorGap);
-        const Rect at{x0, 0, x0 + kMonitorWidth, kSide};
-        monitors.push_back(at);
+        monitors.push_back(monitorAt(k));
         if (!rec.tracing()) continue;
-        picture(rec, "monitor_" + id, greys(frame), at, Role::Result);
-        facetOutline(rec, "monitor_facet", m, index, at, Role::Subject);
-        names.push_back({x0 + kMonitorWidth / 2, kSide + 14});
+        picture(rec, "monitor_" + id, greys(frame), monitors.back(), Role::Result);
+        facetOutline(rec, "monitor_facet", m, index, monitors.back(), Role::Subject);
     }
-    if (rec.tracing()) {
-        pictureEdges(rec, monitors);
-        PointsRecord p{"monitor_names", 2, {}, Shape::Labels, Role::Subject};
-        for (Vec2 v : names) p.points.push_back(Vec3{v.x, v.y, 0});
-        p.texts = {"{swatch.thesis}", "{swatch.corrected}", "{swatch.direct}"};
-        rec.points(std::move(p));
-    }
+    if (!rec.tracing()) return;
+    // The fourth picture: where the printed frame differs from the direct one, red over grey.
+    std::vector<std::uint32_t> diff;
+    for (std::size_t c = 0; c < direct.size(); ++c)
+        diff.push_back(thesis[c] != direct[c] ? 0xd00000u : std::uint32_t{direct[c]} * 0x010101u);
+    monitors.push_back(monitorAt(3));
+    picture(rec, "monitor_difference", std::move(diff), monitors.back(), Role::Result);
+    pictureEdges(rec, monitors);
+    PointsRecord p{"monitor_names", 2, {}, Shape::Labels, Role::Subject};
+    for (std::size_t k = 0; k < 4; ++k) p.points.push_back(Vec3{monitors[k].xmin, monitors[k].ymax + 16, 0});
+    p.texts = {"{swatch.thesis}", "{swatch.corrected}", "{swatch.direct}", "{swatch.difference}"};
+    rec.points(std::move(p));
 }
 
 std::optional<int> facetAtClick(const SphereExperiment& e, const Step& step, Vec2 at)
@@ -321,9 +353,13 @@ std::optional<int> facetAtClick(const SphereExperiment& e, const Step& step, Vec
         const Vec2 c = herculesToImage(at);
         cx = c.x, cy = c.y;
     } else if (step.kind == "show_frame") {
-        const double k = std::floor(at.x / (kMonitorWidth + kMonitorGap));
-        cx = (at.x - k * (kMonitorWidth + kMonitorGap)) * kSide / kMonitorWidth;
-        if (k < 0 || k > 2 || cx > kSide) return std::nullopt;
+        bool inside = false;
+        for (std::size_t k = 0; k < 4 && !inside; ++k) {
+            const Rect r = monitorAt(k);
+            if (at.x < r.xmin || at.x >= r.xmax || at.y < r.ymin || at.y >= r.ymax) continue;
+            cx = (at.x - r.xmin) * kSide / kMonitorWidth, cy = at.y - r.ymin, inside = true;
+        }
+        if (!inside) return std::nullopt;
     } else if (step.kind == "all_facets") {
         cx = at.x * kSide / kMonitorWidth;
     } else if (step.kind != "tone_ptr" && step.kind != "copy_tone") {
