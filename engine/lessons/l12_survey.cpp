@@ -341,7 +341,7 @@ void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
     picture(rec, "monitor_difference", std::move(diff), monitors.back(), Role::Result);
     pictureEdges(rec, monitors);
     PointsRecord p{"monitor_names", 2, {}, Shape::Labels, Role::Subject};
-    for (std::size_t k = 0; k < 4; ++k) p.points.push_back(Vec3{monitors[k].xmin, monitors[k].ymax + 16, 0});
+    for (std::size_t k = 0; k < 4; ++k) p.points.push_back(Vec3{(monitors[k].xmin + monitors[k].xmax) / 2, monitors[k].ymax + 16, 0});
     p.texts = {"{swatch.thesis}", "{swatch.corrected}", "{swatch.direct}", "{swatch.difference}"};
     rec.points(std::move(p));
 }
