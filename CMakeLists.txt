@@ -27,6 +27,8 @@ endif()
 
 # The engine first: it must build and link with no Qt at all.
 add_subdirectory(engine)
+# The Lab's measurements beside it, Qt-free too.
+add_subdirectory(lab)
 
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg LinguistTools)
 # After Qt: the Qt 6 build of QCustomPlot (QCustomPlot without the suffix is the Qt 5 one).
