@@ -5,6 +5,8 @@ add_library(cgstep_app STATIC
   cli/cli.cpp
   cli/cli_checks.cpp
   cli/frame.cpp
+  cli/lab_commands.cpp
+  cli/lab_rows.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
   panels/matrix_grid.cpp
@@ -32,7 +34,7 @@ add_library(cgstep_app STATIC
   window/main_window.cpp
 )
 target_include_directories(cgstep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgstep_app PUBLIC cgstep_engine Qt6::Widgets Qt6::PrintSupport Qt6::Svg
+target_link_libraries(cgstep_app PUBLIC cgstep_engine cgstep_lab Qt6::Widgets Qt6::PrintSupport Qt6::Svg
   PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 target_compile_definitions(cgstep_app PRIVATE CGSTEP_VERSION="${PROJECT_VERSION}")
 target_compile_options(cgstep_app PRIVATE -Wall -Wextra)

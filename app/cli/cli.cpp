@@ -2,6 +2,7 @@
 
 #include "cli/cli_checks.hpp"
 #include "cli/frame.hpp"
+#include "cli/lab_commands.hpp"
 #include "cli/trace_json.hpp"
 #include "cli/trace_text.hpp"
 #include "session/language.hpp"
@@ -41,9 +42,11 @@ namespace {
 constexpr int kBadInput = 2;
 
 // Options that take a value, so that the command word can be found before Qt starts.
-const QStringList kValueOptionNames = {"--lessons", "--lang", "--lesson", "--step",  "--set",
-                                       "--scene",   "--out",  "--size",   "--scale", "--method"};
-const QStringList kCommands = {"lessons", "trace", "export", "frame"};
+const QStringList kValueOptionNames = {"--lessons", "--lang",    "--lesson", "--step",
+                                       "--set",     "--scene",   "--out",    "--size",
+                                       "--scale",   "--method",  "--shading", "--max-coverage-error",
+                                       "--max-level-error"};
+const QStringList kCommands = {"lessons", "trace", "export", "frame", "bench", "mesh"};
 
 int outputError = 0; // errno of the first write to stdout that failed
 
@@ -125,6 +128,17 @@ QString usage()
         "      DigiImage card's 256x256 grey frame memory, its levels by thesis (the\n"
         "      default), corrected or direct. --size from 16x16 to 4096x4096 (256x256 if not\n"
         "      given); --out LESSON-METHOD.png in this folder if not given.\n"
+        "  cgstep bench [--json] [--quick]\n"
+        "      Time every method of the Lab's stages (sphere, shading, hidden, intersection,\n"
+        "      containment, depth, raster) with the recorder off, each against its exact\n"
+        "      reference: a table, or with --json a list of {stage, method, params, median_ms,\n"
+        "      p10_ms, p90_ms, error, error_unit}. --quick runs shorter series in under a minute.\n"
+        "  cgstep mesh --size N --shading flat_centre|gouraud|per_pixel\n"
+        "              --max-coverage-error E --max-level-error G [--json]\n"
+        "      The coarsest sphere mesh (rings 6 to 180 by 3, segments 2/3 of the rings) whose\n"
+        "      N x N picture (N from 16 to 1024) differs from the exact sphere's in at most a\n"
+        "      fraction E of the pixels' coverage (0 to 1) and G grey levels on average (0 to\n"
+        "      255): {rings, segments, facets, coverage_error, level_error}.\n"
         "\n"
         "Options:\n"
         "  --lessons DIR       read the lessons from DIR instead of the built-in ones\n"
@@ -476,12 +490,15 @@ int runMain(int argc, char** argv)
         return finishOutput(0);
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export, frame; see cgstep --help)")
+        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export, frame, bench, mesh; see cgstep --help)")
                         .arg(quoted(command)));
     ExportOptions exportOptions;
     FrameOptions frameOptions;
     if (const QString refused = checkOptions(o, command, &exportOptions, &frameOptions); !refused.isEmpty())
         return fail(refused);
+    MeshOptions meshOptions;
+    if (command == QLatin1String("mesh"))
+        if (const QString refused = checkMeshOptions(o, &meshOptions); !refused.isEmpty()) return fail(refused);
 
     // Without a window Qt must not look for a display: set before the application object exists.
     if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -510,6 +527,13 @@ int runMain(int argc, char** argv)
     if (command == QLatin1String("lessons")) return finishOutput(runLessons(o));
     if (command == QLatin1String("trace")) return finishOutput(runTrace(o, args));
     if (command == QLatin1String("frame")) return finishOutput(runFrame(o, args, frameOptions));
+    if (command == QLatin1String("bench") || command == QLatin1String("mesh")) {
+        QString error;
+        const int code = command == QLatin1String("bench") ? runBench(o, args, printOut, &error)
+                                                           : runMesh(o, args, meshOptions, printOut, &error);
+        if (!error.isEmpty()) printLine("cgstep: ", error);
+        return finishOutput(code);
+    }
     if (command == QLatin1String("export"))
         return finishOutput(runExport(static_cast<QApplication&>(*app), o, args, exportOptions));
     return finishOutput(runWindow(static_cast<QApplication&>(*app), o, clock));

@@ -46,6 +46,9 @@ const ValueOption kValueOptions[] = {
     {&Options::size, kSizeAccepted},
     {&Options::scale, kScaleAccepted},
     {&Options::method, QStringLiteral("a method of the lesson's frame, such as zbuffer")},
+    {&Options::shading, QStringLiteral("flat_centre, gouraud, per_pixel")},
+    {&Options::maxCoverage, QStringLiteral("a fraction of the pixels from 0 to 1")},
+    {&Options::maxLevel, QStringLiteral("grey levels from 0 to 255")},
 };
 
 QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
@@ -162,8 +165,8 @@ QString checkFrameOptions(const Options& o, FrameOptions* f)
 Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, presentation, measure,
-                       help, version});
+    parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, quick, shading,
+                       maxCoverage, maxLevel, presentation, measure, help, version});
 }
 
 QString Options::lessonsRoot() const
@@ -226,6 +229,7 @@ QString checkOptions(const Options& o, const QString& command, ExportOptions* e,
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
     e->presentation = o.parser.isSet(o.presentation);
     if (command == QLatin1String("frame")) return checkFrameOptions(o, f);
+    if (command == QLatin1String("mesh") || command == QLatin1String("bench")) return {}; // lab_commands checks mesh
     for (auto check : {checkOut, checkSize, checkScale})
         if (QString r = check(o, e); !r.isEmpty()) return r;
     return checkImage(*e);

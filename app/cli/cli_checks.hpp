@@ -31,6 +31,10 @@ struct Options {
     QCommandLineOption scale{QStringLiteral("scale"), {}, QStringLiteral("N")};
     QCommandLineOption method{QStringLiteral("method"), {}, QStringLiteral("METHOD")};
     QCommandLineOption json{QStringLiteral("json")};
+    QCommandLineOption quick{QStringLiteral("quick")};
+    QCommandLineOption shading{QStringLiteral("shading"), {}, QStringLiteral("SHADING")};
+    QCommandLineOption maxCoverage{QStringLiteral("max-coverage-error"), {}, QStringLiteral("E")};
+    QCommandLineOption maxLevel{QStringLiteral("max-level-error"), {}, QStringLiteral("G")};
     QCommandLineOption presentation{QStringLiteral("presentation")};
     QCommandLineOption measure{QStringLiteral("measure-startup")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
