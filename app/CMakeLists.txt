@@ -9,6 +9,9 @@ add_library(cgstep_app STATIC
   cli/lab_rows.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
+  views/lab_charts.cpp
+  session/lab_names.cpp
+  window/lab_window.cpp
   panels/matrix_grid.cpp
   panels/matrix_panel.cpp
   panels/param_panel.cpp

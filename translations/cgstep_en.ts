@@ -13,6 +13,197 @@
     </message>
 </context>
 <context>
+    <name>Lab</name>
+    <message>
+        <source>the sphere&apos;s levels (L12)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>shading a faceted sphere (L11)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hidden lines and surfaces (L09, L10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>edge intersection (L09)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>containment (L09)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>normalised depth (L07)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the 600 facets rasterised</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>as printed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>direct</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flat, normal at endpoint 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>flat, normal at the centre</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gouraud</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>per pixel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exact sphere</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pair tests</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>masking</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>z-buffer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>ray cast</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>determinant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slope</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>angle sum</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>half planes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>depth one level covers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pairs ordered</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>grey levels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction of pixels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction of edge length</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction failed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction misclassified</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction ordered wrongly</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>depth units</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>polygons</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>image size</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>facets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>distance from the failing case</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>K1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>K2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Pareto front: nothing both faster and more accurate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>median time (ms)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>error (%1; 0 drawn at the floor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fraction wrong (0 drawn at the floor)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mean grey-level error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> the mesh chosen: %1 facets</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, near a vertex</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>, near an edge</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>LessonLoader</name>
     <message>
         <source>cannot be read: %1</source>
@@ -227,6 +418,87 @@
     </message>
 </context>
 <context>
+    <name>cgstep::LabWindow</name>
+    <message>
+        <source>Export the chart</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measuring…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled: %n rows measured</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n rows measured</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Lab: speed against accuracy</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Quick</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time against error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cost as the scene grows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Where a method fails</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Tessellation</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each method is a point: its median time and its error against an exact reference written apart from it. On the dashed front no method is both faster and more accurate.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The hidden-surface methods on seeded scenes of more and more polygons: the pair tests grow with the pairs, the z-buffer with the pixels.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cases at a shrinking distance from where a method fails (an edge turning vertical, a point nearing an edge or a vertex): the fraction it gets wrong.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Each shading on finer and finer spheres at 256 × 256 against the exact sphere; the dashed line is the coarsest mesh Gouraud needs for the default bounds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Nothing measured yet</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>cgstep::MainWindow</name>
     <message>
         <source>About cgstep</source>
@@ -410,6 +682,10 @@
     </message>
     <message>
         <source>%1: view.%2 = %3 is out of the lesson&apos;s range</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Lab: speed against accuracy…</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -13,6 +13,197 @@
     </message>
 </context>
 <context>
+    <name>Lab</name>
+    <message>
+        <source>the sphere&apos;s levels (L12)</source>
+        <translation>ระดับความเข้มของทรงกลม (L12)</translation>
+    </message>
+    <message>
+        <source>shading a faceted sphere (L11)</source>
+        <translation>การให้แสงเงาทรงกลมที่ประกอบจากระนาบย่อย (L11)</translation>
+    </message>
+    <message>
+        <source>hidden lines and surfaces (L09, L10)</source>
+        <translation>การกำจัดเส้นและพื้นผิวที่ถูกบัง (L09, L10)</translation>
+    </message>
+    <message>
+        <source>edge intersection (L09)</source>
+        <translation>การหาจุดตัดของขอบ (L09)</translation>
+    </message>
+    <message>
+        <source>containment (L09)</source>
+        <translation>การตรวจว่าจุดอยู่ภายในรูป (L09)</translation>
+    </message>
+    <message>
+        <source>normalised depth (L07)</source>
+        <translation>ความลึกที่ปรับค่าแล้ว (L07)</translation>
+    </message>
+    <message>
+        <source>the 600 facets rasterised</source>
+        <translation>การแปลงพื้นผิว 600 พื้นผิวเป็นจุดภาพ</translation>
+    </message>
+    <message>
+        <source>as printed</source>
+        <translation>ตามที่พิมพ์</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>ที่แก้แล้ว</translation>
+    </message>
+    <message>
+        <source>direct</source>
+        <translation>คำนวณตรง</translation>
+    </message>
+    <message>
+        <source>flat, normal at endpoint 1</source>
+        <translation>แบบเรียบ ใช้เวกเตอร์ปกติที่จุดปลายที่ 1</translation>
+    </message>
+    <message>
+        <source>flat, normal at the centre</source>
+        <translation>แบบเรียบ ใช้เวกเตอร์ปกติที่จุดกึ่งกลาง</translation>
+    </message>
+    <message>
+        <source>Gouraud</source>
+        <translation>แบบ Gouraud</translation>
+    </message>
+    <message>
+        <source>per pixel</source>
+        <translation>ทีละจุดภาพ</translation>
+    </message>
+    <message>
+        <source>exact sphere</source>
+        <translation>ทรงกลมที่แท้จริง</translation>
+    </message>
+    <message>
+        <source>pair tests</source>
+        <translation>การทดสอบทีละคู่</translation>
+    </message>
+    <message>
+        <source>masking</source>
+        <translation>เทคนิคการมาสก์กิ้ง</translation>
+    </message>
+    <message>
+        <source>z-buffer</source>
+        <translation>บัฟเฟอร์ความลึก (z-buffer)</translation>
+    </message>
+    <message>
+        <source>ray cast</source>
+        <translation>การยิงรังสี</translation>
+    </message>
+    <message>
+        <source>determinant</source>
+        <translation>ดีเทอร์มิแนนต์</translation>
+    </message>
+    <message>
+        <source>slope</source>
+        <translation>ความชัน</translation>
+    </message>
+    <message>
+        <source>angle sum</source>
+        <translation>ผลรวมของมุม</translation>
+    </message>
+    <message>
+        <source>half planes</source>
+        <translation>ครึ่งระนาบ</translation>
+    </message>
+    <message>
+        <source>depth one level covers</source>
+        <translation>ช่วงความลึกของหนึ่งระดับ</translation>
+    </message>
+    <message>
+        <source>pairs ordered</source>
+        <translation>การเรียงลำดับคู่</translation>
+    </message>
+    <message>
+        <source>grey levels</source>
+        <translation>ระดับสีเทา</translation>
+    </message>
+    <message>
+        <source>fraction of pixels</source>
+        <translation>สัดส่วนของจุดภาพ</translation>
+    </message>
+    <message>
+        <source>fraction of edge length</source>
+        <translation>สัดส่วนของความยาวขอบ</translation>
+    </message>
+    <message>
+        <source>fraction failed</source>
+        <translation>สัดส่วนที่ล้มเหลว</translation>
+    </message>
+    <message>
+        <source>fraction misclassified</source>
+        <translation>สัดส่วนที่จำแนกผิด</translation>
+    </message>
+    <message>
+        <source>fraction ordered wrongly</source>
+        <translation>สัดส่วนที่เรียงลำดับผิด</translation>
+    </message>
+    <message>
+        <source>depth units</source>
+        <translation>หน่วยความลึก</translation>
+    </message>
+    <message>
+        <source>polygons</source>
+        <translation>จำนวนรูปหลายเหลี่ยม</translation>
+    </message>
+    <message>
+        <source>image size</source>
+        <translation>ขนาดภาพ</translation>
+    </message>
+    <message>
+        <source>facets</source>
+        <translation>จำนวนพื้นผิว</translation>
+    </message>
+    <message>
+        <source>distance from the failing case</source>
+        <translation>ระยะห่างจากกรณีที่วิธีล้มเหลว</translation>
+    </message>
+    <message>
+        <source>K1</source>
+        <translation>K1</translation>
+    </message>
+    <message>
+        <source>K2</source>
+        <translation>K2</translation>
+    </message>
+    <message>
+        <source>precision</source>
+        <translation>ความละเอียดของตัวเลข</translation>
+    </message>
+    <message>
+        <source>Pareto front: nothing both faster and more accurate</source>
+        <translation>แนวพาเรโต: ไม่มีวิธีใดที่ทั้งเร็วกว่าและแม่นยำกว่า</translation>
+    </message>
+    <message>
+        <source>median time (ms)</source>
+        <translation>เวลามัธยฐาน (มิลลิวินาที)</translation>
+    </message>
+    <message>
+        <source>error (%1; 0 drawn at the floor)</source>
+        <translation>ความผิดพลาด (%1 ค่า 0 วาดไว้ที่ขอบล่าง)</translation>
+    </message>
+    <message>
+        <source>fraction wrong (0 drawn at the floor)</source>
+        <translation>สัดส่วนที่ผิด (ค่า 0 วาดไว้ที่ขอบล่าง)</translation>
+    </message>
+    <message>
+        <source>mean grey-level error</source>
+        <translation>ความผิดพลาดเฉลี่ยของระดับสีเทา</translation>
+    </message>
+    <message>
+        <source> the mesh chosen: %1 facets</source>
+        <translation> ทรงกลมที่เลือก: %1 พื้นผิว</translation>
+    </message>
+    <message>
+        <source>, near a vertex</source>
+        <translation> ใกล้จุดยอด</translation>
+    </message>
+    <message>
+        <source>, near an edge</source>
+        <translation> ใกล้ขอบ</translation>
+    </message>
+</context>
+<context>
     <name>LessonLoader</name>
     <message>
         <source>cannot be read: %1</source>
@@ -227,6 +418,85 @@
     </message>
 </context>
 <context>
+    <name>cgstep::LabWindow</name>
+    <message>
+        <source>Export the chart</source>
+        <translation>ส่งออกแผนภูมิ</translation>
+    </message>
+    <message>
+        <source>Cannot write %1</source>
+        <translation>เขียนไฟล์ %1 ไม่ได้</translation>
+    </message>
+    <message>
+        <source>Measuring…</source>
+        <translation>กำลังวัด…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled: %n rows measured</source>
+        <translation>
+            <numerusform>ยกเลิกแล้ว: วัดได้ %n แถว</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n rows measured</source>
+        <translation>
+            <numerusform>วัดได้ %n แถว</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Lab: speed against accuracy</source>
+        <translation>ห้องทดลอง: ความเร็วเทียบกับความแม่นยำ</translation>
+    </message>
+    <message>
+        <source>Quick</source>
+        <translation>แบบเร็ว</translation>
+    </message>
+    <message>
+        <source>Measure</source>
+        <translation>วัด</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>ยกเลิก</translation>
+    </message>
+    <message>
+        <source>Time against error</source>
+        <translation>เวลาเทียบกับความผิดพลาด</translation>
+    </message>
+    <message>
+        <source>Cost as the scene grows</source>
+        <translation>ต้นทุนเมื่อฉากใหญ่ขึ้น</translation>
+    </message>
+    <message>
+        <source>Where a method fails</source>
+        <translation>จุดที่วิธีล้มเหลว</translation>
+    </message>
+    <message>
+        <source>Tessellation</source>
+        <translation>ความละเอียดของพื้นผิว</translation>
+    </message>
+    <message>
+        <source>Each method is a point: its median time and its error against an exact reference written apart from it. On the dashed front no method is both faster and more accurate.</source>
+        <translation>แต่ละวิธีคือจุดหนึ่งจุด แสดงเวลามัธยฐานและความผิดพลาดเมื่อเทียบกับคำตอบที่แท้จริงซึ่งคำนวณแยกต่างหาก บนแนวเส้นประ ไม่มีวิธีใดที่ทั้งเร็วกว่าและแม่นยำกว่า</translation>
+    </message>
+    <message>
+        <source>The hidden-surface methods on seeded scenes of more and more polygons: the pair tests grow with the pairs, the z-buffer with the pixels.</source>
+        <translation>วิธีกำจัดพื้นผิวที่ถูกบังบนฉากสุ่มที่มีรูปหลายเหลี่ยมมากขึ้นเรื่อย ๆ การทดสอบทีละคู่โตตามจำนวนคู่ ส่วนบัฟเฟอร์ความลึกโตตามจำนวนจุดภาพ</translation>
+    </message>
+    <message>
+        <source>Cases at a shrinking distance from where a method fails (an edge turning vertical, a point nearing an edge or a vertex): the fraction it gets wrong.</source>
+        <translation>กรณีที่เข้าใกล้จุดที่วิธีล้มเหลวขึ้นเรื่อย ๆ (ขอบที่เกือบเป็นเส้นดิ่ง จุดที่เข้าใกล้ขอบหรือจุดยอด) และสัดส่วนที่วิธีนั้นให้ผลผิด</translation>
+    </message>
+    <message>
+        <source>Each shading on finer and finer spheres at 256 × 256 against the exact sphere; the dashed line is the coarsest mesh Gouraud needs for the default bounds.</source>
+        <translation>การให้แสงเงาแต่ละแบบบนทรงกลมที่ละเอียดขึ้นเรื่อย ๆ ขนาด 256 × 256 เทียบกับทรงกลมที่แท้จริง เส้นประคือทรงกลมที่หยาบที่สุดที่แบบ Gouraud ต้องใช้เพื่อให้อยู่ในเกณฑ์ที่กำหนด</translation>
+    </message>
+    <message>
+        <source>Nothing measured yet</source>
+        <translation>ยังไม่ได้วัด</translation>
+    </message>
+</context>
+<context>
     <name>cgstep::MainWindow</name>
     <message>
         <source>About cgstep</source>
@@ -412,6 +682,10 @@
     <message>
         <source>%1: view.%2 = %3 is out of the lesson&apos;s range</source>
         <translation>%1: ค่า view.%2 = %3 อยู่นอกช่วงที่บทเรียนนี้รับได้</translation>
+    </message>
+    <message>
+        <source>&amp;Lab: speed against accuracy…</source>
+        <translation>ห้องทดลอง: ความเร็วเทียบกับความแม่นยำ… (&amp;L)</translation>
     </message>
 </context>
 <context>

@@ -13,6 +13,7 @@
 #include "views/space_view.hpp"
 #include "views/step_view.hpp"
 #include "window/export.hpp"
+#include "window/lab_window.hpp"
 
 #include <QAction>
 #include <QActionGroup>
@@ -258,6 +259,8 @@ void MainWindow::buildMenus()
         else
             showFullScreen();
     });
+    viewMenu_->addSeparator();
+    labAction_ = action(viewMenu_, {QKeySequence(Qt::CTRL | Qt::Key_B)}, [this] { openLab(); });
 
     stepMenu_ = menuBar()->addMenu(QString());
     firstAction_ = action(stepMenu_, {QKeySequence(Qt::Key_Home)}, [this] { goToStep(0); });
@@ -299,6 +302,27 @@ void MainWindow::buildMenus()
     });
 }
 
+namespace {
+
+// The part of the Lab a lesson's methods belong to: the stage whose chart opens first.
+std::string labStageOf(const QString& lessonId)
+{
+    static const QHash<QString, std::string> stages = {
+        {QStringLiteral("L07"), "depth"},   {QStringLiteral("L08"), "hidden"},  {QStringLiteral("L09"), "hidden"},
+        {QStringLiteral("L10"), "hidden"},  {QStringLiteral("L11"), "shading"}, {QStringLiteral("L12"), "sphere"}};
+    return stages.value(lessonId, "sphere");
+}
+
+} // namespace
+
+void MainWindow::openLab()
+{
+    if (!lab_) lab_ = new LabWindow(this);
+    lab_->showStage(labStageOf(session_->lesson() ? session_->lesson()->id : QString()));
+}
+
+LabWindow* MainWindow::lab() const { return lab_; }
+
 void MainWindow::retranslate()
 {
     fileMenu_->setTitle(tr("&File"));
@@ -314,6 +338,7 @@ void MainWindow::retranslate()
     largerTextAction_->setText(tr("&Larger text"));
     smallerTextAction_->setText(tr("&Smaller text"));
     fullScreenAction_->setText(tr("F&ull screen"));
+    labAction_->setText(tr("&Lab: speed against accuracy…"));
     //: View menu: the layout for a projector (F5): the drawing large, text and values beside it.
     presentationAction_->setText(tr("&Presentation layout"));
     stepMenu_->setTitle(tr("&Step"));

@@ -15,6 +15,7 @@ class QSplitter;
 
 namespace cgstep {
 
+class LabWindow;
 class ChartView;
 class LessonSession;
 class StepView;
@@ -46,6 +47,9 @@ public:
     LessonSession* session() const { return session_; }
     // The presentation layout (F5): canvas first, text and values in one column, larger text.
     void setPresentation(bool on);
+    // The Lab window on the part of it the current lesson's methods belong to (View → Lab, Ctrl+B).
+    void openLab();
+    LabWindow* lab() const;
     bool presentation() const { return presentation_; }
     PlaneView* planeView() const { return plane_; }
     SpaceView* spaceView() const { return space_; }
@@ -125,6 +129,8 @@ private:
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
     QAction *switchLanguageAction_ = nullptr, *aboutAction_ = nullptr, *presentationAction_ = nullptr;
     QActionGroup* languageGroup_ = nullptr;
+    QAction* labAction_ = nullptr;
+    LabWindow* lab_ = nullptr; // made when first opened
     QList<LessonProblem> problemList_;
 };
 
