@@ -297,7 +297,8 @@ public:
             {"D", ParamKind::Real, 1.5, 50, 5, 0.5},        {"d", ParamKind::Real, 0.1, 50, 5, 0.1},
             {"S", ParamKind::Real, 0.1, 50, 1.3, 0.1},      {"size", ParamKind::Integer, 16, 160, 96, 8},
             {"probe_column", ParamKind::Integer, 0, 159, 40, 1}, {"probe_row", ParamKind::Integer, 0, 159, 36, 1},
-            {"rings", ParamKind::Integer, 2, 60, 8, 1},     {"segments", ParamKind::Integer, 3, 90, 12, 1},
+            // The least mesh that serves: the coarsest Gouraud needs at 96 × 96 (`cgstep mesh`, a lab test).
+            {"rings", ParamKind::Integer, 2, 60, 51, 1},    {"segments", ParamKind::Integer, 3, 90, 34, 1},
             // Each channel's own surface; ks, like the light, is one for all three.
             {"ka_c", ParamKind::Real, 0, 1, 0.25, 0.05},    {"kd_c", ParamKind::Real, 0, 1, 0.85, 0.05},
             {"ka_m", ParamKind::Real, 0, 1, 0.15, 0.05},    {"kd_m", ParamKind::Real, 0, 1, 0.5, 0.05},

@@ -2,6 +2,8 @@
 // a finer mesh is nearer the sphere than a coarse one (measured at a small size to stay quick).
 #include "lab/mesh_search.hpp"
 
+#include "core/program.hpp"
+
 #include <gtest/gtest.h>
 
 namespace lab {
@@ -61,6 +63,20 @@ TEST(LabMeshSearch, FinerIsNearer)
     const MeshError fine = measureMesh(64, cg::SphereShading::Gouraud, {60, 40});
     EXPECT_LT(fine.coverage, coarse.coverage);
     EXPECT_LT(fine.level, coarse.level);
+}
+
+// L11 starts on the least mesh that serves: its default rings × segments are what the search
+// finds for Gouraud at its default 96 × 96 with the default bounds (0.5 % of pixels, 1 level).
+TEST(LabMeshSearch, L11StartsOnTheLeastMeshForGouraud)
+{
+    const cg::LessonProgram* l11 = cg::findLessonProgram("L11");
+    ASSERT_TRUE(l11);
+    const cg::Params p = l11->defaults();
+    ASSERT_EQ(p.at("size"), 96);
+    const auto choice = coarsestMesh(96, cg::SphereShading::Gouraud, MeshBounds{});
+    ASSERT_TRUE(choice);
+    EXPECT_EQ(choice->mesh.rings, p.at("rings"));
+    EXPECT_EQ(choice->mesh.segments, p.at("segments"));
 }
 
 } // namespace lab
