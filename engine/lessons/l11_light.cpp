@@ -254,7 +254,9 @@ void shadingsStep(Run& r, const SphereImage& exact, const Params& p)
     std::vector<Vec2> frames; // each picture's square, so that the four compare at a glance
     // Two by two: flat and Gouraud above, per pixel and the exact sphere below.
     auto cell = [&](std::size_t k) {
-        const double x0 = -S + static_cast<double>(k % 2) * (2 * S + gap), y0 = -S - static_cast<double>(k / 2) * (2 * S + gap);
+        // The y axis runs in the gap between the columns, clear of the pictures and their names.
+        const double x0 = -2 * S - gap / 2 + static_cast<double>(k % 2) * (2 * S + gap),
+                     y0 = -S - static_cast<double>(k / 2) * (2 * S + gap);
         return Rect{x0, y0, x0 + 2 * S, y0 + 2 * S};
     };
     const std::array<std::pair<const char*, SphereShading>, 3> ways = {
@@ -275,7 +277,8 @@ void shadingsStep(Run& r, const SphereImage& exact, const Params& p)
     r.rec.points("exact_frame", exactFrame, Shape::Polygon, Role::Reference);
     // Each picture's name under it: the four thumbnails of the legend look alike.
     PointsRecord names{"shading_names", 2, {}, Shape::Labels, Role::Subject};
-    for (std::size_t k = 0; k < 4; ++k) names.points.push_back(Vec3{cell(k).xmin, cell(k).ymin - 0.08 * S, 0});
+    for (std::size_t k = 0; k < 4; ++k)
+        names.points.push_back(Vec3{(cell(k).xmin + cell(k).xmax) / 2, cell(k).ymin - 0.12 * S, 0});
     names.texts = {"{shading.flat}", "{shading.gouraud}", "{shading.per_pixel}", "{shading.exact}"};
     r.rec.points(std::move(names));
     r.rec.scalar("facets", static_cast<double>(mesh.facets.size()));
