@@ -221,14 +221,25 @@ void distanceStep(Run& r)
     r.rec.options().yAxis = "axis.falloff";
     std::vector<Vec2> square, linear;
     for (int i = 0; i <= 200; ++i) {
-        const double d = 0.5 + 19.5 * i / 200;
+        const double d = 1 + 19.0 * i / 200; // from r = 1, where 1/r² is 1: the range the sphere lies in stays readable
         square.push_back({d, inverseSquare(d)});
         linear.push_back({d, inverseLinear(d, r.c.k)});
     }
     r.rec.points("inverse_square", square, Shape::Polyline, Role::Reference);
     r.rec.points("inverse_linear", linear, Shape::Polyline, Role::Result);
     const double near = r.eye.D - 1;
+    // The sphere's own range of r, nearest point to its outline (√(D² − 1)), bold on both curves.
+    const double far = std::sqrt(r.eye.D * r.eye.D - 1);
+    std::vector<Vec2> onSquare, onLinear;
+    for (int i = 0; i <= 20; ++i) {
+        const double d = near + (far - near) * i / 20;
+        onSquare.push_back({d, inverseSquare(d)});
+        onLinear.push_back({d, inverseLinear(d, r.c.k)});
+    }
+    r.rec.points("sphere_range_square", onSquare, Shape::Polyline, Role::Subject);
+    r.rec.points("sphere_range_linear", onLinear, Shape::Polyline, Role::Subject);
     r.rec.scalar("nearest_r", near, "D \u2212 1");
+    r.rec.scalar("outline_r", far, "\u221a(D\u00b2 \u2212 1)");
     r.rec.scalar("ratio_near", inverseLinear(near, r.c.k) / inverseSquare(near), "(1/(r + k)) / (1/r\u00b2)");
 }
 
