@@ -7,6 +7,7 @@ add_library(cgstep_app STATIC
   cli/frame.cpp
   cli/lab_commands.cpp
   cli/lab_rows.cpp
+  cli/ui_bench.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
   views/lab_charts.cpp

@@ -72,6 +72,6 @@ cgstep_qt_tests(soak_tests soak/soak_test.cpp soak/soak_fixture.cpp soak/soak_ac
   soak/soak_scene_actions.cpp soak/soak_checks.cpp TIMEOUT 300)
 # The Lab: its Qt-free measurements (lab/) and the bench and mesh commands that print them.
 cgstep_qt_tests(lab_tests lab/timing_test.cpp lab/metrics_test.cpp lab/mesh_search_test.cpp lab/stages_test.cpp
-  lab/lab_cli_test.cpp TIMEOUT 300)
+  lab/lab_cli_test.cpp lab/ui_rows_test.cpp TIMEOUT 300)
 target_link_libraries(lab_tests PRIVATE cgstep_lab)
 add_dependencies(lab_tests cgstep)

@@ -133,6 +133,12 @@ QString usage()
         "      containment, depth, raster) with the recorder off, each against its exact\n"
         "      reference: a table, or with --json a list of {stage, method, params, median_ms,\n"
         "      p10_ms, p90_ms, error, error_unit}. --quick runs shorter series in under a minute.\n"
+        "  cgstep bench --ui [--json] [--quick] [--lang th|en] [--lesson ID]\n"
+        "      Time every step of every lesson (or of one) drawn as export draws it, offscreen at\n"
+        "      1920x1080: the engine's run, the views' refill and the paint, 7 runs a step (3 with\n"
+        "      --quick) after one to warm it. Per lesson the median and 95th percentile in ms and\n"
+        "      the worst step; with --json rows of bench's shape, stage ui, method the lesson,\n"
+        "      params {steps, runs, p95_ms, engine_ms, worst_step, worst_step_ms}.\n"
         "  cgstep mesh --size N --shading flat_centre|gouraud|per_pixel\n"
         "              --max-coverage-error E --max-level-error G [--json]\n"
         "      The coarsest sphere mesh (rings 6 to 180 by 3, segments 2/3 of the rings) whose\n"
@@ -281,39 +287,6 @@ int runTrace(const Options& o, const QStringList& args)
     return 0;
 }
 
-void setUpApplicationLook(QApplication& app)
-{
-    // A Latin family first and Thai ones after it, so that both scripts look the same everywhere.
-    QFont f = app.font();
-    f.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("Waree"), QStringLiteral("Loma"),
-                   QStringLiteral("Garuda"), QStringLiteral("Noto Sans Thai")});
-    f.setPointSizeF(std::max(10.5, f.pointSizeF()));
-    app.setFont(f);
-}
-
-// The lessons `export` writes: one, or all of them; "all" needs every lesson folder to load.
-std::optional<std::vector<const Lesson*>> exportedLessons(const LessonCatalog& catalog, const Options& o,
-                                                          const QString& which, QString* error)
-{
-    std::vector<const Lesson*> lessons;
-    if (which != QLatin1String("all")) {
-        if (const Lesson* l = findLessonOrExplain(catalog, which, o.lessonsRoot(), error)) return {{l}};
-        return std::nullopt;
-    }
-    if (catalog.lessons.empty()) {
-        *error = noLessonText(catalog, o.lessonsRoot());
-        return std::nullopt;
-    }
-    if (!catalog.refused.empty()) {
-        const RefusedLesson& r = catalog.refused.front();
-        const QString id = r.id.isEmpty() ? QFileInfo(r.folder).fileName() : r.id;
-        *error = QStringLiteral("export all: ") + refusedLessonText(r, id, o.lessonsRoot());
-        return std::nullopt;
-    }
-    for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
-    return lessons;
-}
-
 // `opt` holds the checked --out, --lang, --size, --scale and --presentation.
 int runExport(QApplication& app, const Options& o, const QStringList& args, const ExportOptions& opt)
 {
@@ -325,7 +298,7 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
     if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
     const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
-    const auto lessons = exportedLessons(catalog, o, args[1], &error);
+    const auto lessons = chosenLessons(catalog, o, args[1], QStringLiteral("export all"), &error);
     if (!lessons) return fail(error);
     std::optional<cg::Params> params;
     std::optional<cg::Scene> scene;
@@ -468,6 +441,38 @@ void giveQtARuntimeDir()
 
 } // namespace
 
+void setUpApplicationLook(QApplication& app)
+{
+    // A Latin family first and Thai ones after it, so that both scripts look the same everywhere.
+    QFont f = app.font();
+    f.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("Waree"), QStringLiteral("Loma"),
+                   QStringLiteral("Garuda"), QStringLiteral("Noto Sans Thai")});
+    f.setPointSizeF(std::max(10.5, f.pointSizeF()));
+    app.setFont(f);
+}
+
+std::optional<std::vector<const Lesson*>> chosenLessons(const LessonCatalog& catalog, const Options& o,
+                                                        const QString& which, const QString& command, QString* error)
+{
+    std::vector<const Lesson*> lessons;
+    if (which != QLatin1String("all")) {
+        if (const Lesson* l = findLessonOrExplain(catalog, which, o.lessonsRoot(), error)) return {{l}};
+        return std::nullopt;
+    }
+    if (catalog.lessons.empty()) {
+        *error = noLessonText(catalog, o.lessonsRoot());
+        return std::nullopt;
+    }
+    if (!catalog.refused.empty()) {
+        const RefusedLesson& r = catalog.refused.front();
+        const QString id = r.id.isEmpty() ? QFileInfo(r.folder).fileName() : r.id;
+        *error = command + QStringLiteral(": ") + refusedLessonText(r, id, o.lessonsRoot());
+        return std::nullopt;
+    }
+    for (const Lesson& l : catalog.lessons) lessons.push_back(&l);
+    return lessons;
+}
+
 int runMain(int argc, char** argv)
 {
     QElapsedTimer clock;
@@ -499,6 +504,8 @@ int runMain(int argc, char** argv)
     MeshOptions meshOptions;
     if (command == QLatin1String("mesh"))
         if (const QString refused = checkMeshOptions(o, &meshOptions); !refused.isEmpty()) return fail(refused);
+    if (command == QLatin1String("bench"))
+        if (const QString refused = checkBenchOptions(o); !refused.isEmpty()) return fail(refused);
 
     // Without a window Qt must not look for a display: set before the application object exists.
     if (!windowed && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
@@ -512,8 +519,11 @@ int runMain(int argc, char** argv)
     (void)quiet;
     giveQtARuntimeDir();
 
+    // bench --ui draws the window as export does, so it needs widgets and Thai line breaks too.
+    const bool drawsWindows = windowed || command == QLatin1String("export") ||
+                              (command == QLatin1String("bench") && o.parser.isSet(o.ui));
     std::unique_ptr<QCoreApplication> app;
-    if (windowed || command == QLatin1String("export")) {
+    if (drawsWindows) {
         useLessonThaiDictionary(); // before Qt's first Thai line is broken; the other commands lay out none
         app = std::make_unique<QApplication>(argc, argv);
     } else {

@@ -8,6 +8,9 @@
 #include <QStringList>
 
 #include <optional>
+#include <vector>
+
+class QApplication;
 
 namespace cgstep {
 
@@ -25,5 +28,15 @@ std::optional<cg::Params> parseSettings(const Lesson& lesson, const QStringList&
 // The lesson with this id, or nothing with *error set: the lesson's first problem when it was
 // refused, else the ids there are. `root` is the folder the catalog was read from.
 const Lesson* findLessonOrExplain(const LessonCatalog& catalog, const QString& id, const QString& root, QString* error);
+
+struct Options;
+
+// The lessons a command walks: the one of id `which`, or with "all" every lesson, which needs
+// every lesson folder to load (else *error names the first refused, after `command`).
+std::optional<std::vector<const Lesson*>> chosenLessons(const LessonCatalog& catalog, const Options& o,
+                                                        const QString& which, const QString& command, QString* error);
+
+// The fonts of every window cgstep draws (the window, export, bench --ui): Latin, then Thai.
+void setUpApplicationLook(QApplication& app);
 
 } // namespace cgstep

@@ -165,7 +165,7 @@ QString checkFrameOptions(const Options& o, FrameOptions* f)
 Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
-    parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, quick, shading,
+    parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, quick, ui, shading,
                        maxCoverage, maxLevel, presentation, measure, help, version});
 }
 

@@ -32,6 +32,7 @@ struct Options {
     QCommandLineOption method{QStringLiteral("method"), {}, QStringLiteral("METHOD")};
     QCommandLineOption json{QStringLiteral("json")};
     QCommandLineOption quick{QStringLiteral("quick")};
+    QCommandLineOption ui{QStringLiteral("ui")};
     QCommandLineOption shading{QStringLiteral("shading"), {}, QStringLiteral("SHADING")};
     QCommandLineOption maxCoverage{QStringLiteral("max-coverage-error"), {}, QStringLiteral("E")};
     QCommandLineOption maxLevel{QStringLiteral("max-level-error"), {}, QStringLiteral("G")};

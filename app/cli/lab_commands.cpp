@@ -2,6 +2,7 @@
 
 #include "cli/cli_checks.hpp"
 #include "cli/lab_rows.hpp"
+#include "cli/ui_bench.hpp"
 #include "lab/stages.hpp"
 
 #include <QJsonDocument>
@@ -76,9 +77,21 @@ QString checkMeshOptions(const Options& o, MeshOptions* m)
     return readBound(o, o.maxLevel, 0, 255, kLevelAccepted, &m->bounds.level);
 }
 
+QString checkBenchOptions(const Options& o)
+{
+    if (o.parser.isSet(o.ui)) return {};
+    for (const QCommandLineOption* option : {&o.lesson, &o.lang})
+        if (o.parser.isSet(*option))
+            return QStringLiteral(
+                       "bench --%1 needs --ui, whose steps it chooses (accepted without --ui: --json, --quick)")
+                .arg(option->names().constLast());
+    return {};
+}
+
 int runBench(const Options& o, const QStringList& args, void (*print)(const QString&), QString* error)
 {
     if (*error = noPositional(args); !error->isEmpty()) return 2;
+    if (o.parser.isSet(o.ui)) return runUiBench(o, print, error);
     const bool quick = o.parser.isSet(o.quick);
     const lab::Rows rows = lab::runStages({quick, quick ? lab::quickTiming() : lab::fullTiming(), {}, 0});
     if (o.parser.isSet(o.json))

@@ -1,6 +1,7 @@
 // The Lab on the command line: `cgstep bench [--json] [--quick]` measures every stage and prints
-// its rows; `cgstep mesh --size N --shading S --max-coverage-error E --max-level-error G
-// [--json]` finds the coarsest sphere mesh meeting both bounds at N × N pixels.
+// its rows (with --ui the window's steps instead, ui_bench.hpp); `cgstep mesh --size N
+// --shading S --max-coverage-error E --max-level-error G [--json]` finds the coarsest sphere
+// mesh meeting both bounds at N × N pixels.
 #pragma once
 
 #include "algorithms/sphere_shading.hpp"
@@ -26,6 +27,9 @@ constexpr int kMinMeshSize = 16, kMaxMeshSize = 1024;
 
 // The refusal of the first bad or missing value of `mesh`, or an empty string with *m filled.
 QString checkMeshOptions(const Options& o, MeshOptions* m);
+
+// The refusal of --lesson or --lang given to bench without --ui, or an empty string.
+QString checkBenchOptions(const Options& o);
 
 // Each prints its output with `print`; the result is the exit code, *error set when not 0.
 int runBench(const Options& o, const QStringList& args, void (*print)(const QString&), QString* error);

@@ -12,13 +12,10 @@ namespace {
 
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null); }
 
-// Four significant digits: enough to compare, short enough to read in a column.
-QString shown(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("-"); }
-
 QString paramsText(const lab::RowParams& p)
 {
     QStringList parts;
-    for (const auto& [name, value] : p) parts << QString::fromStdString(name) + u'=' + shown(value);
+    for (const auto& [name, value] : p) parts << QString::fromStdString(name) + u'=' + shownNumber(value);
     return parts.join(u' ');
 }
 
@@ -48,10 +45,16 @@ QString rowsToTable(const lab::Rows& rows)
                                        QStringLiteral("p10_ms"), QStringLiteral("p90_ms"), QStringLiteral("error"),
                                        QStringLiteral("error_unit"), QStringLiteral("params")}};
     for (const lab::Row& r : rows)
-        cells.push_back({QString::fromStdString(r.stage), QString::fromStdString(r.method), shown(r.median_ms),
-                         shown(r.p10_ms), shown(r.p90_ms), shown(r.error), QString::fromStdString(r.error_unit),
-                         paramsText(r.params)});
-    // Every column as wide as its widest cell; the last (params) is left ragged.
+        cells.push_back({QString::fromStdString(r.stage), QString::fromStdString(r.method), shownNumber(r.median_ms),
+                         shownNumber(r.p10_ms), shownNumber(r.p90_ms), shownNumber(r.error),
+                         QString::fromStdString(r.error_unit), paramsText(r.params)});
+    return alignedColumns(cells);
+}
+
+QString shownNumber(double v) { return std::isfinite(v) ? QString::number(v, 'g', 4) : QStringLiteral("-"); }
+
+QString alignedColumns(const std::vector<QStringList>& cells)
+{
     std::vector<qsizetype> width(cells.front().size(), 0);
     for (const QStringList& row : cells)
         for (qsizetype c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());

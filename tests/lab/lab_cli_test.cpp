@@ -1,6 +1,8 @@
 // The Lab's commands as a user runs them: bench rows as JSON with exactly the keys,
-// mesh's answer, and bad values of mesh refused with one line that names the option.
+// bench --ui's rows of the same shape on the smallest lesson, mesh's answer, and bad values
+// refused with one line that names the option.
 #include "cli/lab_rows.hpp"
+#include "core/program.hpp"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -99,4 +101,58 @@ TEST(LabCli, MeshRefusesBadValues)
     expectRefused(meshWith("--max-level-error", "lots"), {"--max-level-error", "is not a number"});
     expectRefused({"mesh", "--size", "64"}, {"mesh needs --shading"});
     expectRefused({"bench", "extra"}, {"bench takes no argument", "'extra'"});
+}
+
+// L05, the lesson of fewest steps: one row, bench's eight keys, what its params hold. The
+// numbers are not checked but for the order of percentiles, which no timing can break.
+TEST(LabCli, BenchUiPrintsRowsOfBenchsShape)
+{
+    const Result r = runCgstep({"bench", "--ui", "--json", "--quick", "--lesson", "L05"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
+    const QJsonArray a = QJsonDocument::fromJson(r.out.toUtf8()).array();
+    ASSERT_EQ(a.size(), 1) << r.out.toStdString();
+    const QJsonObject o = a[0].toObject();
+    QStringList keys = o.keys();
+    keys.sort();
+    EXPECT_EQ(keys, (QStringList{"error", "error_unit", "median_ms", "method", "p10_ms", "p90_ms", "params", "stage"}));
+    EXPECT_EQ(o["stage"].toString(), "ui");
+    EXPECT_EQ(o["method"].toString(), "L05");
+    EXPECT_TRUE(o["error"].isNull());
+    EXPECT_EQ(o["error_unit"].toString(), "none");
+    const QJsonObject p = o["params"].toObject();
+    keys = p.keys();
+    keys.sort();
+    EXPECT_EQ(keys, (QStringList{"engine_ms", "p95_ms", "runs", "steps", "worst_step", "worst_step_ms"}));
+    cg::Recorder rec;
+    const cg::LessonProgram* l05 = cg::findLessonProgram("L05");
+    l05->run(l05->defaults(), l05->defaultScene(), rec);
+    EXPECT_EQ(p["steps"].toInt(), static_cast<int>(rec.steps().size()));
+    EXPECT_EQ(p["runs"].toInt(), 3) << "--quick times each step three times";
+    EXPECT_GE(p["worst_step"].toInt(), 1);
+    EXPECT_LE(p["worst_step"].toInt(), p["steps"].toInt());
+    EXPECT_LE(o["p10_ms"].toDouble(), o["median_ms"].toDouble());
+    EXPECT_LE(o["median_ms"].toDouble(), o["p90_ms"].toDouble());
+    EXPECT_LE(o["p90_ms"].toDouble(), p["p95_ms"].toDouble());
+}
+
+TEST(LabCli, BenchUiPrintsATableLinePerLesson)
+{
+    const Result r = runCgstep({"bench", "--ui", "--quick", "--lesson", "L05", "--lang", "th"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QStringList lines = r.out.split(u'\n', Qt::SkipEmptyParts);
+    ASSERT_EQ(lines.size(), 2) << r.out.toStdString();
+    EXPECT_TRUE(lines[0].startsWith("lesson")) << lines[0].toStdString();
+    EXPECT_TRUE(lines[0].contains("p95_ms")) << lines[0].toStdString();
+    EXPECT_TRUE(lines[1].startsWith("L05")) << lines[1].toStdString();
+}
+
+TEST(LabCli, BenchUiRefusesBadOptions)
+{
+    expectRefused({"bench", "--lesson", "L05"}, {"--lesson", "needs --ui", "--json, --quick"});
+    expectRefused({"bench", "--lang", "th"}, {"--lang", "needs --ui"});
+    expectRefused({"bench", "--ui", "--lesson", "L99"}, {"unknown lesson 'L99'", "L01, L02"});
+    expectRefused({"bench", "--ui", "--lesson", " "}, {"--lesson", "is empty", "a lesson id"});
+    expectRefused({"bench", "--ui", "--lang", "fr"}, {"--lang", "'fr'", "th, en"});
+    expectRefused({"bench", "--ui", "L05"}, {"bench takes no argument", "'L05'"});
 }
