@@ -75,7 +75,7 @@ std::vector<Vec2> segmentSteps(Recorder& rec, const ClipScene& sc)
         const ClipResult r =
             clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
         rec.answer("clipped", {r.visible ? 1.0 : 0.0, r.a.x, r.a.y, r.b.x, r.b.y});
-        if (r.visible) visible.insert(visible.end(), {r.a, r.b});
+        if (r.visible && rec.tracing()) visible.insert(visible.end(), {r.a, r.b});
     }
     return visible;
 }
@@ -115,7 +115,7 @@ public:
         editable.dragHandles = true;
         editable.frame = "scene"; // one view of the window and the segments: nothing moves but what is dragged
         rec.setStepDefaults(editable);
-        const Drawing d = drawing(sc);
+        const Drawing d = rec.tracing() ? drawing(sc) : Drawing{}; // a silent run draws nothing
         windowStep(rec, sc, d);
         regionsStep(rec, sc, d);
         const std::vector<Vec2> visible = segmentSteps(rec, sc);
