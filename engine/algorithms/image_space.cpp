@@ -65,6 +65,16 @@ bool insideOutline(const std::vector<Vec2>& p, Vec2 s)
     return true;
 }
 
+// The pixels first … last (of `count`) whose centres can lie between a and b, both in pixel
+// units; first > last when none. Clamped before the cast: a face that projects far past the
+// frame spans more pixels than an int holds.
+std::array<int, 2> pixelRange(double a, double b, int count)
+{
+    const double first = std::max(0.0, std::floor(a)), last = std::min(count - 1.0, std::ceil(b));
+    if (!(first <= last)) return {1, 0};
+    return {static_cast<int>(first), static_cast<int>(last)};
+}
+
 } // namespace
 
 std::optional<double> inverseDepthAt(const Face& face, Vec2 screen, double d)
@@ -86,10 +96,8 @@ FaceFrame zbufferFrame(std::span<const Face> faces, const FrameSpec& f, std::vec
         double x0 = outline[0].x, x1 = x0, y0 = outline[0].y, y1 = y0;
         for (const Vec2& p : outline)
             x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
-        const int c0 = std::max(0, static_cast<int>(std::floor((x0 + f.S) / step))),
-                  c1 = std::min(f.width - 1, static_cast<int>(std::ceil((x1 + f.S) / step)));
-        const int r0 = std::max(0, static_cast<int>(std::floor(f.height / 2.0 - y1 / step))),
-                  r1 = std::min(f.height - 1, static_cast<int>(std::ceil(f.height / 2.0 - y0 / step)));
+        const auto [c0, c1] = pixelRange((x0 + f.S) / step, (x1 + f.S) / step, f.width);
+        const auto [r0, r1] = pixelRange(f.height / 2.0 - y1 / step, f.height / 2.0 - y0 / step, f.height);
         for (int r = r0; r <= r1; ++r)
             for (int c = c0; c <= c1; ++c) {
                 const Vec2 s = f.pixelCentre(c, r);
