@@ -26,11 +26,14 @@ Vec3 unit(Vec3 v) { return (1 / length(v)) * v; }
 
 Vec3 newellNormal(std::span<const Vec3> v)
 {
+    const auto term = [](Vec3 a, Vec3 b) {
+        return Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
+    };
+    // Edge by edge in order, the last (back to the first vertex) apart: no division to wrap the
+    // index, nor a choice of vertex that compilers copy through memory; the z-buffer calls it per face.
     Vec3 n;
-    for (std::size_t i = 0; i < v.size(); ++i) {
-        const Vec3 a = v[i], b = v[(i + 1) % v.size()];
-        n = n + Vec3{(a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y)};
-    }
+    for (std::size_t i = 0; i + 1 < v.size(); ++i) n = n + term(v[i], v[i + 1]);
+    if (!v.empty()) n = n + term(v.back(), v.front());
     return n;
 }
 
