@@ -6,6 +6,7 @@ add_library(cgstep_engine STATIC
   algorithms/backface.cpp
   algorithms/clip.cpp
   algorithms/image_space.cpp
+  algorithms/outline_spans.cpp
   algorithms/masking.cpp
   algorithms/containment.cpp
   algorithms/edge_intersection.cpp

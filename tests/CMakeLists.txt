@@ -17,6 +17,7 @@ add_executable(engine_tests
   hidden_lines_test.cpp
   image_space_lesson_test.cpp
   image_space_test.cpp
+  outline_spans_test.cpp
   lesson_programs_test.cpp
   light_lesson_test.cpp
   masking_test.cpp
