@@ -33,8 +33,18 @@ struct InverseDepth {
 
 InverseDepth inverseDepthOf(Vec3 n, double c, double d) { return {n.x / (c * d), n.y / (c * d), n.z / c}; }
 
-// A face whose plane passes through the eye: it projects onto a line, covering no centre.
-bool seenEdgeOn(Vec3 n, double c, const Face& f) { return std::abs(c) <= 1e-12 * length(n) * length(f.vertices[0]); }
+// A face whose plane passes through the eye: it projects onto a line, covering no centre. Most
+// faces are far from it: the sums of magnitudes, never less than the lengths, settle them without
+// the lengths' square roots, with a factor 2 to spare for rounding; within 1e±100, where no step
+// of either test leaves the normal numbers. The others take the test itself.
+bool seenEdgeOn(Vec3 n, double c, const Face& f)
+{
+    const Vec3 v = f.vertices[0];
+    const double sn = std::abs(n.x) + std::abs(n.y) + std::abs(n.z), sv = std::abs(v.x) + std::abs(v.y) + std::abs(v.z);
+    const auto moderate = [](double s) { return s > 1e-100 && s < 1e100; };
+    if (moderate(sn) && moderate(sv) && std::abs(c) > 2e-12 * sn * sv) return false;
+    return std::abs(c) <= 1e-12 * length(n) * length(v);
+}
 
 // The face's outline on the screen, counter-clockwise whichever side it shows, into `p` (reused
 // from face to face, so that filling a frame allocates nothing per face).
