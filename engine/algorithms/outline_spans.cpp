@@ -61,24 +61,11 @@ void OutlineRuns::setOutline(std::span<const Vec2> p)
     std::sort(starts_.begin(), starts_.end(), [](const Edge& e, const Edge& f) { return e.b.y > f.b.y; });
 }
 
-std::span<const ColumnRun> OutlineRuns::rows(std::span<const Vec2> outline, std::span<const double> y, ColumnRun within)
-{
-    setOutline(outline);
-    runs_.clear();
-    std::size_t s = 0, e = 0; // the edges crossing the row: the highest whose lower end is below it
-    for (const double h : y) {
-        while (s + 1 < starts_.size() && starts_[s].b.y > h) ++s;
-        while (e + 1 < ends_.size() && ends_[e].a.y > h) ++e;
-        runs_.push_back(runOf(h, within, starts_.empty() ? nullptr : &starts_[s], ends_.empty() ? nullptr : &ends_[e]));
-    }
-    return runs_;
-}
-
 // The run between the crossings of the two edges that cross the row, rounded to the centres on
 // their inner side, then checked with the edges' own test: outside just past each end for the edge
 // that set it, and inside at the ends for every edge. That proves it exact (each edge keeps a
 // prefix or a suffix); when rounding made a crossing miss, the edges cut one by one.
-ColumnRun OutlineRuns::runOf(double y, ColumnRun within, const Edge* startBy, const Edge* endBy) const
+inline ColumnRun OutlineRuns::runOf(double y, ColumnRun within, const Edge* startBy, const Edge* endBy) const
 {
     if (within.first > within.last) return within;
     for (const Edge& e : level_)
@@ -93,6 +80,19 @@ ColumnRun OutlineRuns::runOf(double y, ColumnRun within, const Edge* startBy, co
         for (const Edge& e : ends_) exact &= e.holds(x_, run.last, y);
     }
     return exact ? run : cutOneByOne(y, within);
+}
+
+std::span<const ColumnRun> OutlineRuns::rows(std::span<const Vec2> outline, std::span<const double> y, ColumnRun within)
+{
+    setOutline(outline);
+    runs_.clear();
+    std::size_t s = 0, e = 0; // the edges crossing the row: the highest whose lower end is below it
+    for (const double h : y) {
+        while (s + 1 < starts_.size() && starts_[s].b.y > h) ++s;
+        while (e + 1 < ends_.size() && ends_[e].a.y > h) ++e;
+        runs_.push_back(runOf(h, within, starts_.empty() ? nullptr : &starts_[s], ends_.empty() ? nullptr : &ends_[e]));
+    }
+    return runs_;
 }
 
 // Each edge in turn cuts the run where its own test changes, searched from its crossing.
