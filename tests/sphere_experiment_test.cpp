@@ -237,4 +237,18 @@ TEST(Presets, NameParametersInRange)
     EXPECT_EQ(findLessonProgram("L12")->preset("fig3_13b")->values.at("view_theta"), 56);
 }
 
+// The cells are found once and retoned for each method: the same TonePtr as routine 8 run again
+// with that method's levels, for every fig 3.13 configuration.
+TEST(ToneMap, RetonedIsRoutineEightRunAgain)
+{
+    for (const SphereExperimentInput& in : kFig313) {
+        const SphereExperiment e = runSphereExperiment(in);
+        for (LevelMethod m : {LevelMethod::Corrected, LevelMethod::Direct}) {
+            const ToneMap again = mappingToImage1(e.facets, facetLevels(e, m), e.drawn, e.view);
+            EXPECT_EQ(toneMap(e, m).tone, again.tone);
+            EXPECT_EQ(toneMap(e, m).facet, again.facet);
+        }
+    }
+}
+
 } // namespace cg

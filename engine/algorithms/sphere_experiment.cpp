@@ -21,7 +21,7 @@ std::optional<LevelMethod> levelMethodOf(std::string_view id)
     return std::nullopt;
 }
 
-SphereExperiment runSphereExperiment(const SphereExperimentInput& in)
+SphereExperiment runSphereExperiment(const SphereExperimentInput& in, bool withCells)
 {
     SphereExperiment e;
     e.view = herculesView(in.viewTheta, in.viewPhi, in.viewD);
@@ -30,6 +30,7 @@ SphereExperiment runSphereExperiment(const SphereExperimentInput& in)
     e.steps.reserve(e.facets.size());
     for (const SphereFacet& f : e.facets) e.steps.push_back(findAngleSteps(f, e.light, e.view.eye));
     e.drawn = drawnFacets(e.facets, e.view.eye, in.removeHidden);
+    if (withCells) e.cells = mappingToImage1(e.facets, facetLevels(e, LevelMethod::Thesis), e.drawn, e.view);
     return e;
 }
 
@@ -42,6 +43,11 @@ std::vector<int> facetLevels(const SphereExperiment& e, LevelMethod m)
                       : m == LevelMethod::Corrected ? s.corrected.projection.level
                                                     : s.direct.level);
     return out;
+}
+
+ToneMap toneMap(const SphereExperiment& e, LevelMethod m)
+{
+    return m == LevelMethod::Thesis ? e.cells : retoned(e.cells, facetLevels(e, m));
 }
 
 void mappingToImage2(DigiImageCard& card, const std::vector<std::uint8_t>& tone, const std::function<void(int)>& after)
@@ -62,7 +68,7 @@ void mappingToImage2(DigiImageCard& card, const std::vector<std::uint8_t>& tone,
 std::vector<std::uint8_t> digiImageFrame(const SphereExperiment& e, LevelMethod m)
 {
     DigiImageCard card;
-    mappingToImage2(card, mappingToImage1(e.facets, facetLevels(e, m), e.drawn, e.view).tone);
+    mappingToImage2(card, toneMap(e, m).tone);
     return card.memory();
 }
 

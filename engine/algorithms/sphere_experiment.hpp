@@ -30,11 +30,15 @@ struct SphereExperiment {
     std::vector<SphereFacet> facets;    // facet i at [i − 1]
     std::vector<FindAngleResult> steps; // routines 2–7 and the direct level, per facet
     std::vector<bool> drawn;            // not removed as hidden
+    ToneMap cells;                      // routine 8 with the printed levels: which facet each cell shows
 };
-SphereExperiment runSphereExperiment(const SphereExperimentInput& in);
+// Routines 1–7 for every facet, and (unless `withCells` is false) routine 8's cells.
+SphereExperiment runSphereExperiment(const SphereExperimentInput& in, bool withCells = true);
 
 // Each facet's level by `m`, facet i at [i − 1].
 std::vector<int> facetLevels(const SphereExperiment& e, LevelMethod m);
+// TonePtr with the levels of `m` (routine 8; the cells are found once, in runSphereExperiment).
+ToneMap toneMap(const SphereExperiment& e, LevelMethod m);
 
 // Routine 9 on `card`: 01H to port 300H, D000:0000… cleared with 00H, TonePtr copied into
 // Image_Screen[row, column], 08H to port 300H. `after` (when given) is called after each of

@@ -109,4 +109,12 @@ ToneMap mappingToImage1(const std::vector<SphereFacet>& facets, const std::vecto
     return m;
 }
 
+ToneMap retoned(ToneMap m, const std::vector<int>& levels)
+{
+    for (std::size_t k = 0; k < m.tone.size(); ++k)
+        if (const int f = m.facet[k]; f > 0)
+            m.tone[k] = static_cast<std::uint8_t>(std::clamp(levels[static_cast<std::size_t>(f - 1)], 0, 255));
+    return m;
+}
+
 } // namespace cg

@@ -55,4 +55,8 @@ struct ToneMap {
 ToneMap mappingToImage1(const std::vector<SphereFacet>& facets, const std::vector<int>& levels,
                         const std::vector<bool>& drawn, const HerculesView& h);
 
+// The same cells in other levels: each cell that took a facet takes that facet's level in
+// `levels` (what mappingToImage1 would give with them, without finding the cells again).
+ToneMap retoned(ToneMap m, const std::vector<int>& levels);
+
 } // namespace cg

@@ -129,7 +129,7 @@ void allFacetsStep(Recorder& rec, const SphereExperiment& e)
     rec.answer("wrong_levels", {double(wrong)});
     if (!rec.tracing()) return;
     // Each cell in its facet's direct level, or red where the thesis's level is more than 1 off.
-    const ToneMap m = mappingToImage1(e.facets, facetLevels(e, LevelMethod::Direct), e.drawn, e.view);
+    const ToneMap m = toneMap(e, LevelMethod::Direct);
     std::vector<std::uint32_t> rgb;
     for (std::size_t k = 0; k < m.tone.size(); ++k) {
         const int f = m.facet[k];
@@ -201,7 +201,7 @@ void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const SphereExp
     SphereExperimentInput opposite = in;
     opposite.lightTheta = in.viewTheta + 180;
     opposite.lightPhi = 180 - in.viewPhi;
-    const SphereExperiment other = here.count ? SphereExperiment{} : runSphereExperiment(opposite);
+    const SphereExperiment other = here.count ? SphereExperiment{} : runSphereExperiment(opposite, false);
     const SphereExperiment& shown = here.count ? e : other;
     const Behind b = here.count ? here : litFromBehind(other);
     rec.beginStep("lit_from_behind", {}, {{"example", b.brightest ? std::to_string(b.brightest) : "\u2014"}});
@@ -258,7 +258,7 @@ void toneStep(Recorder& rec, const SphereExperiment& e, int index)
 {
     rec.beginStep("tone_ptr");
     rec.options() = pictureStep(true);
-    const ToneMap m = mappingToImage1(e.facets, facetLevels(e, LevelMethod::Thesis), e.drawn, e.view);
+    const ToneMap& m = e.cells;
     rec.scalar("xmin_block", m.xmin);
     rec.scalar("ymin_block", m.ymin);
     rec.scalar("xmax_block", m.xmax);
@@ -276,7 +276,7 @@ void toneStep(Recorder& rec, const SphereExperiment& e, int index)
 // Routine 9: the card between each of its four stages, then the three ways' frames as shown.
 void cardSteps(Recorder& rec, const SphereExperiment& e, int index)
 {
-    const ToneMap m = mappingToImage1(e.facets, facetLevels(e, LevelMethod::Thesis), e.drawn, e.view);
+    const ToneMap& m = e.cells;
     DigiImageCard card;
     const Rect memory{0, 0, kSide, kSide};
     // What the card holds before the program writes: the previous contents.
@@ -366,7 +366,7 @@ std::optional<int> facetAtClick(const SphereExperiment& e, const Step& step, Vec
         return std::nullopt;
     }
     if (cx < 0 || cy < 0 || cx >= kSide || cy >= kSide) return std::nullopt;
-    const ToneMap m = mappingToImage1(e.facets, facetLevels(e, LevelMethod::Thesis), e.drawn, e.view);
+    const ToneMap& m = e.cells;
     const int f = m.facet[static_cast<std::size_t>(cy) * toneSide + static_cast<std::size_t>(cx)];
     return f > 0 ? std::optional<int>(f) : std::nullopt;
 }
