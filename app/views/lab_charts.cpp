@@ -31,7 +31,7 @@ double floorOf(const std::vector<double>& values)
     double least = 1;
     for (double v : values)
         if (v > 0 && std::isfinite(v)) least = std::min(least, v);
-    return least / 10;
+    return std::min(least / 10, 1e-3); // well below any error measured, so a 0 never reads as one
 }
 
 void logAxis(QCPAxis* a)
@@ -44,7 +44,7 @@ void logAxis(QCPAxis* a)
 // What splits one method's rows into lines of their own: its image size, or the case nearing a vertex.
 QString seriesOf(const lab::Row& r, bool bySize)
 {
-    if (bySize && std::isfinite(param(r, "size"))) return QStringLiteral(" %1\u00b2").arg(param(r, "size"));
+    if (bySize && std::isfinite(param(r, "size"))) return QStringLiteral(" ") + QString::number(param(r, "size")) + QStringLiteral("\u00b2");
     if (std::isfinite(param(r, "near_vertex")))
         return param(r, "near_vertex") > 0 ? QCoreApplication::translate("Lab", ", near a vertex")
                                            : QCoreApplication::translate("Lab", ", near an edge");
@@ -79,7 +79,7 @@ QString caseOf(const lab::Row& r)
     if (std::isfinite(param(r, "rings")))
         out << QStringLiteral("%1\u00d7%2").arg(param(r, "rings")).arg(param(r, "segments"));
     if (std::isfinite(param(r, "polygons"))) out << QStringLiteral("n = %1").arg(param(r, "polygons"));
-    if (std::isfinite(param(r, "size"))) out << QStringLiteral("%1\u00b2").arg(param(r, "size"));
+    if (std::isfinite(param(r, "size"))) out << QString::number(param(r, "size")) + QStringLiteral("\u00b2");
     if (std::isfinite(param(r, "distance"))) out << QStringLiteral("\u03b4 = %1").arg(param(r, "distance"), 0, 'g', 2);
     if (std::isfinite(param(r, "K2"))) out << QStringLiteral("K2/K1 = %1").arg(param(r, "K2") / param(r, "K1"), 0, 'g', 3);
     return out.join(QStringLiteral(", "));
@@ -214,8 +214,16 @@ void drawChart(QCustomPlot* plot, LabChart chart, const std::vector<lab::Row>& r
         a->setRange(a->scaleType() == QCPAxis::stLogarithmic ? QCPRange(r.lower / 2, r.upper * 2) : r.expanded(r.size() * 0.05));
     }
     plot->legend->setVisible(plot->legend->itemCount() > 0);
-    // Every chart falls to the right (errors shrink, or fall off as cases get harder): legend bottom left.
-    plot->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
+    // The legend beside the axes, never over a point: every corner of some chart holds data.
+    if (plot->plotLayout()->columnCount() < 2) {
+        plot->axisRect()->insetLayout()->take(plot->legend);
+        auto* side = new QCPLayoutGrid; // the legend at its top, an empty element below it
+        plot->plotLayout()->addElement(0, 1, side);
+        plot->plotLayout()->setColumnStretchFactor(1, 0.001);
+        side->addElement(0, 0, plot->legend);
+        side->addElement(1, 0, new QCPLayoutElement(plot));
+        side->setRowStretchFactor(0, 0.001);
+    }
     plot->replot();
 }
 
