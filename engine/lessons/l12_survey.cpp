@@ -101,7 +101,7 @@ void drawSphere(Recorder& rec, const SphereExperiment& e, int index, const Viewe
     edgesOf(f, mine); // a hidden facet is still the one under study
     recordEdges(rec, "sphere", edges, Role::Reference, &eye, inWorld);
     recordEdges(rec, "facet", mine, role, &eye, inWorld);
-    if (inWorld) record3(rec, "facet_number", {1.12 * f.centre}, Shape::Labels, role, {std::to_string(index)});
+    if (inWorld) record3(rec, "facet_name", {1.12 * f.centre}, Shape::Labels, role, {std::to_string(index)});
     recordScreenEdge(rec, eye.S);
 }
 
