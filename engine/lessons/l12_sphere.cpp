@@ -208,19 +208,15 @@ void viewpointRotateStep(Run& r)
 void swatches(Recorder& rec, const std::string& name, const std::vector<int>& levels, std::vector<std::string> names)
 {
     const int n = static_cast<int>(levels.size());
-    ImageRecord im{name, n, 1, {}, {0, 0, 1.5 * n - 0.5, 1}, Role::Result};
-    // Each swatch one pixel, with a white pixel between them.
-    im.width = 2 * n - 1;
+    // Each swatch one pixel, a white one between them: 2n − 1 pixels over x from 0 to 2n − 1.
+    ImageRecord im{name, 2 * n - 1, 1, {}, {0, 0, 2.0 * n - 1, 1}, Role::Result};
     for (int k = 0; k < n; ++k) {
         if (k) im.rgb.push_back(0xffffff);
         im.rgb.push_back(static_cast<std::uint32_t>(std::clamp(levels[static_cast<std::size_t>(k)], 0, 255)) * 0x010101u);
     }
-    im.at = {0, 0, 2.0 * n - 1, 1};
     rec.image(std::move(im));
-    std::vector<Vec2> at;
-    for (int k = 0; k < n; ++k) at.push_back({2.0 * k, -0.3});
     PointsRecord p{name + "_names", 2, {}, Shape::Labels, Role::Subject};
-    for (Vec2 v : at) p.points.push_back(Vec3{v.x, v.y, 0});
+    for (int k = 0; k < n; ++k) p.points.push_back(Vec3{2.0 * k, -0.3, 0});
     p.texts = std::move(names);
     rec.points(std::move(p));
     const std::vector<Vec2> edge = {{-0.5, -0.8}, {2.0 * n - 0.5, -0.8}, {2.0 * n - 0.5, 1.3}, {-0.5, 1.3}, {-0.5, -0.8}};
@@ -242,11 +238,10 @@ void projectionStep(Run& r)
     r.rec.scalar("cos_direct", r.s.direct.cosine, "R\u0302 \u00b7 V\u0302");
     r.rec.scalar("level_direct", r.s.direct.level, "\u230a255\u00b7max(0, R\u0302 \u00b7 V\u0302) + \u00bd\u230b");
     r.rec.scalar("level_error", r.s.thesis.projection.level - r.s.direct.level, "");
-    for (const char* a : {"level_thesis", "level_corrected", "level_direct"})
-        r.rec.answer(a, {std::string(a) == "level_thesis"      ? double(r.s.thesis.projection.level)
-                         : std::string(a) == "level_corrected" ? double(r.s.corrected.projection.level)
-                                                                : double(r.s.direct.level)});
     const std::vector<int> levels = {r.s.thesis.projection.level, r.s.corrected.projection.level, r.s.direct.level};
+    r.rec.answer("level_thesis", {double(levels[0])});
+    r.rec.answer("level_corrected", {double(levels[1])});
+    r.rec.answer("level_direct", {double(levels[2])});
     swatches(r.rec, "levels", levels,
              {"{swatch.thesis}: " + std::to_string(levels[0]), "{swatch.corrected}: " + std::to_string(levels[1]),
               "{swatch.direct}: " + std::to_string(levels[2])});
