@@ -11,52 +11,22 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
+#include "run_cgstep.hpp"
+
 #include <gtest/gtest.h>
 
 namespace {
 
-struct Result {
-    int code = -1;
-    QString out, err;
-};
+using cgstep::test::expectRefused;
+using cgstep::test::How;
+using cgstep::test::Result;
+using cgstep::test::runCgstep;
 
-// How to run it: for the window, on the offscreen platform; stdout into a file (/dev/full).
-struct How {
-    bool offscreen = false;
-    QString stdoutFile;
-};
-
-Result cgstep(const QStringList& args, const How& how = {})
-{
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.remove(QStringLiteral("DISPLAY")); // the commands must never need one
-    env.remove(QStringLiteral("WAYLAND_DISPLAY"));
-    env.remove(QStringLiteral("QT_QPA_PLATFORM"));
-    if (how.offscreen) env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
-    p.setProcessEnvironment(env);
-    if (!how.stdoutFile.isEmpty()) p.setStandardOutputFile(how.stdoutFile);
-    p.start(QStringLiteral(CGSTEP_BINARY), args);
-    EXPECT_TRUE(p.waitForFinished(60000)) << args.join(u' ').toStdString();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
-// Bad input: exit code 2 and exactly one line on stderr that contains every word in `mentions`.
-void expectRefused(const QStringList& args, const QStringList& mentions)
-{
-    const Result r = cgstep(args);
-    const std::string what = args.join(u' ').toStdString();
-    EXPECT_EQ(r.code, 2) << what;
-    EXPECT_EQ(r.err.count(u'\n'), 1) << what << "\n" << r.err.toStdString();
-    for (const QString& m : mentions) EXPECT_TRUE(r.err.contains(m)) << what << ": " << r.err.toStdString();
-    EXPECT_TRUE(r.out.isEmpty()) << what;
-}
 
 // Bad input: exit code 2, nothing on stdout, and on stderr exactly `line` (with its newline).
 void expectLine(const QStringList& args, const QString& line, const How& how = {})
 {
-    const Result r = cgstep(args, how);
+    const Result r = runCgstep(args, how);
     const std::string what = args.join(u' ').toStdString();
     EXPECT_EQ(r.code, 2) << what;
     EXPECT_EQ(r.err.toStdString(), line.toStdString()) << what;
@@ -67,29 +37,29 @@ void expectLine(const QStringList& args, const QString& line, const How& how = {
 
 TEST(Cli, HelpAndVersion)
 {
-    const Result help = cgstep({QStringLiteral("--help")});
+    const Result help = runCgstep({QStringLiteral("--help")});
     EXPECT_EQ(help.code, 0);
     for (const char* word : {"lessons", "trace", "export", "frame", "--method", "--json", "--set", "--lang"})
         EXPECT_TRUE(help.out.contains(QLatin1String(word))) << word;
-    const Result version = cgstep({QStringLiteral("--version")});
+    const Result version = runCgstep({QStringLiteral("--version")});
     EXPECT_EQ(version.code, 0);
     EXPECT_TRUE(version.out.startsWith(QStringLiteral("cgstep 0."))) << version.out.toStdString();
 }
 
 TEST(Cli, LessonsListsIdsAndTitles)
 {
-    const Result en = cgstep({QStringLiteral("lessons")});
+    const Result en = runCgstep({QStringLiteral("lessons")});
     EXPECT_EQ(en.code, 0);
     EXPECT_TRUE(en.out.startsWith(QStringLiteral("L01  "))) << en.out.toStdString();
     EXPECT_TRUE(en.err.isEmpty()) << en.err.toStdString();
-    const Result th = cgstep({QStringLiteral("lessons"), QStringLiteral("--lang"), QStringLiteral("th")});
+    const Result th = runCgstep({QStringLiteral("lessons"), QStringLiteral("--lang"), QStringLiteral("th")});
     EXPECT_EQ(th.code, 0);
     EXPECT_NE(th.out, en.out);
 }
 
 TEST(Cli, TraceJsonHasTheCompositeMatrices)
 {
-    const Result r = cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--set"),
+    const Result r = runCgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--set"),
                              QStringLiteral("theta=90"), QStringLiteral("--set"), QStringLiteral("L=3"),
                              QStringLiteral("--set"), QStringLiteral("M=2"), QStringLiteral("--json")});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
@@ -107,7 +77,7 @@ TEST(Cli, TraceJsonHasTheCompositeMatrices)
 TEST(Cli, TraceOneStepAsText)
 {
     const Result r =
-        cgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--step"), QStringLiteral("3")});
+        runCgstep({QStringLiteral("trace"), QStringLiteral("L01"), QStringLiteral("--step"), QStringLiteral("3")});
     EXPECT_EQ(r.code, 0);
     EXPECT_TRUE(r.out.contains(QStringLiteral("reflect_y")));
     EXPECT_TRUE(r.out.contains(QStringLiteral("RefY")));
@@ -170,7 +140,7 @@ QString writeTemp(const QString& name, const QByteArray& text)
 
 QJsonObject traceJson(const QStringList& args)
 {
-    const Result r = cgstep(QStringList{QStringLiteral("trace")} + args + QStringList{QStringLiteral("--json")});
+    const Result r = runCgstep(QStringList{QStringLiteral("trace")} + args + QStringList{QStringLiteral("--json")});
     EXPECT_EQ(r.code, 0) << r.err.toStdString();
     return QJsonDocument::fromJson(r.out.toUtf8()).object();
 }
@@ -235,7 +205,7 @@ TEST(Cli, FrameOfTheGroundSeenFromAboveIsAllGround)
     for (const char* method : {"zbuffer", "raycast"}) {
         const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
         const Result r =
-            cgstep({"frame", "L08", "--scene", scene, "--method", method, "--size", "32x16", "--out", out});
+            runCgstep({"frame", "L08", "--scene", scene, "--method", method, "--size", "32x16", "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
         EXPECT_EQ(r.out, QStringLiteral("L08: 32x16 %1 frame in %2\n").arg(QLatin1String(method), out));
         EXPECT_TRUE(r.err.isEmpty()) << r.err.toStdString();
@@ -256,7 +226,7 @@ TEST(Cli, FrameOfTwoBoxesByBothMethodsAgrees)
     QImage frames[2];
     for (int i = 0; i < 2; ++i) {
         const QString out = dir.filePath(QStringLiteral("f%1.png").arg(i));
-        const Result r = cgstep({"frame", "L08", "--set", "model=two_boxes", "--method", i ? "raycast" : "zbuffer",
+        const Result r = runCgstep({"frame", "L08", "--set", "model=two_boxes", "--method", i ? "raycast" : "zbuffer",
                                  "--size", "128x96", "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
         frames[i] = QImage(out);
@@ -310,7 +280,7 @@ TEST(Cli, FrameOfL10IsTheLessonsOwnFrame)
         ASSERT_TRUE(shown) << name;
         const QString out = dir.filePath(QLatin1String(method) + QStringLiteral(".png"));
         const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
-        const Result r = cgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
+        const Result r = runCgstep({"frame", "L10", "--method", method, "--size", size, "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
         EXPECT_EQ(pixelsNotAsShown(out, *shown, [](QRgb lesson) { return lesson == 0xffffff ? 0u : lesson; }), 0)
             << method;
@@ -331,7 +301,7 @@ TEST(Cli, FrameOfL12IsTheCardsMemory)
             if (const auto* i = std::get_if<cg::ImageRecord>(&r); i && i->name == std::string("monitor_") + method) shown = i;
         ASSERT_TRUE(shown) << method;
         const QString out = dir.filePath(QLatin1String(method) + QStringLiteral(".png"));
-        const Result r = cgstep({"frame", "L12", "--method", method, "--out", out});
+        const Result r = runCgstep({"frame", "L12", "--method", method, "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
         EXPECT_EQ(r.out, QStringLiteral("L12: 256x256 %1 frame in %2\n").arg(QLatin1String(method), out));
         const QImage img(out);
@@ -349,7 +319,7 @@ TEST(Cli, FrameOfL12IsTheCardsMemory)
 // --preset sets a figure's parameters, --set goes over them; an unknown one is refused by name.
 TEST(Cli, PresetsSetAFiguresParameters)
 {
-    const Result r = cgstep({"trace", "L12", "--preset", "fig3_13b", "--set", "facet=7", "--step", "model"});
+    const Result r = runCgstep({"trace", "L12", "--preset", "fig3_13b", "--set", "facet=7", "--step", "model"});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_TRUE(r.out.startsWith(QStringLiteral(
         "L12  facet=7 hidden=0 light_D=10 light_phi=50 light_theta=60 view_D=10 view_phi=56 view_theta=56\n")))
@@ -374,7 +344,7 @@ TEST(Cli, FrameOfL11IsTheColourStepsImage)
     const QTemporaryDir dir;
     const QString out = dir.filePath(QStringLiteral("l11.png"));
     const QString size = QStringLiteral("%1x%2").arg(shown->width).arg(shown->height);
-    const Result r = cgstep({"frame", "L11", "--size", size, "--out", out});
+    const Result r = runCgstep({"frame", "L11", "--size", size, "--out", out});
     ASSERT_EQ(r.code, 0) << r.err.toStdString();
     EXPECT_EQ(r.out, QStringLiteral("L11: %1 exact frame in %2\n").arg(size, out));
     EXPECT_EQ(pixelsNotAsShown(out, *shown), 0);
@@ -387,7 +357,7 @@ TEST(Cli, FrameOfL11ByEachMethod)
     const QTemporaryDir dir;
     for (const char* method : {"exact", "flat", "gouraud", "per_pixel"}) {
         const QString out = dir.filePath(QStringLiteral("%1.png").arg(QLatin1String(method)));
-        const Result r = cgstep({"frame", "L11", "--method", method, "--size", "48x32", "--out", out});
+        const Result r = runCgstep({"frame", "L11", "--method", method, "--size", "48x32", "--out", out});
         ASSERT_EQ(r.code, 0) << r.err.toStdString();
         EXPECT_EQ(r.out, QStringLiteral("L11: 48x32 %1 frame in %2\n").arg(QLatin1String(method), out));
         const QImage img(out);
@@ -568,10 +538,10 @@ TEST(Cli, BrokenLessonIsNamedFirstAndTheOthersStaySilent)
     expectLine({"--lesson", "L01", "--lessons", dir.path()}, "cgstep: " + refused + "\n", {.offscreen = true});
 
     // A run of another lesson says nothing of L01; the listing warns of it.
-    const Result other = cgstep({"trace", "L02", "--step", "1", "--lessons", dir.path()});
+    const Result other = runCgstep({"trace", "L02", "--step", "1", "--lessons", dir.path()});
     EXPECT_EQ(other.code, 0);
     EXPECT_EQ(other.err.toStdString(), "");
-    const Result list = cgstep({"lessons", "--lessons", dir.path()});
+    const Result list = runCgstep({"lessons", "--lessons", dir.path()});
     EXPECT_EQ(list.code, 0);
     EXPECT_TRUE(list.out.startsWith("L02  ")) << list.out.toStdString();
     EXPECT_EQ(
@@ -604,7 +574,7 @@ TEST(Cli, LessonFolderWithoutLessonJsonIsReported)
     QTemporaryDir dir;
     copyLesson(QStringLiteral("L01-transforms-2d"), dir.path(), QStringLiteral("L01"));
     QDir().mkpath(dir.filePath("L05"));
-    const Result list = cgstep({"lessons", "--lessons", dir.path()});
+    const Result list = runCgstep({"lessons", "--lessons", dir.path()});
     EXPECT_EQ(list.code, 0);
     EXPECT_EQ(list.err.toStdString(),
               QStringLiteral("cgstep: warning: %1/L05/lesson.json: is missing (every lesson folder needs one)\n")
@@ -651,7 +621,7 @@ TEST(Cli, OutputThatCannotBeWrittenFails)
     const How full{.stdoutFile = QStringLiteral("/dev/full")};
     for (const QStringList& args : {QStringList{"trace", "L01"}, QStringList{"trace", "L01", "--json"},
                                     QStringList{"lessons"}, QStringList{"--help"}, QStringList{"--version"}}) {
-        const Result r = cgstep(args, full);
+        const Result r = runCgstep(args, full);
         EXPECT_EQ(r.code, 2) << args.join(u' ').toStdString();
         EXPECT_EQ(r.err.toStdString(), line.toStdString()) << args.join(u' ').toStdString();
     }
@@ -672,7 +642,7 @@ TEST(Cli, UnknownStepNamesAFewIdsAndTheCount)
                "cgstep: L02 has no step 'nope' (steps: 1 to 1203, or one of their 1203 ids: window, regions, "
                "seg1.outcodes, seg1.or, seg1.and, …, summary)\n");
     for (const char* lesson : {"L01", "L02", "L03", "L04", "L05", "L06", "L07"}) {
-        const Result r = cgstep({"trace", lesson, "--step", "nope"});
+        const Result r = runCgstep({"trace", lesson, "--step", "nope"});
         EXPECT_EQ(r.code, 2) << lesson;
         EXPECT_EQ(r.err.count(u'\n'), 1) << lesson;
         EXPECT_LT(r.err.size(), 300) << r.err.toStdString();

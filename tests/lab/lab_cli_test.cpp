@@ -3,6 +3,7 @@
 // refused with one line that names the option.
 #include "cli/lab_rows.hpp"
 #include "core/program.hpp"
+#include "run_cgstep.hpp"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,29 +16,9 @@
 
 namespace {
 
-struct Result {
-    int code = -1;
-    QString out, err;
-};
-
-Result runCgstep(const QStringList& args)
-{
-    QProcess p;
-    p.start(QStringLiteral(CGSTEP_BINARY), args);
-    EXPECT_TRUE(p.waitForFinished(120000)) << args.join(u' ').toStdString();
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
-}
-
-void expectRefused(const QStringList& args, const QStringList& mentions)
-{
-    const Result r = runCgstep(args);
-    const std::string what = args.join(u' ').toStdString();
-    EXPECT_EQ(r.code, 2) << what;
-    EXPECT_EQ(r.err.count(u'\n'), 1) << what << "\n" << r.err.toStdString();
-    for (const QString& m : mentions) EXPECT_TRUE(r.err.contains(m)) << what << ": " << r.err.toStdString();
-    EXPECT_TRUE(r.out.isEmpty()) << what;
-}
+using cgstep::test::expectRefused;
+using cgstep::test::Result;
+using cgstep::test::runCgstep;
 
 const QStringList kGood = {"--size", "48", "--shading", "gouraud", "--max-coverage-error", "0.02", "--max-level-error",
                            "3"};
