@@ -5,24 +5,14 @@
 
 namespace cg {
 
-namespace {
-
-Vec3 unit(Vec3 v)
-{
-    const double len = length(v);
-    return len > 0 ? (1 / len) * v : Vec3{};
-}
-
-} // namespace
-
 Vec3 mirrored(Vec3 l, Vec3 n) { return 2 * dot(l, n) * n - l; }
 
 ShadingTerms shade(Vec3 point, Vec3 normal, Vec3 light, Vec3 eye, const LightCoefficients& c)
 {
     ShadingTerms t;
-    t.N = unit(normal);
-    t.L = unit(light - point);
-    t.V = unit(eye - point);
+    t.N = unitOrZero(normal);
+    t.L = unitOrZero(light - point);
+    t.V = unitOrZero(eye - point);
     t.R = mirrored(t.L, t.N);
     t.LdotN = dot(t.L, t.N);
     t.RdotV = dot(t.R, t.V);

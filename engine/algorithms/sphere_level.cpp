@@ -8,17 +8,6 @@
 
 namespace cg {
 
-namespace {
-
-// The unit vector along v, or zero for zero: a light or view at P gives no direction.
-Vec3 unitOrZero(Vec3 v)
-{
-    const double n = length(v);
-    return n == 0 ? Vec3{} : (1 / n) * v;
-}
-
-} // namespace
-
 DirectLevel directLevelAt(Vec3 P, Vec3 N, Vec3 light, Vec3 view)
 {
     const Vec3 n = unitOrZero(N), l = light - P;

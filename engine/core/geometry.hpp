@@ -30,6 +30,12 @@ inline double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 // u × v: perpendicular to both, by the right-hand rule (§2.3.1's face normal).
 inline Vec3 cross(Vec3 u, Vec3 v) { return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x}; }
 inline double length(Vec3 a) { return std::hypot(a.x, a.y, a.z); }
+// The unit vector along a, or zero for zero: a light or an eye at the point gives no direction.
+inline Vec3 unitOrZero(Vec3 a)
+{
+    const double n = length(a);
+    return n > 0 ? (1 / n) * a : Vec3{};
+}
 inline Vec3 lerp(Vec3 a, Vec3 b, double t) { return a + t * (b - a); }
 // |a − b|₁: the sum of the coordinates' differences, for "did it move?" checks.
 inline double manhattan(Vec3 a, Vec3 b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y) + std::abs(a.z - b.z); }

@@ -30,12 +30,6 @@ Vec3 toWorld(Vec3 v, const Mat4& M)
             M(2, 0) * v.x + M(2, 1) * v.y + M(2, 2) * v.z};
 }
 
-Vec3 unitOf(Vec3 v)
-{
-    const double n = length(v);
-    return n == 0 ? v : (1 / n) * v;
-}
-
 // What every step shares: the experiment for all facets and the chosen one.
 struct Run {
     Recorder& rec;
@@ -80,8 +74,8 @@ struct Run {
     // An arrow from the origin (endpoint 1) along a direction of the facet's system.
     void arrow(const std::string& name, Vec3 dir, Role role, const std::string& text) const
     {
-        record3(rec, name, {{}, kArrow * unitOf(dir)}, Shape::Arrows, role);
-        record3(rec, name + "_name", {1.12 * kArrow * unitOf(dir)}, Shape::Labels, role, {text});
+        record3(rec, name, {{}, kArrow * unitOrZero(dir)}, Shape::Arrows, role);
+        record3(rec, name + "_name", {1.12 * kArrow * unitOrZero(dir)}, Shape::Labels, role, {text});
     }
     Vec3 lightHere() const { return apply(e.light, ns.composite()); }
 };
@@ -123,7 +117,7 @@ void newSystemStep(Run& r)
     // The centre goes to (0, 0, −1) exactly when the radius through endpoint 1 lies along +Z.
     const Vec3 centre = apply(Vec3{}, r.ns.composite()), radius = Vec3{} - centre;
     points3(r.rec, "moved", {apply(r.f.endpoint1, r.ns.composite()), centre});
-    const Vec3 u = unitOf(radius);
+    const Vec3 u = unitOrZero(radius);
     const bool onZ = std::abs(u.x) <= 1e-9 && std::abs(u.y) <= 1e-9 && u.z > 0;
     r.rec.decision("radius_on_z", {{"x", radius.x}, {"y", radius.y}, {"z", radius.z}}, onZ ? "on_z" : "off_z");
     r.sphere(Role::Result);
@@ -183,7 +177,7 @@ void findAngleStep(Run& r, const FindAngleChain& c, bool corrected)
         r.rec.product("T4\u00b7T5", c.angles.chain, {"T4", "T5"});
     }
     points3(r.rec, "R_turned" + tag, {r.s.R, c.R});
-    const Vec3 u = unitOf(c.R);
+    const Vec3 u = unitOrZero(c.R);
     const char* outcome = length(c.R) == 0 ? "no_direction" : c.landsOnY() ? "lands" : "misses";
     r.rec.decision("lands_on_y" + tag, {{"x", u.x}, {"y", u.y}, {"z", u.z}}, outcome);
     r.facetSystem(Role::Ghost);

@@ -74,12 +74,6 @@ void facetOutline(Recorder& rec, const std::string& name, const ToneMap& m, int 
     rec.points(name, pts, Shape::Polygon, role);
 }
 
-Vec3 unitOf(Vec3 v)
-{
-    const double n = length(v);
-    return n == 0 ? v : (1 / n) * v;
-}
-
 int levelDifference(const SphereExperiment& e, std::size_t i)
 {
     return std::abs(e.steps[i].thesis.projection.level - e.steps[i].direct.level);
@@ -215,7 +209,7 @@ void litFromBehindStep(Recorder& rec, const SphereExperiment& e, const SphereExp
     const DirectLevel& d = shown.steps[static_cast<std::size_t>(b.brightest - 1)].direct;
     rec.scalar("example_LdotN", d.lightDotN, "L\u0302 \u00b7 N\u0302");
     rec.scalar("example_level", d.level);
-    const Vec3 P = f.endpoint1, L = unitOf(shown.light - P);
+    const Vec3 P = f.endpoint1, L = unitOrZero(shown.light - P);
     record3(rec, "behind_light", {P, P + 1.3 * L}, Shape::Arrows, Role::Ghost);
     record3(rec, "behind_light_name", {P + 1.45 * L}, Shape::Labels, Role::Ghost, {"L"});
     record3(rec, "behind_vectors", {P, P + 0.9 * f.endpoint1, P, P + 1.3 * d.R, P, P + 1.3 * d.V}, Shape::Arrows,
