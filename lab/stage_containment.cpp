@@ -89,8 +89,11 @@ Rows containmentStage(const StageOptions& o)
     for (std::size_t k = 0; k < distances.size() && !o.control.cancelled(); ++k) {
         for (bool nearVertex : {false, true}) {
             const std::vector<Case> cases = casesAt(poly, distances[k], nearVertex, count);
-            for (auto [id, test] : {std::pair<const char*, Test>{"angle_sum", cg::containsByAngleSum},
-                                    {"halfplane", cg::containsByHalfPlanes}}) {
+            for (const auto& method : {std::pair<const char*, Test>{"angle_sum", cg::containsByAngleSum},
+                                       {"halfplane", cg::containsByHalfPlanes}}) {
+                // Plain names, not a structured binding: clang before 16 cannot capture those in a lambda.
+                const char* id = method.first;
+                const Test test = method.second;
                 Row r{"containment",
                       id,
                       {{"distance", distances[k]},

@@ -65,8 +65,11 @@ Rows intersectionStage(const StageOptions& o)
     Rows rows;
     for (std::size_t k = 0; k < distances.size() && !o.control.cancelled(); ++k) {
         const std::vector<Case> cases = casesAt(distances[k], count);
-        for (auto [id, form] : {std::pair<const char*, Form>{"determinant", cg::intersectByDeterminant},
-                                {"slope", cg::intersectBySlope}}) {
+        for (const auto& method : {std::pair<const char*, Form>{"determinant", cg::intersectByDeterminant},
+                                   {"slope", cg::intersectBySlope}}) {
+            // Plain names, not a structured binding: clang before 16 cannot capture those in a lambda.
+            const char* id = method.first;
+            const Form form = method.second;
             double mean = 0;
             Row r{"intersection",
                   id,

@@ -36,7 +36,10 @@ Rows shadingStage(const StageOptions& o)
     if (o.tinySize > 0) series.resize(2);
     for (std::size_t k = 0; k < series.size() && !o.control.cancelled(); ++k) {
         const cg::SphereMesh mesh = cg::uvSphere(series[k].rings, series[k].segments);
-        for (const auto& [id, how] : kShadings) {
+        for (const auto& shading : kShadings) {
+            // Plain names, not a structured binding: clang before 16 cannot capture those in a lambda.
+            const auto& id = shading.first;
+            const auto& how = shading.second;
             Row r{"shading",
                   id,
                   {{"size", size},
