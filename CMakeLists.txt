@@ -33,6 +33,7 @@ add_subdirectory(lab)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg LinguistTools)
 # After Qt: the Qt 6 build of QCustomPlot (QCustomPlot without the suffix is the Qt 5 one).
 find_package(QCustomPlotQt6 REQUIRED)
+find_package(GIF 5 REQUIRED) # animated export (libgif-dev)
 qt_standard_project_setup()
 add_subdirectory(app)
 

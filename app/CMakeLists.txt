@@ -16,6 +16,7 @@ add_library(cgstep_app STATIC
   panels/matrix_grid.cpp
   panels/matrix_panel.cpp
   panels/param_panel.cpp
+  panels/param_player.cpp
   panels/step_bar.cpp
   panels/text_panel.cpp
   panels/typeset.cpp
@@ -34,12 +35,15 @@ add_library(cgstep_app STATIC
   views/record_painter.cpp
   views/space_view.cpp
   views/step_view.cpp
+  window/animation.cpp
   window/export.cpp
+  window/gif_writer.cpp
+  window/handout.cpp
   window/main_window.cpp
 )
 target_include_directories(cgstep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgstep_app PUBLIC cgstep_engine cgstep_lab Qt6::Widgets Qt6::PrintSupport Qt6::Svg
-  PRIVATE QCustomPlotQt6::QCustomPlotQt6)
+  PRIVATE QCustomPlotQt6::QCustomPlotQt6 GIF::GIF)
 target_compile_definitions(cgstep_app PRIVATE CGSTEP_VERSION="${PROJECT_VERSION}")
 target_compile_options(cgstep_app PRIVATE -Wall -Wextra)
 

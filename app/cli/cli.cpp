@@ -11,7 +11,9 @@
 #include "session/number_format.hpp"
 #include "session/scene_file.hpp"
 #include "session/thai_dictionary.hpp"
+#include "window/animation.hpp"
 #include "window/export.hpp"
+#include "window/handout.hpp"
 #include "window/main_window.hpp"
 
 #include <QApplication>
@@ -45,8 +47,8 @@ constexpr int kBadInput = 2;
 const QStringList kValueOptionNames = {"--lessons", "--lang",    "--lesson", "--step",
                                        "--set",     "--scene",   "--out",    "--size",
                                        "--scale",   "--method",  "--shading", "--max-coverage-error",
-                                       "--max-level-error"};
-const QStringList kCommands = {"lessons", "trace", "export", "frame", "bench", "mesh"};
+                                       "--max-level-error", "--animate"};
+const QStringList kCommands = {"lessons", "trace", "export", "handout", "frame", "bench", "mesh"};
 
 int outputError = 0; // errno of the first write to stdout that failed
 
@@ -119,6 +121,16 @@ QString usage()
         "      stderr for each step whose screenshot would cut something off. --size is the\n"
         "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
         "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
+        "      --step STEP writes that step alone.\n"
+        "  cgstep export LESSON --out FILE.gif|FILE.mp4 [--step STEP --animate NAME=FROM:TO:FRAMES]\n"
+        "      An animation: every step in order, one second each; or with --animate the step\n"
+        "      STEP while the parameter NAME goes from FROM to TO in FRAMES frames (2 to 600),\n"
+        "      ten a second, as in --step t2 --animate theta=0:360:73. A .gif is written by\n"
+        "      giflib; an .mp4 needs the ffmpeg program. The other export options apply.\n"
+        "  cgstep handout LESSON|all --out FILE.pdf [--lang th|en] [--size WxH] [--preset ID] [--set NAME=VALUE]...\n"
+        "      A handout to print: a title page (the lesson, the thesis's sections, the date, the\n"
+        "      steps), then a page per step with its text, its drawing as lines and text, and its\n"
+        "      matrices and values, laid out as in a window of --size (1280x800 if not given).\n"
         "  cgstep frame LESSON [--method METHOD] [--size WxH] [--scene FILE]\n"
         "               [--out FILE.png] [--preset ID] [--set NAME=VALUE]...\n"
         "      Write the picture the lesson computes pixel by pixel, the image itself:\n"
@@ -287,6 +299,26 @@ int runTrace(const Options& o, const QStringList& args)
     return 0;
 }
 
+// export --out FILE.gif|FILE.mp4: the steps in order, or with --animate one step swept.
+int runAnimation(MainWindow& window, const Options& o, const Lesson& lesson, const ExportOptions& opt)
+{
+    QString error;
+    AnimationOptions a;
+    a.file = opt.animationFile;
+    a.step = opt.onlyStep;
+    if (o.parser.isSet(o.animate)) {
+        if (a.step < 0) return fail(QStringLiteral("--animate needs --step STEP, the step that stays on screen"));
+        if (!(a.sweep = parseSweep(*lesson.program, lesson.id, o.parser.value(o.animate), &error))) return fail(error);
+    } else if (a.step >= 0) {
+        return fail(QStringLiteral("--step with --out %1 needs --animate NAME=FROM:TO:FRAMES, the parameter to sweep")
+                        .arg(quoted(a.file)));
+    }
+    const int frames = exportAnimation(window, lesson, opt, a, &error);
+    if (frames < 0) return fail(error);
+    printOut(QStringLiteral("%1: %2 frames in %3\n").arg(lesson.id).arg(frames).arg(QDir::toNativeSeparators(a.file)));
+    return 0;
+}
+
 // `opt` holds the checked --out, --lang, --size, --scale and --presentation.
 int runExport(QApplication& app, const Options& o, const QStringList& args, const ExportOptions& opt)
 {
@@ -295,7 +327,8 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
         return fail(QStringLiteral("export needs a lesson id or 'all', as in: cgstep export L01 --out DIR"));
     if (args.size() > 2)
         return fail(QStringLiteral("export takes one lesson or 'all'; unexpected %1").arg(quoted(args[2])));
-    if (!o.parser.isSet(o.out)) return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files"));
+    if (!o.parser.isSet(o.out))
+        return fail(QStringLiteral("export needs --out DIR, the folder for the PNG files (or --out FILE.gif for an animation)"));
     const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
     QString error;
     const auto lessons = chosenLessons(catalog, o, args[1], QStringLiteral("export all"), &error);
@@ -309,8 +342,9 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
         if ((o.parser.isSet(o.set) || o.parser.isSet(o.preset) || !view.empty()) &&
             !(params = settingsOf(o, *lessons->front(), view, &error)))
             return fail(error);
-    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene) || o.parser.isSet(o.preset)) {
-        return fail(QStringLiteral("--set, --preset and --scene need one lesson, not 'all'"));
+    } else if (o.parser.isSet(o.set) || o.parser.isSet(o.scene) || o.parser.isSet(o.preset) ||
+               o.parser.isSet(o.step) || !opt.animationFile.isEmpty()) {
+        return fail(QStringLiteral("--set, --preset, --scene, --step and an animation need one lesson, not 'all'"));
     }
 
     // Batch mode: the language is set before any widget exists.
@@ -324,8 +358,12 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
         if (scene) window.session()->setScene(*scene);
+        ExportOptions one = opt;
+        if (o.parser.isSet(o.step) && (one.onlyStep = stepIndex(*window.session(), o.parser.value(o.step), &error)) < 0)
+            return fail(error);
+        if (!opt.animationFile.isEmpty()) return runAnimation(window, o, *l, one);
         QStringList warnings;
-        const QStringList files = exportLessonSteps(window, *l, opt, &error, &warnings);
+        const QStringList files = exportLessonSteps(window, *l, one, &error, &warnings);
         for (const QString& w : warnings) printLine("cgstep: warning: ", w);
         total += static_cast<int>(files.size());
         if (!error.isEmpty()) return fail(error);
@@ -335,6 +373,47 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
                      .arg(QDir::toNativeSeparators(opt.outDir)));
     }
     return total > 0 ? 0 : fail(QStringLiteral("no lesson to export"));
+}
+
+// handout LESSON|all --out FILE.pdf: a title page and a page per step, in one PDF.
+int runHandout(QApplication& app, const Options& o, const QStringList& args, const ExportOptions& opt)
+{
+    setUpApplicationLook(app);
+    if (args.size() < 2)
+        return fail(QStringLiteral("handout needs a lesson id or 'all', as in: cgstep handout L01 --out L01.pdf"));
+    if (args.size() > 2)
+        return fail(QStringLiteral("handout takes one lesson or 'all'; unexpected %1").arg(quoted(args[2])));
+    if (opt.handoutFile.isEmpty()) return fail(QStringLiteral("handout needs --out FILE.pdf"));
+    const LessonCatalog catalog = loadLessonCatalog(o.lessonsRoot());
+    QString error;
+    const auto lessons = chosenLessons(catalog, o, args[1], QStringLiteral("handout all"), &error);
+    if (!lessons) return fail(error);
+    std::optional<cg::Params> params;
+    if (lessons->size() == 1 && (o.parser.isSet(o.set) || o.parser.isSet(o.preset)) &&
+        !(params = settingsOf(o, *lessons->front(), {}, &error)))
+        return fail(error);
+    if (lessons->size() > 1 && (o.parser.isSet(o.set) || o.parser.isSet(o.preset)))
+        return fail(QStringLiteral("--set and --preset need one lesson, not 'all'"));
+    Language::instance().set(opt.lang);
+    MainWindow window(&catalog, nullptr);
+    window.setAttribute(Qt::WA_DontShowOnScreen);
+    window.resize(o.parser.isSet(o.size) ? opt.size : HandoutOptions{}.window);
+    window.show();
+    if (params) {
+        window.openLesson(lessons->front()->id);
+        window.session()->setParams(*params);
+    }
+    HandoutOptions h;
+    h.file = opt.handoutFile;
+    h.lang = opt.lang;
+    if (o.parser.isSet(o.size)) h.window = opt.size;
+    const int pages = writeHandout(window, *lessons, h, &error);
+    if (pages < 0) return fail(error);
+    printOut(QStringLiteral("%1: %2 pages in %3\n")
+                 .arg(lessons->size() == 1 ? lessons->front()->id : QStringLiteral("all"))
+                 .arg(pages)
+                 .arg(QDir::toNativeSeparators(h.file)));
+    return 0;
 }
 
 QString initialLanguage(const Options& o, QSettings* settings)
@@ -495,7 +574,7 @@ int runMain(int argc, char** argv)
         return finishOutput(0);
     }
     if (!command.isEmpty() && !kCommands.contains(command))
-        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export, frame, bench, mesh; see cgstep --help)")
+        return fail(QStringLiteral("unknown command %1 (commands: lessons, trace, export, handout, frame, bench, mesh; see cgstep --help)")
                         .arg(quoted(command)));
     ExportOptions exportOptions;
     FrameOptions frameOptions;
@@ -520,7 +599,7 @@ int runMain(int argc, char** argv)
     giveQtARuntimeDir();
 
     // bench --ui draws the window as export does, so it needs widgets and Thai line breaks too.
-    const bool drawsWindows = windowed || command == QLatin1String("export") ||
+    const bool drawsWindows = windowed || command == QLatin1String("export") || command == QLatin1String("handout") ||
                               (command == QLatin1String("bench") && o.parser.isSet(o.ui));
     std::unique_ptr<QCoreApplication> app;
     if (drawsWindows) {
@@ -546,6 +625,8 @@ int runMain(int argc, char** argv)
     }
     if (command == QLatin1String("export"))
         return finishOutput(runExport(static_cast<QApplication&>(*app), o, args, exportOptions));
+    if (command == QLatin1String("handout"))
+        return finishOutput(runHandout(static_cast<QApplication&>(*app), o, args, exportOptions));
     return finishOutput(runWindow(static_cast<QApplication&>(*app), o, clock));
 }
 

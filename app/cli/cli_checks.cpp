@@ -2,6 +2,7 @@
 
 #include "cli/cli.hpp"
 #include "session/language.hpp"
+#include "window/animation.hpp"
 #include "session/number_format.hpp"
 
 #include <QDir>
@@ -49,6 +50,7 @@ const ValueOption kValueOptions[] = {
     {&Options::shading, QStringLiteral("flat_centre, gouraud, per_pixel")},
     {&Options::maxCoverage, QStringLiteral("a fraction of the pixels from 0 to 1")},
     {&Options::maxLevel, QStringLiteral("grey levels from 0 to 255")},
+    {&Options::animate, QStringLiteral("NAME=FROM:TO:FRAMES, as theta=0:360:73")},
 };
 
 QString optionName(const QCommandLineOption& o) { return QStringLiteral("--") + o.names().constLast(); }
@@ -92,6 +94,13 @@ QString checkLessonsFolder(const Options& o)
 QString checkOut(const Options& o, ExportOptions* e)
 {
     if (!o.parser.isSet(o.out)) return {};
+    if (animationFormat(o.parser.value(o.out))) {
+        e->animationFile = o.parser.value(o.out);
+        return {};
+    }
+    if (o.parser.isSet(o.animate))
+        return refusal(QStringLiteral("--out"), o.parser.value(o.out),
+                       QStringLiteral("is not an animation's file for --animate"), QStringLiteral("FILE.gif or FILE.mp4"));
     e->outDir = o.parser.value(o.out);
     const QFileInfo info(e->outDir);
     if (info.exists() && !info.isDir())
@@ -166,7 +175,7 @@ Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
     parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, quick, ui, shading,
-                       maxCoverage, maxLevel, presentation, measure, help, version});
+                       maxCoverage, maxLevel, animate, presentation, measure, help, version});
 }
 
 QString Options::lessonsRoot() const
@@ -230,6 +239,15 @@ QString checkOptions(const Options& o, const QString& command, ExportOptions* e,
     e->presentation = o.parser.isSet(o.presentation);
     if (command == QLatin1String("frame")) return checkFrameOptions(o, f);
     if (command == QLatin1String("mesh") || command == QLatin1String("bench")) return {}; // lab_commands checks mesh
+    if (command == QLatin1String("handout")) {
+        if (o.parser.isSet(o.out)) {
+            e->handoutFile = o.parser.value(o.out);
+            if (QFileInfo(e->handoutFile).suffix().toLower() != QLatin1String("pdf"))
+                return refusal(QStringLiteral("--out"), e->handoutFile, QStringLiteral("is not a PDF file's name"),
+                               QStringLiteral("FILE.pdf"));
+        }
+        return checkSize(o, e);
+    }
     for (auto check : {checkOut, checkSize, checkScale})
         if (QString r = check(o, e); !r.isEmpty()) return r;
     return checkImage(*e);

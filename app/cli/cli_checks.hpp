@@ -36,6 +36,7 @@ struct Options {
     QCommandLineOption shading{QStringLiteral("shading"), {}, QStringLiteral("SHADING")};
     QCommandLineOption maxCoverage{QStringLiteral("max-coverage-error"), {}, QStringLiteral("E")};
     QCommandLineOption maxLevel{QStringLiteral("max-level-error"), {}, QStringLiteral("G")};
+    QCommandLineOption animate{QStringLiteral("animate"), {}, QStringLiteral("NAME=FROM:TO:FRAMES")};
     QCommandLineOption presentation{QStringLiteral("presentation")};
     QCommandLineOption measure{QStringLiteral("measure-startup")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};

@@ -1,5 +1,6 @@
 #include "panels/param_panel.hpp"
 
+#include "panels/param_player.hpp"
 #include "session/language.hpp"
 #include "session/lesson_session.hpp"
 
@@ -11,6 +12,8 @@
 #include <QLabel>
 #include <QSignalBlocker>
 #include <QSlider>
+#include <QStyle>
+#include <QToolButton>
 
 #include <cmath>
 
@@ -36,8 +39,10 @@ public:
 
 } // namespace
 
-ParamPanel::ParamPanel(LessonSession* session, QWidget* parent) : QWidget(parent), session_(session)
+ParamPanel::ParamPanel(LessonSession* session, QWidget* parent)
+    : QWidget(parent), session_(session), player_(new ParamPlayer(session, this))
 {
+    connect(player_, &ParamPlayer::playingChanged, this, &ParamPanel::showPlaying);
     auto* outer = new QVBoxLayout(this);
     outer->setContentsMargins(8, 4, 8, 8);
     // A figure's configuration in one choice: it sets the parameters it names, nothing else.
@@ -147,6 +152,21 @@ void ParamPanel::rebuild(const QStringList& names)
         auto* field = new QWidget(this);
         auto* h = new QHBoxLayout(field);
         h->setContentsMargins(0, 0, 0, 0);
+        // ▶ sweeps this parameter live; ■ (or any click or key) stops it.
+        auto* play = new QToolButton(field);
+        play->setObjectName(QStringLiteral("play_") + name);
+        play->setAutoRaise(true);
+        play->setCheckable(true);
+        play->setToolTip(playTip());
+        play->setChecked(player_->playing() && player_->param() == name);
+        play->setIcon(style()->standardIcon(play->isChecked() ? QStyle::SP_MediaStop : QStyle::SP_MediaPlay));
+        connect(play, &QToolButton::clicked, this, [this, name, spec](bool on) {
+            if (on)
+                player_->play(name, *spec);
+            else
+                player_->stop();
+        });
+        h->addWidget(play);
         h->addWidget(slider, 1);
         h->addWidget(spin);
         form_->addRow(label, field);
@@ -158,6 +178,7 @@ void ParamPanel::rebuild(const QStringList& names)
         Row row{name, label};
         row.slider = slider;
         row.spin = spin;
+        row.play = play;
         row.spec = spec;
         rows_.append(row);
     }
@@ -224,6 +245,30 @@ QStringList ParamPanel::shownTexts() const
     return out;
 }
 
+QString ParamPanel::playTip() const
+{
+    //: The play button beside a parameter's slider.
+    return tr("Play: sweep this value (a click or a key stops it)");
+}
+
+void ParamPanel::showPlaying()
+{
+    for (Row& r : rows_) {
+        if (!r.play) continue;
+        const bool on = player_->playing() && player_->param() == r.name;
+        const QSignalBlocker b(r.play);
+        r.play->setChecked(on);
+        r.play->setIcon(style()->standardIcon(on ? QStyle::SP_MediaStop : QStyle::SP_MediaPlay));
+    }
+}
+
+QToolButton* ParamPanel::playButton(const QString& name) const
+{
+    for (const Row& r : rows_)
+        if (r.name == name) return r.play;
+    return nullptr;
+}
+
 QComboBox* ParamPanel::comboBox(const QString& name) const
 {
     for (const Row& r : rows_)
@@ -247,6 +292,8 @@ void ParamPanel::changeEvent(QEvent* e)
 void ParamPanel::retranslate()
 {
     none_->setText(tr("Nothing to change on this step."));
+    for (Row& r : rows_)
+        if (r.play) r.play->setToolTip(playTip());
     refreshPresets();
     for (Row& r : rows_) {
         r.label->setText(labelFor(r.name));

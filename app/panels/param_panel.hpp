@@ -11,10 +11,12 @@ class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
 class QSlider;
+class QToolButton;
 
 namespace cgstep {
 
 class LessonSession;
+class ParamPlayer;
 
 class ParamPanel : public QWidget {
     Q_OBJECT
@@ -25,6 +27,9 @@ public:
     void refresh();
     QDoubleSpinBox* spinBox(const QString& name) const;
     QComboBox* comboBox(const QString& name) const;
+    // The play button beside a number's slider, and what it drives.
+    QToolButton* playButton(const QString& name) const;
+    ParamPlayer* player() const { return player_; }
     // The list of the lesson's presets (the thesis's figures), hidden when it has none.
     QComboBox* presetBox() const { return preset_; }
     int rowCount() const { return static_cast<int>(rows_.size()); }
@@ -41,6 +46,7 @@ private:
         QSlider* slider = nullptr; // a number: slider and spin box
         QDoubleSpinBox* spin = nullptr;
         QComboBox* combo = nullptr; // a choice
+        QToolButton* play = nullptr;
         const cg::ParamSpec* spec = nullptr;
     };
     void rebuild(const QStringList& names);
@@ -50,7 +56,11 @@ private:
     QString labelFor(const QString& name) const;
     QString choiceLabel(const cg::ParamSpec& spec, std::size_t i) const;
 
+    void showPlaying();
+    QString playTip() const;
+
     LessonSession* session_;
+    ParamPlayer* player_;
     QLabel* presetLabel_;
     QComboBox* preset_;
     QString presetsOf_; // the lesson whose presets the list holds

@@ -1,5 +1,6 @@
 #include "views/chart_view.hpp"
 
+#include <QPicture>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -208,6 +209,16 @@ QList<TextBox> ChartView::textBoxes() const
         }
     }
     return out;
+}
+
+void ChartView::drawVector(QPainter* painter)
+{
+    QPicture picture;
+    {
+        QCPPainter p(&picture);
+        plot()->toPainter(&p, plot()->width(), plot()->height());
+    }
+    painter->drawPicture(plot()->pos(), picture);
 }
 
 } // namespace cgstep

@@ -25,6 +25,8 @@ public:
     void resetView() override {}
     void prepareGrab(double scale) override;
     QList<TextBox> textBoxes() const override;
+    // QCustomPlot paints from a pixmap buffer; a PDF page gets its lines replayed instead.
+    void drawVector(QPainter* painter) override;
 
     int curveCount() const;
     // Where the legend is, in this widget's coordinates.

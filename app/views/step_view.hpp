@@ -7,7 +7,9 @@
 #include "views/label_layout.hpp"
 
 #include <QList>
+#include <QPainter>
 #include <QString>
+#include <QWidget>
 
 #include <functional>
 
@@ -33,6 +35,8 @@ public:
     virtual void prepareGrab(double /*scale*/) {}
     // Every text drawn at the last paint, in the widget's coordinates.
     virtual QList<TextBox> textBoxes() const = 0;
+    // The view drawn again into `painter` (a PDF page's) as lines and text, at the widget's size.
+    virtual void drawVector(QPainter* painter) { widget()->render(painter, {}, {}, QWidget::DrawChildren); }
 };
 
 // A record's text with each {key} replaced by the words of that label: "{display.cga} 640×200".

@@ -13,6 +13,7 @@
 #include "views/space_view.hpp"
 #include "views/step_view.hpp"
 #include "window/export.hpp"
+#include "window/handout.hpp"
 #include "window/lab_window.hpp"
 
 #include <QAction>
@@ -234,6 +235,7 @@ void MainWindow::buildMenus()
     });
     fileMenu_->addSeparator();
     exportAction_ = action(fileMenu_, {QKeySequence(Qt::CTRL | Qt::Key_E)}, [this] { exportCurrentLesson(); });
+    handoutAction_ = action(fileMenu_, {QKeySequence(Qt::CTRL | Qt::Key_P)}, [this] { exportHandout(); });
     fileMenu_->addSeparator();
     quitAction_ = action(fileMenu_, {QKeySequence::Quit}, [this] { close(); });
 
@@ -330,6 +332,8 @@ void MainWindow::retranslate()
     saveSceneAction_->setText(tr("&Save scene…"));
     resetSceneAction_->setText(tr("&Reset scene"));
     exportAction_->setText(tr("&Export lesson screenshots…"));
+    //: File menu: the lesson as a PDF to print, a page per step.
+    handoutAction_->setText(tr("Export &handout (PDF)…"));
     quitAction_->setText(tr("&Quit"));
     viewMenu_->setTitle(tr("&View"));
     fitAction_->setText(tr("&Fit drawing"));
@@ -593,6 +597,25 @@ void MainWindow::exportCurrentLesson()
     inform(error.isEmpty() ? QMessageBox::Information : QMessageBox::Warning, tr("Export"),
            error.isEmpty() ? tr("Screenshots written: %1, in %2.").arg(files.size()).arg(QDir::toNativeSeparators(dir))
                            : error);
+}
+
+void MainWindow::exportHandout()
+{
+    const Lesson* l = session_->lesson();
+    if (!l) return;
+    const QString lang = Language::instance().current();
+    QString file = QFileDialog::getSaveFileName(this, tr("Export the handout of %1").arg(l->id),
+                                                QStringLiteral("%1-%2.pdf").arg(l->id, lang), tr("PDF files (*.pdf)"));
+    if (file.isEmpty()) return;
+    if (!file.endsWith(QLatin1String(".pdf"), Qt::CaseInsensitive)) file += QStringLiteral(".pdf");
+    HandoutOptions h;
+    h.file = file;
+    h.lang = lang;
+    h.window = size();
+    QString error;
+    const int pages = writeHandout(*this, {l}, h, &error);
+    inform(pages >= 0 ? QMessageBox::Information : QMessageBox::Warning, tr("Export"),
+           pages >= 0 ? tr("Handout written: %1 pages, in %2.").arg(pages).arg(QDir::toNativeSeparators(file)) : error);
 }
 
 void MainWindow::openScene()

@@ -59,6 +59,8 @@ public:
     ParamPanel* paramPanel() const { return params_; }
     StepBar* stepBar() const { return stepBar_; }
     QListWidget* lessonList() const { return lessonList_; }
+    // Every view of a step (world, plane or screen, chart), in the order they are laid out.
+    const std::vector<StepView*>& stepViews() const { return stepViews_; }
 
 signals:
     void firstFramePainted();
@@ -85,6 +87,7 @@ private:
     void onLanguageChanged();
     void goToStep(int index);
     void exportCurrentLesson();
+    void exportHandout();
     void openScene();
     void saveScene();
     void inform(QMessageBox::Icon icon, const QString& title, const QString& text);
@@ -123,7 +126,7 @@ private:
     QMenu *fileMenu_ = nullptr, *viewMenu_ = nullptr, *stepMenu_ = nullptr, *languageMenu_ = nullptr,
           *helpMenu_ = nullptr;
     QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
-    QAction *exportAction_ = nullptr, *quitAction_ = nullptr;
+    QAction *exportAction_ = nullptr, *handoutAction_ = nullptr, *quitAction_ = nullptr;
     QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr, *largerTextAction_ = nullptr,
             *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
