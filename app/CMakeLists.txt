@@ -13,6 +13,7 @@ add_library(cgstep_app STATIC
   views/lab_charts.cpp
   session/lab_names.cpp
   window/lab_window.cpp
+  panels/exercise_box.cpp
   panels/matrix_grid.cpp
   panels/matrix_panel.cpp
   panels/param_panel.cpp
@@ -20,12 +21,14 @@ add_library(cgstep_app STATIC
   panels/step_bar.cpp
   panels/text_panel.cpp
   panels/typeset.cpp
+  session/exercise.cpp
   session/json_locate.cpp
   session/language.cpp
   session/lesson_catalog.cpp
   session/lesson_session.cpp
   session/lesson_text.cpp
   session/number_format.cpp
+  session/practice.cpp
   session/scene_file.cpp
   session/thai_dictionary.cpp
   views/chart_view.cpp

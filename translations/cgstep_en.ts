@@ -11,6 +11,32 @@
         <source>cannot write %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Handout</name>
+    <message>
+        <source>page %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The thesis: %1</source>
+        <extracomment>The handout&apos;s title page: the thesis&apos;s sections this lesson covers.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988</source>
+        <extracomment>The thesis the lessons follow: its Thai title and where it was written.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <extracomment>The handout&apos;s title page: the heading over the list of the lesson&apos;s steps.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Lab</name>
@@ -301,6 +327,54 @@
         <source>is missing (every lesson folder needs one)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>exercises.%1.%2: no &quot;%3&quot; text (every exercise needs every language)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.from.entry must be [row, column], each from 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.from must name a &quot;scalar&quot;, a &quot;matrix&quot; with its &quot;entry&quot;, &quot;points&quot; with an &quot;index&quot;, or a &quot;decision&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.from: the record&apos;s name is empty</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1: this answer cannot come from that record (a point from points or a decision&apos;s two inputs, bits and choices from a decision)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>field &quot;exercises&quot; must be an object of step kinds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises: &quot;%1&quot; is not a step of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.answer must be number, point, bits or choice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.tolerance must be a number ≥ 0</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>exercises.%1.choices must list at least two outcomes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>field &quot;practice&quot; must be an object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>practice.params.%1 must be [from, to] within the parameter&apos;s range</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>SceneFile</name>
@@ -414,6 +488,74 @@
     </message>
     <message>
         <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::ExerciseBox</name>
+    <message>
+        <source>That cannot be read as an answer: %1</source>
+        <extracomment>Practice: the typed answer could not be read as the kind of answer asked for.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Practice: predict, then reveal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Another one</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Set</source>
+        <extracomment>Practice: the numbered set the draws come from; the same set gives everyone the same draws.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 right first time</source>
+        <extracomment>Practice: how many exercises of the lesson were answered, and how many right the first time.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This step asks nothing: go on to the next one, or draw another one.</source>
+        <extracomment>Practice: on a step that asks nothing.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a number, as 0.5 or −3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a point: x, y</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>four bits T B R L, as 0110</source>
+        <extracomment>Practice: an outcode is typed as its four bits, top, bottom, right, left.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The question is in the text. Your answer:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Not yet: read the hint in the text and try once more.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right, the first time: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Right, at the second try: %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The answer is %1; the step now shows how it comes.</source>
         <translation type="unfinished"></translation>
     </message>
 </context>
@@ -688,6 +830,33 @@
         <source>&amp;Lab: speed against accuracy…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Export &amp;handout (PDF)…</source>
+        <extracomment>File menu: the lesson as a PDF to print, a page per step.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Practice: predict, then reveal</source>
+        <extracomment>Step menu: exercises on (each exercise step asks for its result before it shows it).</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Another one</source>
+        <extracomment>Step menu: fresh numbers for the exercises, from the practice set.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the handout of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Handout written: %1 pages, in %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
@@ -710,11 +879,24 @@
         <source>Figure:</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Play: sweep this value (a click or a key stops it)</source>
+        <extracomment>The play button beside a parameter&apos;s slider.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::PlaneView</name>
     <message>
         <source>a point you can drag</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::Practice</name>
+    <message>
+        <source>Hint:</source>
+        <extracomment>Practice: shown under the question after a wrong first answer.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>

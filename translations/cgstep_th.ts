@@ -11,6 +11,32 @@
         <source>cannot write %1</source>
         <translation>เขียนไฟล์ %1 ไม่ได้</translation>
     </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>เขียนไฟล์ %1 ไม่ได้: %2</translation>
+    </message>
+</context>
+<context>
+    <name>Handout</name>
+    <message>
+        <source>page %1</source>
+        <translation>หน้า %1</translation>
+    </message>
+    <message>
+        <source>The thesis: %1</source>
+        <extracomment>The handout&apos;s title page: the thesis&apos;s sections this lesson covers.</extracomment>
+        <translation>ตามวิทยานิพนธ์: %1</translation>
+    </message>
+    <message>
+        <source>Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988</source>
+        <extracomment>The thesis the lessons follow: its Thai title and where it was written.</extracomment>
+        <translation>คอมพิวเตอร์กราฟิก สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง พ.ศ. 2531</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <extracomment>The handout&apos;s title page: the heading over the list of the lesson&apos;s steps.</extracomment>
+        <translation>ขั้นตอนของบทเรียน</translation>
+    </message>
 </context>
 <context>
     <name>Lab</name>
@@ -301,6 +327,54 @@
         <source>is missing (every lesson folder needs one)</source>
         <translation>ไม่มีไฟล์นี้ (ทุกโฟลเดอร์บทเรียนต้องมี)</translation>
     </message>
+    <message>
+        <source>exercises.%1.%2: no &quot;%3&quot; text (every exercise needs every language)</source>
+        <translation>exercises.%1.%2: ไม่มีข้อความภาษา &quot;%3&quot; (แบบฝึกหัดทุกข้อต้องมีทุกภาษา)</translation>
+    </message>
+    <message>
+        <source>exercises.%1.from.entry must be [row, column], each from 1</source>
+        <translation>exercises.%1.from.entry ต้องเป็น [แถว, หลัก] นับจาก 1</translation>
+    </message>
+    <message>
+        <source>exercises.%1.from must name a &quot;scalar&quot;, a &quot;matrix&quot; with its &quot;entry&quot;, &quot;points&quot; with an &quot;index&quot;, or a &quot;decision&quot;</source>
+        <translation>exercises.%1.from ต้องระบุ &quot;scalar&quot; หรือ &quot;matrix&quot; พร้อม &quot;entry&quot; หรือ &quot;points&quot; พร้อม &quot;index&quot; หรือ &quot;decision&quot;</translation>
+    </message>
+    <message>
+        <source>exercises.%1.from: the record&apos;s name is empty</source>
+        <translation>exercises.%1.from: ชื่อของค่าที่บันทึกว่างอยู่</translation>
+    </message>
+    <message>
+        <source>exercises.%1: this answer cannot come from that record (a point from points or a decision&apos;s two inputs, bits and choices from a decision)</source>
+        <translation>exercises.%1: คำตอบชนิดนี้มาจากค่าที่บันทึกนั้นไม่ได้ (จุดมาจาก points หรือค่าสองค่าของ decision บิตและตัวเลือกมาจาก decision)</translation>
+    </message>
+    <message>
+        <source>field &quot;exercises&quot; must be an object of step kinds</source>
+        <translation>ช่อง &quot;exercises&quot; ต้องเป็นอ็อบเจกต์ของชนิดขั้นตอน</translation>
+    </message>
+    <message>
+        <source>exercises: &quot;%1&quot; is not a step of %2</source>
+        <translation>exercises: &quot;%1&quot; ไม่ใช่ขั้นตอนของ %2</translation>
+    </message>
+    <message>
+        <source>exercises.%1.answer must be number, point, bits or choice</source>
+        <translation>exercises.%1.answer ต้องเป็น number, point, bits หรือ choice</translation>
+    </message>
+    <message>
+        <source>exercises.%1.tolerance must be a number ≥ 0</source>
+        <translation>exercises.%1.tolerance ต้องเป็นจำนวนที่ไม่ติดลบ</translation>
+    </message>
+    <message>
+        <source>exercises.%1.choices must list at least two outcomes</source>
+        <translation>exercises.%1.choices ต้องมีผลลัพธ์ให้เลือกอย่างน้อยสองแบบ</translation>
+    </message>
+    <message>
+        <source>field &quot;practice&quot; must be an object</source>
+        <translation>ช่อง &quot;practice&quot; ต้องเป็นอ็อบเจกต์</translation>
+    </message>
+    <message>
+        <source>practice.params.%1 must be [from, to] within the parameter&apos;s range</source>
+        <translation>practice.params.%1 ต้องเป็น [ค่าเริ่ม, ค่าสุดท้าย] ที่อยู่ในช่วงของพารามิเตอร์</translation>
+    </message>
 </context>
 <context>
     <name>SceneFile</name>
@@ -415,6 +489,74 @@
     <message>
         <source>is %1, beyond ±1e12, the largest coordinate a scene may have</source>
         <translation>มีค่า %1 เกิน ±1e12 ซึ่งเป็นพิกัดที่ใหญ่ที่สุดที่ฉากมีได้</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::ExerciseBox</name>
+    <message>
+        <source>That cannot be read as an answer: %1</source>
+        <extracomment>Practice: the typed answer could not be read as the kind of answer asked for.</extracomment>
+        <translation>อ่านเป็นคำตอบไม่ได้ ให้ตอบในรูป %1</translation>
+    </message>
+    <message>
+        <source>Practice: predict, then reveal</source>
+        <translation>ฝึกทำ: คาดคำตอบก่อน แล้วจึงดูเฉลย</translation>
+    </message>
+    <message>
+        <source>Check</source>
+        <translation>ตรวจคำตอบ</translation>
+    </message>
+    <message>
+        <source>Another one</source>
+        <translation>ข้อใหม่</translation>
+    </message>
+    <message>
+        <source>Set</source>
+        <extracomment>Practice: the numbered set the draws come from; the same set gives everyone the same draws.</extracomment>
+        <translation>ชุดที่</translation>
+    </message>
+    <message>
+        <source>%1 of %2 right first time</source>
+        <extracomment>Practice: how many exercises of the lesson were answered, and how many right the first time.</extracomment>
+        <translation>ถูกในครั้งแรก %1 จาก %2 ข้อ</translation>
+    </message>
+    <message>
+        <source>This step asks nothing: go on to the next one, or draw another one.</source>
+        <extracomment>Practice: on a step that asks nothing.</extracomment>
+        <translation>ขั้นนี้ไม่มีคำถาม ไปยังขั้นถัดไป หรือกดข้อใหม่</translation>
+    </message>
+    <message>
+        <source>a number, as 0.5 or −3</source>
+        <translation>ตัวเลข เช่น 0.5 หรือ −3</translation>
+    </message>
+    <message>
+        <source>a point: x, y</source>
+        <translation>จุด: x, y</translation>
+    </message>
+    <message>
+        <source>four bits T B R L, as 0110</source>
+        <extracomment>Practice: an outcode is typed as its four bits, top, bottom, right, left.</extracomment>
+        <translation>บิตสี่ตัว T B R L เช่น 0110</translation>
+    </message>
+    <message>
+        <source>The question is in the text. Your answer:</source>
+        <translation>คำถามอยู่ในช่องข้อความ คำตอบของคุณ:</translation>
+    </message>
+    <message>
+        <source>Not yet: read the hint in the text and try once more.</source>
+        <translation>ยังไม่ถูก อ่านคำใบ้ในช่องข้อความแล้วลองอีกครั้ง</translation>
+    </message>
+    <message>
+        <source>Right, the first time: %1.</source>
+        <translation>ถูกต้องตั้งแต่ครั้งแรก: %1</translation>
+    </message>
+    <message>
+        <source>Right, at the second try: %1.</source>
+        <translation>ถูกต้องในครั้งที่สอง: %1</translation>
+    </message>
+    <message>
+        <source>The answer is %1; the step now shows how it comes.</source>
+        <translation>คำตอบคือ %1 ตอนนี้ขั้นตอนแสดงวิธีหาคำตอบแล้ว</translation>
     </message>
 </context>
 <context>
@@ -687,6 +829,33 @@
         <source>&amp;Lab: speed against accuracy…</source>
         <translation>ห้องทดลอง: ความเร็วเทียบกับความแม่นยำ… (&amp;L)</translation>
     </message>
+    <message>
+        <source>Export &amp;handout (PDF)…</source>
+        <extracomment>File menu: the lesson as a PDF to print, a page per step.</extracomment>
+        <translation>ส่งออกเอกสารประกอบการสอน (PDF)… (&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;Practice: predict, then reveal</source>
+        <extracomment>Step menu: exercises on (each exercise step asks for its result before it shows it).</extracomment>
+        <translation>ฝึกทำ: คาดคำตอบก่อนดูเฉลย (&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Another one</source>
+        <extracomment>Step menu: fresh numbers for the exercises, from the practice set.</extracomment>
+        <translation>ข้อใหม่ (&amp;A)</translation>
+    </message>
+    <message>
+        <source>Export the handout of %1</source>
+        <translation>ส่งออกเอกสารประกอบการสอนของ %1</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>ไฟล์ PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Handout written: %1 pages, in %2.</source>
+        <translation>เขียนเอกสารประกอบการสอนแล้ว %1 หน้า ที่ %2</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
@@ -709,12 +878,25 @@
         <source>Figure:</source>
         <translation>รูป:</translation>
     </message>
+    <message>
+        <source>Play: sweep this value (a click or a key stops it)</source>
+        <extracomment>The play button beside a parameter&apos;s slider.</extracomment>
+        <translation>เล่น: เปลี่ยนค่านี้ไปเรื่อย ๆ (คลิกหรือกดแป้นใดก็ได้เพื่อหยุด)</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::PlaneView</name>
     <message>
         <source>a point you can drag</source>
         <translation>จุดที่ลากย้ายได้</translation>
+    </message>
+</context>
+<context>
+    <name>cgstep::Practice</name>
+    <message>
+        <source>Hint:</source>
+        <extracomment>Practice: shown under the question after a wrong first answer.</extracomment>
+        <translation>คำใบ้:</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@
 #include "session/lesson_catalog.hpp"
 #include "session/lesson_session.hpp"
 #include "session/number_format.hpp"
+#include "session/practice.hpp"
 #include "session/scene_file.hpp"
 #include "session/thai_dictionary.hpp"
 #include "window/animation.hpp"
@@ -116,12 +117,13 @@ QString usage()
         "  cgstep trace LESSON [--preset ID] [--set NAME=VALUE]... [--scene FILE] [--step STEP] [--json]\n"
         "      Print the engine's records (matrices, points, decisions) for the parameters.\n"
         "  cgstep export LESSON|all --out DIR [--lang th|en] [--size WxH] [--scale N]\n"
-        "                [--presentation] [--preset ID] [--set NAME=VALUE]... [--scene FILE]\n"
+        "                [--presentation] [--practice] [--preset ID] [--set NAME=VALUE]... [--scene FILE]\n"
         "      Write one PNG of the whole window per step, named in step order; a warning on\n"
         "      stderr for each step whose screenshot would cut something off. --size is the\n"
         "      window's, from 320x240 to 3840x2160 (1440x900 if not given); --scale from 0.5\n"
         "      to 4 multiplies its pixels; the image is at most 8192 pixels on each side.\n"
-        "      --step STEP writes that step alone.\n"
+        "      --step STEP writes that step alone; --practice shows each exercise step asking\n"
+        "      for its result, as a student in practice sees it.\n"
         "  cgstep export LESSON --out FILE.gif|FILE.mp4 [--step STEP --animate NAME=FROM:TO:FRAMES]\n"
         "      An animation: every step in order, one second each; or with --animate the step\n"
         "      STEP while the parameter NAME goes from FROM to TO in FRAMES frames (2 to 600),\n"
@@ -358,6 +360,7 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
         window.openLesson(l->id);
         if (params) window.session()->setParams(*params);
         if (scene) window.session()->setScene(*scene);
+        if (opt.practice) window.practice()->setEnabled(true);
         ExportOptions one = opt;
         if (o.parser.isSet(o.step) && (one.onlyStep = stepIndex(*window.session(), o.parser.value(o.step), &error)) < 0)
             return fail(error);

@@ -175,7 +175,7 @@ Options::Options()
 {
     parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
     parser.addOptions({lessons, lang, lesson, step, set, preset, scene, out, size, scale, method, json, quick, ui, shading,
-                       maxCoverage, maxLevel, animate, presentation, measure, help, version});
+                       maxCoverage, maxLevel, animate, presentation, practice, measure, help, version});
 }
 
 QString Options::lessonsRoot() const
@@ -237,6 +237,7 @@ QString checkOptions(const Options& o, const QString& command, ExportOptions* e,
                        kLangAccepted);
     if (o.parser.isSet(o.lang)) e->lang = o.parser.value(o.lang);
     e->presentation = o.parser.isSet(o.presentation);
+    e->practice = o.parser.isSet(o.practice);
     if (command == QLatin1String("frame")) return checkFrameOptions(o, f);
     if (command == QLatin1String("mesh") || command == QLatin1String("bench")) return {}; // lab_commands checks mesh
     if (command == QLatin1String("handout")) {

@@ -38,6 +38,7 @@ struct Options {
     QCommandLineOption maxLevel{QStringLiteral("max-level-error"), {}, QStringLiteral("G")};
     QCommandLineOption animate{QStringLiteral("animate"), {}, QStringLiteral("NAME=FROM:TO:FRAMES")};
     QCommandLineOption presentation{QStringLiteral("presentation")};
+    QCommandLineOption practice{QStringLiteral("practice")};
     QCommandLineOption measure{QStringLiteral("measure-startup")};
     QCommandLineOption help{{QStringLiteral("h"), QStringLiteral("help")}};
     QCommandLineOption version{{QStringLiteral("v"), QStringLiteral("version")}};

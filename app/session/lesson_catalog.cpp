@@ -13,6 +13,7 @@
 #include <QJsonObject>
 
 #include <algorithm>
+#include <cmath>
 
 namespace cgstep {
 
@@ -95,6 +96,33 @@ private:
         for (const QJsonValue& w : root.value(QLatin1String("latin")).toArray()) lesson.latin << w.toString();
         readSteps(lesson, root.value(QLatin1String("steps")));
         readLabels(lesson, root.value(QLatin1String("labels")));
+        lesson.exercises = parseExercises(root.value(QLatin1String("exercises")), *lesson.program,
+                                          [&](const QStringList& path, const QString& message) {
+                                              JsonPath p{QStringLiteral("exercises")};
+                                              for (const QString& k : path) p << k;
+                                              problem(kLessonJson, jsonLine(json_, p), message);
+                                          });
+        readPractice(lesson, root.value(QLatin1String("practice")));
+    }
+
+    // "practice": {"params": {NAME: [from, to]}, "segments": N}: what "another one" draws.
+    void readPractice(Lesson& lesson, const QJsonValue& v)
+    {
+        if (!isObjectField(v, QStringLiteral("practice"), LoaderText::tr("field \"practice\" must be an object"))) return;
+        const QJsonObject o = v.toObject();
+        const QJsonObject params = o.value(QLatin1String("params")).toObject();
+        for (auto it = params.begin(); it != params.end(); ++it) {
+            const cg::ParamSpec* spec = lesson.program->param(it.key().toStdString());
+            const QJsonArray range = it.value().toArray();
+            const double from = range.at(0).toDouble(NAN), to = range.at(1).toDouble(NAN);
+            if (!spec || range.size() != 2 || !(from <= to) || from < spec->min || to > spec->max) {
+                problem(kLessonJson, jsonLine(json_, {QStringLiteral("practice"), QStringLiteral("params"), it.key()}),
+                        LoaderText::tr("practice.params.%1 must be [from, to] within the parameter's range").arg(it.key()));
+                continue;
+            }
+            lesson.practiceRanges.insert(it.key(), {from, to});
+        }
+        lesson.practiceSegments = o.value(QLatin1String("segments")).toInt(0);
     }
 
     void readSteps(Lesson& lesson, const QJsonValue& v)

@@ -14,6 +14,8 @@
 
 #include <vector>
 
+#include "session/exercise.hpp"
+
 namespace cgstep {
 
 struct Lesson {
@@ -26,6 +28,9 @@ struct Lesson {
     QHash<QString, QHash<QString, StepText>> steps; // language → kind → text
     QHash<QString, QStringList> stepParams;         // kind → parameters shown
     QHash<QString, QHash<QString, QString>> labels; // key → language → words
+    QHash<QString, Exercise> exercises;             // step kind → its exercise (practice)
+    QHash<QString, QList<double>> practiceRanges;   // parameter → [from, to] that "another one" draws in
+    int practiceSegments = 0;                       // L02: segments "another one" draws afresh
 
     QString title(const QString& lang) const { return titles.value(lang, id); }
     StepText stepText(const QString& kind, const QString& lang) const;

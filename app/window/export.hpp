@@ -21,6 +21,7 @@ struct ExportOptions {
     QSize size{1440, 900};
     qreal scale = 1;
     bool presentation = false; // the presentation layout (F5): drawing large, text and values beside
+    bool practice = false;     // with --practice: exercise steps ask instead of showing their result
     int onlyStep = -1;         // with --step: that step alone (0-based)
 };
 

@@ -1,5 +1,6 @@
 #include "window/main_window.hpp"
 
+#include "panels/exercise_box.hpp"
 #include "panels/matrix_panel.hpp"
 #include "panels/param_panel.hpp"
 #include "panels/step_bar.hpp"
@@ -7,6 +8,7 @@
 #include "session/language.hpp"
 #include "session/lesson_session.hpp"
 #include "session/number_format.hpp"
+#include "session/practice.hpp"
 #include "session/scene_file.hpp"
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
@@ -37,7 +39,8 @@
 namespace cgstep {
 
 MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidget* parent)
-    : QMainWindow(parent), catalog_(catalog), settings_(settings), session_(new LessonSession(this))
+    : QMainWindow(parent), catalog_(catalog), settings_(settings), session_(new LessonSession(this)),
+      practice_(new Practice(session_, settings, this))
 {
     buildLayout();
     buildMenus();
@@ -45,6 +48,8 @@ MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidge
     connect(session_, &LessonSession::stepsChanged, this, &MainWindow::onStepsChanged);
     connect(session_, &LessonSession::stepChanged, this, &MainWindow::onStepChanged);
     connect(&Language::instance(), &Language::changed, this, &MainWindow::onLanguageChanged);
+    connect(practice_, &Practice::changed, this, &MainWindow::onStepChanged);
+    connect(practice_, &Practice::progressChanged, this, &MainWindow::fillLessonList);
     connect(plane_, &PlaneView::firstFramePainted, this, &MainWindow::firstFramePainted);
     fillLessonList();
     retranslate();
@@ -185,6 +190,9 @@ QWidget* MainWindow::buildValuesColumn()
     auto* rv = column(valuesBox_);
     matricesHeading_ = heading(valuesBox_);
     rv->addWidget(matricesHeading_);
+    exerciseBox_ = new ExerciseBox(session_, practice_);
+    exerciseBox_->hide();
+    rv->addWidget(exerciseBox_);
     auto* scroll = new QScrollArea;
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
@@ -272,6 +280,12 @@ void MainWindow::buildMenus()
         action(stepMenu_, {QKeySequence(Qt::Key_Right), QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::Key_Space)},
                [this] { goToStep(session_->stepIndex() + 1); });
     lastAction_ = action(stepMenu_, {QKeySequence(Qt::Key_End)}, [this] { goToStep(session_->stepCount() - 1); });
+    stepMenu_->addSeparator();
+    practiceAction_ = action(stepMenu_, {QKeySequence(Qt::CTRL | Qt::Key_K)}, [this] {
+        practice_->setEnabled(practiceAction_->isChecked());
+    });
+    practiceAction_->setCheckable(true);
+    anotherAction_ = action(stepMenu_, {QKeySequence(Qt::CTRL | Qt::Key_J)}, [this] { practice_->anotherOne(); });
 
     languageMenu_ = menuBar()->addMenu(QString());
     languageGroup_ = new QActionGroup(this);
@@ -346,6 +360,10 @@ void MainWindow::retranslate()
     //: View menu: the layout for a projector (F5): the drawing large, text and values beside it.
     presentationAction_->setText(tr("&Presentation layout"));
     stepMenu_->setTitle(tr("&Step"));
+    //: Step menu: exercises on (each exercise step asks for its result before it shows it).
+    practiceAction_->setText(tr("&Practice: predict, then reveal"));
+    //: Step menu: fresh numbers for the exercises, from the practice set.
+    anotherAction_->setText(tr("&Another one"));
     firstAction_->setText(tr("&First step"));
     previousAction_->setText(tr("&Previous step"));
     nextAction_->setText(tr("&Next step"));
@@ -371,7 +389,13 @@ void MainWindow::fillLessonList()
     const int row = lessonList_->currentRow();
     lessonList_->clear();
     const QString lang = Language::instance().current();
-    for (const Lesson& l : catalog_->lessons) lessonList_->addItem(l.id + QStringLiteral(" · ") + l.title(lang));
+    for (const Lesson& l : catalog_->lessons) {
+        QString row = l.id + QStringLiteral(" · ") + l.title(lang);
+        // Practice: right first time out of tried, once something was tried.
+        if (const Practice::Progress p = practice_->progress(l.id); p.tried > 0)
+            row += QStringLiteral("  ✓ %1/%2").arg(p.rightFirst).arg(p.tried);
+        lessonList_->addItem(row);
+    }
     lessonList_->setCurrentRow(row);
     fitLessonList();
 }
@@ -397,6 +421,9 @@ void MainWindow::onLessonChanged()
     arrangeViews();
     const bool scene = l && l->program->takesScene();
     for (QAction* a : {openSceneAction_, saveSceneAction_, resetSceneAction_}) a->setEnabled(scene);
+    const bool exercises = l && !l->exercises.isEmpty();
+    practiceAction_->setEnabled(exercises);
+    anotherAction_->setEnabled(exercises && (!l->practiceRanges.isEmpty() || l->practiceSegments > 0));
     retranslate();
 }
 
@@ -504,14 +531,20 @@ void MainWindow::onStepChanged()
     auto label = [this](const QString& name) { return session_->label(name); };
     // A 3D step shows the world beside the screen; a chart step, the chart alone.
     const cg::Step* step = session_->step();
+    // With practice on, an exercise step draws nothing that gives its answer away until answered.
+    const cg::Step* shown = practice_->shownStep();
     for (StepView* v : stepViews_) {
-        const bool shown = step && v->shows(*step);
-        v->widget()->setVisible(shown);
-        if (shown || v == plane_) v->setStep(step, label);
+        const bool visible = step && v->shows(*step);
+        v->widget()->setVisible(visible);
+        if (visible || v == plane_) v->setStep(shown, label);
     }
     plane_->setHandles(session_->handles());
-    matrices_->setStep(session_->step(), label);
-    text_->setStepText(session_->stepTitle(i), session_->stepBody(i));
+    matrices_->setStep(shown, label);
+    text_->setStepText(session_->stepTitle(i),
+                       practice_->concealed() ? practice_->questionMarkdown() : session_->stepBody(i));
+    exerciseBox_->setVisible(practice_->enabled());
+    exerciseBox_->refresh();
+    practiceAction_->setChecked(practice_->enabled());
     params_->refresh();
     paramsBox_->setVisible(params_->rowCount() > 0);
     shareSideColumn();

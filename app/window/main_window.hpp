@@ -15,7 +15,9 @@ class QSplitter;
 
 namespace cgstep {
 
+class ExerciseBox;
 class LabWindow;
+class Practice;
 class ChartView;
 class LessonSession;
 class StepView;
@@ -57,6 +59,8 @@ public:
     MatrixPanel* matrixPanel() const { return matrices_; }
     TextPanel* textPanel() const { return text_; }
     ParamPanel* paramPanel() const { return params_; }
+    Practice* practice() const { return practice_; }
+    ExerciseBox* exerciseBox() const { return exerciseBox_; }
     StepBar* stepBar() const { return stepBar_; }
     QListWidget* lessonList() const { return lessonList_; }
     // Every view of a step (world, plane or screen, chart), in the order they are laid out.
@@ -105,6 +109,8 @@ private:
     const LessonCatalog* catalog_;
     QSettings* settings_;
     LessonSession* session_;
+    Practice* practice_;
+    ExerciseBox* exerciseBox_ = nullptr;
 
     QListWidget* lessonList_ = nullptr;
     TextPanel* text_ = nullptr;
@@ -127,6 +133,7 @@ private:
           *helpMenu_ = nullptr;
     QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
     QAction *exportAction_ = nullptr, *handoutAction_ = nullptr, *quitAction_ = nullptr;
+    QAction *practiceAction_ = nullptr, *anotherAction_ = nullptr;
     QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr, *largerTextAction_ = nullptr,
             *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
