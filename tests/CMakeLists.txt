@@ -66,7 +66,7 @@ cgstep_qt_tests(app_tests main_window_test.cpp interaction_test.cpp lab_window_t
 target_link_libraries(app_tests PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 cgstep_qt_tests(layout_tests layout_test.cpp)
 # Self-study: exercises checked against the records, practice's states, draws and counts.
-cgstep_qt_tests(practice_tests practice/exercise_test.cpp practice/practice_test.cpp)
+cgstep_qt_tests(practice_tests practice/exercise_test.cpp practice/practice_test.cpp practice/practice_window_test.cpp)
 cgstep_qt_tests(views_tests views_test.cpp)
 cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp frame_test.cpp)
 add_dependencies(cli_tests cgstep)

@@ -12,6 +12,8 @@
 #include "views/chart_view.hpp"
 #include "views/plane_view.hpp"
 #include "views/space_view.hpp"
+#include "panels/exercise_box.hpp"
+#include "session/practice.hpp"
 #include "window/main_window.hpp"
 
 #include <QCoreApplication>
@@ -152,6 +154,43 @@ TEST_P(ThaiScreen, ShowsNoEnglish)
     }
 }
 
+// With practice on, each exercise step as it asks: the question fits the text pane, the answer's
+// box and the values fit theirs, and a Thai screen shows no English.
+class PracticeScreen : public EveryScreen {};
+
+TEST_P(PracticeScreen, AsksInItsLanguageAndFits)
+{
+    const Lesson* lesson = window->session()->lesson();
+    LessonSession* s = window->session();
+    window->practice()->setEnabled(true);
+    const bool thai = QString::fromLatin1(GetParam().lang) == QLatin1String("th");
+    int asked = 0;
+    for (int i = 0; i < s->stepCount(); ++i) {
+        show(i);
+        if (!window->practice()->concealed()) continue;
+        ++asked;
+        TextPanel* t = window->textPanel();
+        EXPECT_LE(t->contentHeight(t->viewport()->width()), t->viewport()->height()) << stepName(i) << ": the question needs a scroll";
+        EXPECT_TRUE(window->matrixPanel()->fitsRoom()) << stepName(i) << ": the values need a scroll";
+        EXPECT_TRUE(window->exerciseBox()->isVisible()) << stepName(i);
+        if (!thai) continue;
+        QStringList texts = {t->toPlainText()};
+        texts += window->exerciseBox()->shownTexts();
+        for (const QString& text : texts)
+            for (const QString& w : unlistedLatin(text, lesson->latin))
+                ADD_FAILURE() << stepName(i) << ": \"" << w.toStdString() << "\" in \"" << text.left(120).toStdString() << "\"";
+    }
+    EXPECT_GT(asked, 0) << "no exercise step asks at the defaults";
+}
+
+std::vector<Screen> practiceScreens()
+{
+    std::vector<Screen> out;
+    for (const Screen& s : screens())
+        if (!builtInCatalog().find(QString::fromStdString(s.lesson))->exercises.isEmpty()) out.push_back(s);
+    return out;
+}
+
 std::string screenName(const ::testing::TestParamInfo<Screen>& info)
 {
     return info.param.lesson + "_" + std::to_string(info.param.size.width()) + "_" + info.param.lang;
@@ -159,5 +198,6 @@ std::string screenName(const ::testing::TestParamInfo<Screen>& info)
 
 INSTANTIATE_TEST_SUITE_P(Lessons, EveryScreen, ::testing::ValuesIn(screens()), screenName);
 INSTANTIATE_TEST_SUITE_P(Lessons, ThaiScreen, ::testing::ValuesIn(screens({"th"})), screenName);
+INSTANTIATE_TEST_SUITE_P(Lessons, PracticeScreen, ::testing::ValuesIn(practiceScreens()), screenName);
 
 } // namespace cgstep
