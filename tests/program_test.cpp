@@ -1,9 +1,11 @@
 // The lesson programs: parameters, steps and L01's records for the default values.
 #include "lessons/lessons.hpp"
+#include "transforms/transform2d.hpp"
 #include "records.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 #include <gtest/gtest.h>
 
 namespace cg {
@@ -88,11 +90,121 @@ TEST(L01, NestManyDrawsCountPlusOneSquares)
     p.run(p.withDefaults({{"count", 7}}), NoScene{}, rec);
     const Step* s = findStep(rec.steps(), "nest_many");
     ASSERT_NE(s, nullptr);
-    for (const Record& r : s->records)
-        if (const auto* pts = std::get_if<PointsRecord>(&r)) {
-            EXPECT_EQ(pts->group, 4);
-            EXPECT_EQ(pts->points.size(), 8u * 4u);
+    const PointsRecord* squares = pointsOf(*s, "squares");
+    ASSERT_NE(squares, nullptr);
+    EXPECT_EQ(squares->group, 4);
+    EXPECT_EQ(squares->points.size(), 8u * 4u);
+    // The followed corner p, p·N, …, p·N⁷: one point per square, each a square's first corner.
+    const PointsRecord* path = pointsOf(*s, "corner_path");
+    ASSERT_NE(path, nullptr);
+    ASSERT_EQ(path->points.size(), 8u);
+    for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(path->points[k], squares->points[4 * k]);
+}
+
+TEST(L01, EveryStepFollowsTheFirstVertexAsARow)
+{
+    // θ = 90, L = 3, M = 2, sx = 2, sy = 0.5, worked by hand for p = (1, 1):
+    // S: (2, 0.5); RefY: (−1, 1); RefX: (1, −1); R: (−1, 1); +(L, M): (4, 3); T1·T2: (4, 3) turned
+    // 90° = (−3, 4); T: (−6, 2); A = turn about (3, 2): (1, 1) − (3, 2) = (−2, −1) turned 90° is
+    // (1, −2), so (4, 0); scaling about (−3, −2): (−3 + 2·4, −2 + 0.5·3) = (5, −0.5).
+    const auto steps = runLesson("L01", {{"theta", 90}, {"L", 3}, {"M", 2}, {"sx", 2}, {"sy", 0.5}});
+    const std::vector<std::tuple<std::string, double, double, std::vector<std::string>>> want = {
+        {"scale", 2, 0.5, {"p", "S"}},          {"reflect_y", -1, 1, {"p", "RefY"}},
+        {"reflect_x", 1, -1, {"p", "RefX"}},    {"rotate", -1, 1, {"p", "R"}},
+        {"translate_add", 4, 3, {}},            {"homogeneous", 4, 3, {"p", "Tt"}},
+        {"composite_t1", 4, 3, {"p", "T1"}},    {"composite_t2", -3, 4, {"p", "T1", "T2"}},
+        {"composite_t3", -6, 2, {"p", "T"}},    {"fixed_point", -6, 2, {"p", "T"}},
+        {"about_lm", 4, 0, {"p", "A"}},         {"scale_about", 5, -0.5, {"p", "T"}},
+    };
+    for (const auto& [id, x, y, factors] : want) {
+        const Step* s = findStep(steps, id);
+        ASSERT_NE(s, nullptr) << id;
+        const MatrixRecord *p = findMatrix(*s, "p"), *q = findMatrix(*s, "p\u2032");
+        ASSERT_TRUE(p && q) << id;
+        EXPECT_EQ(p->rows, 1);
+        EXPECT_EQ(p->values[0], 1);
+        EXPECT_EQ(p->values[1], 1);
+        EXPECT_EQ(q->factors, factors) << id;
+        EXPECT_EQ(q->symbolic.size(), q->values.size()) << id;
+        EXPECT_NEAR(q->values[0], x, 1e-12) << id;
+        EXPECT_NEAR(q->values[1], y, 1e-12) << id;
+        // The 3×3 steps write p as [x y 1].
+        const bool homogeneous = !factors.empty() && factors[1] != "S" && factors[1] != "R" && factors[1].rfind("Ref", 0) != 0;
+        EXPECT_EQ(p->cols, homogeneous ? 3 : 2) << id;
+    }
+    // The nest follows the first square's corner (−3, −3): μ = 0.1 takes it 0.1 along the edge
+    // to (5, −3), to (−2.2, −3).
+    const Step* nest = findStep(steps, "nest_one");
+    EXPECT_EQ(findMatrix(*nest, "p")->values, (std::vector<double>{-3, -3, 1}));
+    EXPECT_NEAR(findMatrix(*nest, "p\u2032")->values[0], -2.2, 1e-12);
+    EXPECT_NEAR(findMatrix(*nest, "p\u2032")->values[1], -3, 1e-12);
+    EXPECT_EQ(findMatrix(*findStep(steps, "nest_many"), "p\u2032")->factors,
+              (std::vector<std::string>{"p", "N\u00b9\u2075"})); // N¹⁵ for count = 15
+}
+
+TEST(L01, ReflectionsNumberTheVerticesAndReverseTheOutline)
+{
+    // The F's area is 7 (stem 1 × 4, middle arm 1 × 1, top arm 2 × 1): +7 counter-clockwise.
+    const auto steps = runLesson("L01");
+    for (const char* id : {"reflect_y", "reflect_x"}) {
+        const Step* s = findStep(steps, id);
+        ASSERT_NE(s, nullptr);
+        auto flat = [](const PointsRecord& r) {
+            std::vector<Vec2> out;
+            for (const auto& q : r.points) out.push_back({q->x, q->y});
+            return out;
+        };
+        EXPECT_NEAR(signedArea(flat(*pointsOf(*s, "figure"))), 7, 1e-12) << id;
+        EXPECT_NEAR(signedArea(flat(*pointsOf(*s, "reflected"))), -7, 1e-12) << id;
+        for (const char* names : {"figure_names", "reflected_names"}) {
+            const PointsRecord* n = pointsOf(*s, names);
+            ASSERT_NE(n, nullptr) << id << " " << names;
+            ASSERT_EQ(n->texts.size(), 10u);
+            EXPECT_EQ(n->texts[1], "2");
+            EXPECT_EQ(n->texts[9], "10");
         }
+        EXPECT_EQ(pointsOf(*s, "figure_names")->texts[0], "1 (p)");
+        EXPECT_EQ(pointsOf(*s, "reflected_names")->texts[0], "1 (p\u2032)");
+        // One direction arrow per edge, on each outline: ten pairs, drawn under the outline's name.
+        int arrows = 0;
+        for (const Record& r : s->records)
+            if (const auto* p = std::get_if<PointsRecord>(&r); p && p->shape == Shape::Arrows) {
+                EXPECT_EQ(p->points.size(), 20u);
+                EXPECT_TRUE(p->name == "figure" || p->name == "reflected");
+                ++arrows;
+            }
+        EXPECT_EQ(arrows, 2);
+    }
+}
+
+TEST(L01, TheTurnsAreDrawnWithTheirArcAndRadii)
+{
+    // θ = 30, L = 3, M = 2. Rotate: (1, 1) about the origin, radius √2. composite_t2: (4, 3) about
+    // the origin, radius 5. fixed_point: (1, 1) about (−3, −2), radius 5, to (1, 1)·T.
+    const auto steps = runLesson("L01", {{"theta", 30}, {"L", 3}, {"M", 2}});
+    const double c = std::sqrt(3.0) / 2, s = 0.5;
+    const std::vector<std::tuple<std::string, Vec2, Vec2, Vec2>> want = {
+        {"rotate", {0, 0}, {1, 1}, {c - s, s + c}},
+        {"composite_t2", {0, 0}, {4, 3}, {4 * c - 3 * s, 4 * s + 3 * c}},
+        {"fixed_point", {-3, -2}, {1, 1}, {-3 + 4 * c - 3 * s, -2 + 4 * s + 3 * c}},
+        {"about_lm", {3, 2}, {1, 1}, {3 - 2 * c + s, 2 - 2 * s - c}},
+    };
+    for (const auto& [id, centre, from, to] : want) {
+        const Step* st = findStep(steps, id);
+        const PointsRecord *arc = pointsOf(*st, "turn"), *radii = pointsOf(*st, "radii");
+        ASSERT_TRUE(arc && radii) << id;
+        EXPECT_EQ(arc->role, Role::Subject);
+        EXPECT_EQ(arc->shape, Shape::Polyline);
+        const double r = length(from - centre);
+        for (const auto& q : arc->points) EXPECT_NEAR(length(Vec2{q->x, q->y} - centre), r, 1e-12) << id;
+        EXPECT_NEAR(arc->points.front()->x, from.x, 1e-12) << id;
+        EXPECT_NEAR(arc->points.back()->x, to.x, 1e-12) << id;
+        EXPECT_NEAR(arc->points.back()->y, to.y, 1e-12) << id;
+        ASSERT_EQ(radii->points.size(), 4u);
+        EXPECT_NEAR(radii->points[0]->x, centre.x, 1e-12);
+        EXPECT_NEAR(radii->points[3]->y, to.y, 1e-12);
+        EXPECT_EQ(pointsOf(*st, "turn_name")->texts, (std::vector<std::string>{"\u03b8 = 30\u00b0"}));
+    }
 }
 
 TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)

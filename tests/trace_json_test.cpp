@@ -73,17 +73,21 @@ TEST(TraceJson, EveryRecordFollowsItsSchema)
         ASSERT_TRUE(stepIds.contains(r[QStringLiteral("step")].toString())) << type.toStdString();
         if (type == QStringLiteral("matrix")) {
             ASSERT_TRUE(r[QStringLiteral("name")].isString());
+            // A 2×2 or 3×3 matrix, or a point as a row [x y] or [x y 1] (p and p′).
             const QJsonArray rows = r[QStringLiteral("rows")].toArray();
-            ASSERT_TRUE(rows.size() == 2 || rows.size() == 3) << r[QStringLiteral("name")].toString().toStdString();
+            ASSERT_TRUE(rows.size() >= 1 && rows.size() <= 3) << r[QStringLiteral("name")].toString().toStdString();
+            const qsizetype cols = rows[0].toArray().size();
+            ASSERT_TRUE(cols == 2 || cols == 3) << r[QStringLiteral("name")].toString().toStdString();
+            if (rows.size() > 1) EXPECT_EQ(cols, rows.size()) << r[QStringLiteral("name")].toString().toStdString();
             for (const QJsonValue& row : rows) {
-                ASSERT_EQ(row.toArray().size(), rows.size());
+                ASSERT_EQ(row.toArray().size(), cols);
                 for (const QJsonValue& x : row.toArray()) EXPECT_TRUE(x.isDouble());
             }
             // The symbolic form has the same shape and holds strings.
             const QJsonArray sym = r[QStringLiteral("symbolic")].toArray();
             ASSERT_EQ(sym.size(), rows.size()) << r[QStringLiteral("name")].toString().toStdString();
             for (const QJsonValue& row : sym) {
-                ASSERT_EQ(row.toArray().size(), rows.size());
+                ASSERT_EQ(row.toArray().size(), cols);
                 for (const QJsonValue& x : row.toArray()) EXPECT_TRUE(x.isString());
             }
         } else if (type == QStringLiteral("points")) {

@@ -114,6 +114,48 @@ TEST(Transform2d, ChainAppliesLeftFactorFirst)
     expectNear(apply(p, rotate(90) * translate(1, 0)), {1, 1});
 }
 
+TEST(Transform2d, RotationArcRunsFromThePointToItsImageAtOneRadius)
+{
+    // (1, 1) turned 90° about (−3, −2): (4, 3) from the centre becomes (−3, 4), so (−6, 2);
+    // halfway, 45°: (4, 3) turned 45° is ((4 − 3)/√2, (4 + 3)/√2).
+    const auto arc = rotationArc({-3, -2}, {1, 1}, 90, 48);
+    ASSERT_EQ(arc.size(), 49u);
+    expectNear(arc.front(), {1, 1});
+    expectNear(arc.back(), {-6, 2}, 1e-12);
+    expectNear(arc[24], {-3 + 1 / std::sqrt(2.0), -2 + 7 / std::sqrt(2.0)}, 1e-12);
+    for (Vec2 q : arc) EXPECT_NEAR(length(q - Vec2{-3, -2}), 5, 1e-12);
+}
+
+TEST(Transform2d, SignedAreaTellsTheDirectionOfAnOutline)
+{
+    const std::vector<Vec2> ccw = {{0, 0}, {2, 0}, {2, 1}, {0, 1}};
+    const std::vector<Vec2> cw(ccw.rbegin(), ccw.rend());
+    EXPECT_DOUBLE_EQ(signedArea(ccw), 2);
+    EXPECT_DOUBLE_EQ(signedArea(cw), -2);
+    // A mirror reverses it: (x, y) → (−x, y).
+    EXPECT_DOUBLE_EQ(signedArea(applyAll(std::span<const Vec2>(ccw), reflectAboutYAxis2())), -2);
+}
+
+TEST(Transform2d, DirectionArrowsAndVertexNumbersSitOnAndOutsideTheOutline)
+{
+    const std::vector<Vec2> sq = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    const auto arrows = outlineDirection(sq, 0.3, 0.62);
+    ASSERT_EQ(arrows.size(), 8u);
+    expectNear(arrows[0], {0.3, 0});
+    expectNear(arrows[1], {0.62, 0});
+    expectNear(arrows[6], {0, 0.7}); // the last edge, (0, 1) back to (0, 0)
+    expectNear(arrows[7], {0, 0.38});
+    // Outside each corner by d along both edges' normals, whichever way the outline runs.
+    const auto out = outsideVertices(sq, 0.1);
+    expectNear(out[0], {-0.1, -0.1});
+    expectNear(out[2], {1.1, 1.1});
+    const std::vector<Vec2> back(sq.rbegin(), sq.rend());
+    expectNear(outsideVertices(back, 0.1)[0], {-0.1, 1.1}); // (0, 1) first
+    // A reflex corner: the L (0,0) (2,0) (2,1) (1,1) (1,2) (0,2); (1, 1) goes into the notch.
+    const std::vector<Vec2> ell = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+    expectNear(outsideVertices(ell, 0.1)[3], {1.1, 1.1});
+}
+
 TEST(Transform2d, SymbolicFormsAreThePrintedOnes)
 {
     EXPECT_EQ(translateSymbolic("L", "M"), (Symbolic{"1", "0", "0", "0", "1", "0", "L", "M", "1"}));

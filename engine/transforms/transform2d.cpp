@@ -84,6 +84,61 @@ Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, con
     });
 }
 
+std::vector<Vec2> rotationArc(Vec2 c, Vec2 p, double thetaDeg, int n)
+{
+    std::vector<Vec2> out;
+    out.reserve(static_cast<std::size_t>(n) + 1);
+    for (int i = 0; i <= n; ++i) {
+        // Turning about c: c to the origin first, turn, then back (row vectors: left acts first).
+        const Mat3 about = translate(-c.x, -c.y) * rotate(thetaDeg * i / n) * translate(c.x, c.y);
+        out.push_back(apply(p, about));
+    }
+    return out;
+}
+
+double signedArea(std::span<const Vec2> outline)
+{
+    double twice = 0;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+        const Vec2 a = outline[i], b = outline[(i + 1) % outline.size()];
+        twice += a.x * b.y - b.x * a.y;
+    }
+    return twice / 2;
+}
+
+std::vector<Vec2> outlineDirection(std::span<const Vec2> outline, double from, double to)
+{
+    std::vector<Vec2> out;
+    for (std::size_t i = 0; i < outline.size(); ++i) {
+        const Vec2 a = outline[i], b = outline[(i + 1) % outline.size()];
+        out.push_back(lerp(a, b, from));
+        out.push_back(lerp(a, b, to));
+    }
+    return out;
+}
+
+std::vector<Vec2> outsideVertices(std::span<const Vec2> outline, double d)
+{
+    // The outward normal of an edge a → b is its direction turned clockwise for a
+    // counter-clockwise outline, anticlockwise for a clockwise one; a vertex goes out along the
+    // sum of its two edges' normals (at a right angle, d along each).
+    const double side = signedArea(outline) >= 0 ? 1 : -1;
+    const std::size_t n = outline.size();
+    auto normal = [&](Vec2 a, Vec2 b) {
+        const Vec2 e = b - a;
+        const double len = length(e);
+        // Divided one by one: 1 / len overflows for an edge as short as the smallest double.
+        return len > 0 ? Vec2{side * (e.y / len), side * (-e.x / len)} : Vec2{};
+    };
+    std::vector<Vec2> out;
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const Vec2 prev = outline[(i + n - 1) % n], here = outline[i], next = outline[(i + 1) % n];
+        out.push_back(here + d * (normal(prev, here) + normal(here, next)));
+    }
+    return out;
+}
+
 std::string negated(const std::string& symbol)
 {
     if (symbol.rfind(minus, 0) == 0) return symbol.substr(minus.size());

@@ -49,6 +49,19 @@ Symbolic rotateAboutSymbolic(const std::string& L, const std::string& M, const s
 Symbolic scaleAboutMinusSymbolic(const std::string& L, const std::string& M, const std::string& sx,
                                  const std::string& sy);
 
+// What the drawings of §2.1 show beside the figure: the path of a turned point, the direction of
+// an outline and where its vertex numbers go.
+// The arc a point p follows when turned by θ about c: n + 1 points, p first, its image last.
+std::vector<Vec2> rotationArc(Vec2 c, Vec2 p, double thetaDeg, int n = 48);
+// The area an outline encloses, positive when it runs counter-clockwise, negative clockwise.
+double signedArea(std::span<const Vec2> outline);
+// One short arrow along each edge, in the outline's order (from, to pairs, a fraction `from`
+// to `to` of the way along the edge): which way the outline runs.
+std::vector<Vec2> outlineDirection(std::span<const Vec2> outline, double from = 0.3, double to = 0.62);
+// A point a distance d outside each vertex of a simple outline (either direction), where its
+// number or name is written.
+std::vector<Vec2> outsideVertices(std::span<const Vec2> outline, double d);
+
 // "L" → "−L", "−L" → "L": the printed negation of a symbol.
 std::string negated(const std::string& symbol);
 
