@@ -165,6 +165,9 @@ TEST(L01, ReflectionsNumberTheVerticesAndReverseTheOutline)
         }
         EXPECT_EQ(pointsOf(*s, "figure_names")->texts[0], "1 (p)");
         EXPECT_EQ(pointsOf(*s, "reflected_names")->texts[0], "1 (p\u2032)");
+        // And the way each runs, in words, decided by the sign of its area.
+        EXPECT_EQ(pointsOf(*s, "figure_name")->texts, (std::vector<std::string>{"\u21ba {winding.ccw}"}));
+        EXPECT_EQ(pointsOf(*s, "reflected_name")->texts, (std::vector<std::string>{"\u21bb {winding.cw}"}));
         // One direction arrow per edge, on each outline: ten pairs, drawn under the outline's name.
         int arrows = 0;
         for (const Record& r : s->records)

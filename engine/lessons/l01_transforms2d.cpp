@@ -6,6 +6,7 @@
 #include "core/text.hpp"
 #include "transforms/transform2d.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -94,6 +95,14 @@ struct Run {
         }
         rec.points(std::move(r));
         rec.points(outline, outlineDirection(pts), Shape::Arrows, role);
+        // And the way it runs in words, beyond its edge away from the x axis: ↺ or ↻.
+        double x0 = pts[0].x, x1 = x0, y0 = pts[0].y, y1 = y0;
+        for (Vec2 q : pts) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+        const bool ccw = signedArea(pts) > 0;
+        PointsRecord w{outline + "_name", 2, {}, Shape::Labels, role};
+        w.points.push_back(Vec3{(x0 + x1) / 2, y0 >= 0 || y1 > -y0 ? y1 + 0.6 : y0 - 0.6, 0});
+        w.texts.push_back(ccw ? "\u21ba {winding.ccw}" : "\u21bb {winding.cw}");
+        rec.points(std::move(w));
     }
     // A turn by θ about c drawn: the radii from c to p and to its image, the arc between them.
     void turn(Vec2 c, Vec2 p, double thetaDeg)
@@ -316,6 +325,9 @@ void scaleAboutStep(Run& r)
     r.rec.points("scaled_about", moved, Shape::Polygon, Role::Result);
     r.nameVertex("figure", r.F, 0, "p", Role::Reference);
     r.nameVertex("scaled_about", moved, 0, kPrime);
+    // From the fixed point to p and to p′: across ×sx, up ×sy.
+    const std::array<Vec2, 4> radii = {Vec2{-r.L, -r.M}, r.F[0], Vec2{-r.L, -r.M}, moved[0]};
+    r.rec.points("radii", radii, Shape::Segments, Role::Reference);
     fixedPointCheck(r.rec, "minus_lm", {-r.L, -r.M}, TS);
 }
 
