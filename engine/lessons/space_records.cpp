@@ -67,4 +67,36 @@ void recordWireframe(Recorder& rec, const std::string& name, const Wireframe& w,
     recordEdges(rec, name, w.edgePoints(at), role, viewer);
 }
 
+void recordSeen(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Role role,
+                const Viewer& viewer, std::vector<std::string> texts)
+{
+    if (!rec.tracing()) return;
+    record3(rec, name, pts, shape, role, texts);
+    PointsRecord seen{name, 2, {}, shape, role};
+    const Mat4 T = viewer.v().T;
+    for (const Vec3& p : pts) {
+        const Vec3 e = apply(p, T);
+        const auto s = e.z > viewer.near() ? project(e, viewer.d) : std::nullopt;
+        seen.points.push_back(s ? std::optional<Vec3>(Vec3{s->x, s->y, 0}) : std::nullopt);
+    }
+    seen.texts = std::move(texts);
+    rec.points(std::move(seen));
+}
+
+void recordVertexNumbers(Recorder& rec, const std::string& name, const std::vector<Vec3>& at, Role role,
+                         const Viewer& viewer)
+{
+    if (!rec.tracing()) return;
+    std::vector<std::string> numbers;
+    for (std::size_t i = 0; i < at.size(); ++i) numbers.push_back(std::to_string(i));
+    recordSeen(rec, name, at, Shape::Labels, role, viewer, std::move(numbers));
+}
+
+std::vector<Vec3> arcOfTurn(Vec3 p, Mat4 (*turn)(double), double deg, int pieces)
+{
+    std::vector<Vec3> out;
+    for (int i = 0; i <= pieces; ++i) out.push_back(apply(p, turn(deg * i / pieces)));
+    return out;
+}
+
 } // namespace cg

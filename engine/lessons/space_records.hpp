@@ -48,4 +48,19 @@ void recordAxes(Recorder& rec, const std::string& name, Vec3 at, const std::arra
 void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Role role,
              std::vector<std::string> texts = {});
 
+// `pts` in the world view and, as the viewer's eye sees each of them, on the screen under the
+// same name (a point at or nearer than the near plane has none there): for markers, labels and
+// short polylines (an arc) that stay well in front of the eye.
+void recordSeen(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Role role,
+                const Viewer& viewer, std::vector<std::string> texts = {});
+
+// The numbers 0, 1, … of the points `at` (a wireframe's vertices, in the order of its table),
+// in both views, as `name` (NAME_names: written in the colour of the drawing NAME).
+void recordVertexNumbers(Recorder& rec, const std::string& name, const std::vector<Vec3>& at, Role role,
+                         const Viewer& viewer);
+
+// The arc that `p` runs along as `turn(t)` (L04's rotateZ, rotateX, rotateY) turns it from
+// t = 0 to t = deg degrees, in `pieces` pieces: the angle of a rotation, drawn.
+std::vector<Vec3> arcOfTurn(Vec3 p, Mat4 (*turn)(double), double deg, int pieces = 32);
+
 } // namespace cg
