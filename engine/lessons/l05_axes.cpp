@@ -11,10 +11,16 @@ namespace cg {
 
 namespace {
 
+// The eye of the screen view, as in L04: off the house's diagonal from vertex 0 to vertex 6.
+constexpr Viewer kViewer{60, 60, 16, 6, 2};
+
+// The walls and roof: vertices 0–9 are numbered on the drawings and listed in the table.
+constexpr std::size_t kNumbered = 10;
+
 // What every step of a run shares: the point P, the move (L, M, N), the angle α.
 struct Run {
     Recorder& rec;
-    const Viewer viewer{};
+    const Viewer viewer = kViewer;
     Vec3 P, origin;
     double a;
     void frame() const
@@ -22,10 +28,30 @@ struct Run {
         recordWorldAxes(rec, 4);
         recordScreenEdge(rec, viewer.S);
     }
-    void movedAxes(Vec3 at, const Mat4& turn, double length) const
+    // The moved axes as long as the world's, named X′ Y′ Z′ at their tips.
+    void movedAxes(Vec3 at, const Mat4& turn) const
     {
-        recordAxes(rec, "new_axes", at, turnedAxes(turn), length, 1.1 * length, Role::Subject,
-                   {"X\u2032", "Y\u2032", "Z\u2032"});
+        recordAxes(rec, "new_axes", at, turnedAxes(turn), 4, 4.4, Role::Subject, {"X\u2032", "Y\u2032", "Z\u2032"});
+    }
+    // The house drawn at `at` as `name` with its vertex numbers in both views, and the table
+    // `vertices`: the coordinates `numbers` of those vertices (on the new axes, or turned).
+    void house(const char* name, const std::vector<Vec3>& at, Role role, const std::vector<Vec3>& numbers) const
+    {
+        recordWireframe(rec, name, cg::house(), at, role, &viewer);
+        recordVertexNumbers(rec, std::string(name) + "_names", {at.begin(), at.begin() + kNumbered}, role, viewer);
+        PointsRecord table{"vertices", 3, {}, Shape::Markers, Role::Result};
+        table.table = true;
+        for (std::size_t i = 0; i < kNumbered; ++i) table.points.emplace_back(numbers[i]);
+        rec.points(std::move(table));
+    }
+    // An arc of the angle turned about Z, named at its middle: in the world view only, where the
+    // axes and P are drawn.
+    void angleArc(Vec3 from, double deg, const char* name) const
+    {
+        const std::vector<Vec3> arc = arcOfTurn(from, rotateZ, deg);
+        record3(rec, "angle_arc", arc, Shape::Polyline, Role::Result);
+        const Vec3 mid = arc[arc.size() / 2], foot{0, 0, mid.z};
+        record3(rec, "angle_arc_name", {foot + 1.15 * (mid - foot)}, Shape::Labels, Role::Result, {name});
     }
 };
 
@@ -49,11 +75,14 @@ void moveAxesStep(Run& r)
     r.rec.decision("printed_matrix", {{"x_new", Pp.x}, {"y_new", Pp.y}, {"z_new", Pp.z}, {"x_right", Pa.x}},
                    Pp.x == Pa.x ? "agrees" : "loses_x");
     r.frame();
-    r.movedAxes(r.origin, Mat4::identity(), 3);
+    r.movedAxes(r.origin, Mat4::identity());
+    record3(r.rec, "origin_move", {{0, 0, 0}, r.origin}, Shape::Arrows, Role::Result);
+    record3(r.rec, "origin_move_names", {{0, 0, 0}, r.origin}, Shape::Labels, Role::Result, {"O", "O\u2032"});
     record3(r.rec, "P", {r.P}, Shape::Markers, Role::Result, {"P"});
     record3(r.rec, "to_new_origin", {r.origin, r.P}, Shape::Segments, Role::Reference);
-    // The house stays where it is, as P does: the screen view shows it as on the other steps.
-    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
+    // The house stays where it is, as P does: the screen view shows it as on the other steps;
+    // the table gives its vertices on the new axes.
+    r.house("house", house().vertices, Role::Reference, applyAll(house().vertices, Ta));
 }
 
 // Fig 2.10: axes turned by −α about Z; P, held still, is then at P · Rz(+α).
@@ -67,9 +96,10 @@ void turnAxesStep(Run& r)
                    {{"x", r.P.x}, {"y", r.P.y}, {"z", r.P.z}, {"x_new", Pt.x}, {"y_new", Pt.y}, {"z_new", Pt.z}},
                    "by_inverse");
     r.frame();
-    r.movedAxes({0, 0, 0}, rotateZ(-r.a), 5);
+    r.movedAxes({0, 0, 0}, rotateZ(-r.a));
+    r.angleArc({3, 0, 0}, -r.a, "\u2212\u03b1"); // from X to X′
     record3(r.rec, "P", {r.P}, Shape::Markers, Role::Result, {"P"});
-    recordWireframe(r.rec, "house", house(), house().vertices, Role::Reference, &r.viewer);
+    r.house("house", house().vertices, Role::Reference, applyAll(house().vertices, Rp));
 }
 
 // The same numbers the other way: axes still, P turned by +α. P's coordinates along the
@@ -88,8 +118,10 @@ void turnPointsStep(Run& r)
     record3(r.rec, "P", {r.P}, Shape::Markers, Role::Ghost, {"P"});
     record3(r.rec, "P_turned", {Pt}, Shape::Markers, Role::Subject, {"P\u2032"});
     r.rec.answer("P_turned", {Pt.x, Pt.y, Pt.z});
+    r.angleArc(r.P, r.a, "+\u03b1"); // from P to P′
     recordWireframe(r.rec, "house", house(), house().vertices, Role::Ghost, &r.viewer);
-    recordWireframe(r.rec, "house_turned", house(), applyAll(house().vertices, Rp), Role::Result, &r.viewer);
+    const std::vector<Vec3> turned = applyAll(house().vertices, Rp);
+    r.house("house_turned", turned, Role::Result, turned);
 }
 
 class AxesLesson final : public LessonProgram {
@@ -112,7 +144,7 @@ public:
     void run(const Params& p, const Scene&, Recorder& rec) const override
     {
         rec.setStepDefaults(spaceStep());
-        Run r{rec, {}, {p.at("px"), p.at("py"), p.at("pz")}, {p.at("L"), p.at("M"), p.at("N")}, p.at("angle")};
+        Run r{rec, kViewer, {p.at("px"), p.at("py"), p.at("pz")}, {p.at("L"), p.at("M"), p.at("N")}, p.at("angle")};
         moveAxesStep(r);
         turnAxesStep(r);
         turnPointsStep(r);
