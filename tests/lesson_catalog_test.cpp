@@ -95,6 +95,23 @@ TEST(LessonCatalog, ThaiAndEnglishHaveTheSameStepIds)
     }
 }
 
+TEST(LessonCatalog, L05AngleSliderSaysWhatTurnsOnEachStep)
+{
+    // On turn_axes the axes turn by −α; on turn_points the point turns by +α (issue 12).
+    const LessonCatalog c = loadLessonCatalog(kSource);
+    const Lesson* l = c.find(QStringLiteral("L05"));
+    ASSERT_NE(l, nullptr);
+    for (const QString& lang : Language::codes()) {
+        const QString axes = l->label(QStringLiteral("turn_axes"), QStringLiteral("param.angle"), lang);
+        const QString point = l->label(QStringLiteral("turn_points"), QStringLiteral("param.angle"), lang);
+        EXPECT_TRUE(axes.contains(QStringLiteral("\u2212\u03b1"))) << axes.toStdString();
+        EXPECT_FALSE(axes.contains(QStringLiteral("+\u03b1"))) << axes.toStdString();
+        EXPECT_TRUE(point.contains(QStringLiteral("+\u03b1"))) << point.toStdString();
+        EXPECT_FALSE(point.contains(QStringLiteral("\u2212\u03b1"))) << point.toStdString();
+        EXPECT_TRUE(point.contains(QStringLiteral("P"))) << point.toStdString();
+    }
+}
+
 TEST(LessonCatalog, EveryRecordNameHasWordsInEveryLanguage)
 {
     static const QRegularExpression braces(QStringLiteral(R"(\{([A-Za-z0-9_.]+)\})"));

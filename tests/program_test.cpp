@@ -110,6 +110,143 @@ TEST(L05, MovedAxesGiveTheInverseAndThePrintedMatrixLosesX)
     EXPECT_EQ(outcomeOf(*findStep(steps, "turn_points"), "same_numbers"), "equal");
 }
 
+// Every record of `name` on step s (a drawing has one in the world view, one on the screen).
+static std::vector<const PointsRecord*> allPoints(const Step& s, const std::string& name)
+{
+    std::vector<const PointsRecord*> out;
+    for (const Record& r : s.records)
+        if (const auto* p = std::get_if<PointsRecord>(&r); p && p->name == name) out.push_back(p);
+    return out;
+}
+
+TEST(L04, SequenceMatrixHasItsClosedFormAndFactors)
+{
+    // α = 90, L = M = N = 0, worked by hand: Rz then Rx sends (x, y, z) to (−y, −z, x), so
+    // M's rows are (0, 0, 1), (−1, 0, 0), (0, −1, 0); the closed form's rows at sin = 1, cos = 0.
+    const auto steps = runLesson("L04", {{"angle", 90}, {"L", 0}, {"M", 0}, {"N", 0}});
+    const MatrixRecord* M = findMatrix(*findStep(steps, "sequence"), "M");
+    ASSERT_NE(M, nullptr);
+    EXPECT_EQ(M->factors, (std::vector<std::string>{"Rz", "Rx", "Tt"}));
+    ASSERT_EQ(M->symbolic.size(), 16u);
+    EXPECT_EQ(M->symbolic[1], "sin \u03b1 cos \u03b1");
+    EXPECT_EQ(M->symbolic[2], "sin\u00b2\u03b1");
+    EXPECT_EQ(M->symbolic[5], "cos\u00b2\u03b1");
+    EXPECT_EQ(M->symbolic[12], "L");
+    const double want[12] = {0, 0, 1, 0, -1, 0, 0, 0, 0, -1, 0, 0};
+    for (int i = 0; i < 12; ++i) EXPECT_NEAR(M->values[static_cast<std::size_t>(i)], want[i], 1e-12) << i;
+    // α = 30, (L, M, N) = (2, 3, 1): sin α cos α = √3/4, sin²α = 1/4, bottom row (2, 3, 1).
+    const auto at30 = runLesson("L04", {{"angle", 30}, {"L", 2}, {"M", 3}, {"N", 1}});
+    const MatrixRecord* M30 = findMatrix(*findStep(at30, "sequence"), "M");
+    EXPECT_NEAR(M30->at(0, 1), std::sqrt(3.0) / 4, 1e-12);
+    EXPECT_NEAR(M30->at(0, 2), 0.25, 1e-12);
+    EXPECT_NEAR(M30->at(3, 0), 2, 1e-12);
+    EXPECT_NEAR(M30->at(3, 1), 3, 1e-12);
+}
+
+TEST(L04, RotationStepsDrawTheAxisTheArcAndNumberedVertices)
+{
+    const auto steps = runLesson("L04", {{"angle", 90}});
+    const Step* z = findStep(steps, "rotate_z");
+    ASSERT_NE(z, nullptr);
+    // The axis: the subject, along Z only.
+    const auto axis = allPoints(*z, "rotation_axis");
+    ASSERT_EQ(axis.size(), 2u);
+    EXPECT_EQ(axis[0]->role, Role::Subject);
+    for (const auto& q : axis[0]->points) EXPECT_TRUE(q->x == 0 && q->y == 0);
+    // The arc: vertex 1, (4, 0, 0), to (0, 4, 0) by hand, 4 from the axis all the way.
+    const PointsRecord* arc = pointsOf(*z, "angle_arc");
+    ASSERT_TRUE(arc && arc->dim == 3 && arc->shape == Shape::Polyline);
+    EXPECT_NEAR(manhattan(*arc->points.front(), {4, 0, 0}), 0, 1e-12);
+    EXPECT_NEAR(manhattan(*arc->points.back(), {0, 4, 0}), 0, 1e-12);
+    for (const auto& q : arc->points) EXPECT_NEAR(std::hypot(q->x, q->y), 4, 1e-12);
+    // The table: vertex 1 at (0, 4, 0); vertex 9, the ridge end (4, 1.5, 4), at (−1.5, 4, 4).
+    const PointsRecord* table = pointsOf(*z, "vertices");
+    ASSERT_TRUE(table && table->table);
+    ASSERT_EQ(table->points.size(), 10u);
+    EXPECT_NEAR(manhattan(*table->points[1], {0, 4, 0}), 0, 1e-12);
+    EXPECT_NEAR(manhattan(*table->points[9], {-1.5, 4, 4}), 0, 1e-12);
+    // The numbers: 0 … 9 at the table's points in the world view, and on the screen where the
+    // drawing's edges end (edge 0 runs from vertex 0 to vertex 1).
+    const auto numbers = allPoints(*z, "transformed_names");
+    ASSERT_EQ(numbers.size(), 2u);
+    const PointsRecord *world = numbers[0]->dim == 3 ? numbers[0] : numbers[1],
+                       *screen = numbers[0]->dim == 3 ? numbers[1] : numbers[0];
+    ASSERT_EQ(world->texts.size(), 10u);
+    EXPECT_EQ(world->texts[9], "9");
+    EXPECT_EQ(screen->texts, world->texts);
+    for (std::size_t i = 0; i < 10; ++i) EXPECT_EQ(*world->points[i], *table->points[i]);
+    const auto edges = allPoints(*z, "transformed");
+    const PointsRecord* flat = edges[0]->dim == 2 ? edges[0] : edges[1];
+    EXPECT_NEAR(manhattan(*screen->points[1], *flat->points[1]), 0, 1e-12);
+    // About X the arc is vertex 2's, (4, 3, 0) to (4, 0, 3); about Y vertex 1's, to (0, 0, −4).
+    const PointsRecord* arcX = pointsOf(*findStep(steps, "rotate_x"), "angle_arc");
+    EXPECT_NEAR(manhattan(*arcX->points.back(), {4, 0, 3}), 0, 1e-12);
+    const PointsRecord* arcY = pointsOf(*findStep(steps, "rotate_y"), "angle_arc");
+    EXPECT_NEAR(manhattan(*arcY->points.back(), {0, 0, -4}), 0, 1e-12);
+}
+
+TEST(L04, EachReflectionDrawsItsMirrorPlane)
+{
+    const auto steps = runLesson("L04", {});
+    const std::pair<const char*, int> planes[] = {{"reflect_xy", 2}, {"reflect_yz", 0}, {"reflect_xz", 1}};
+    for (auto [step, zero] : planes) {
+        const PointsRecord* mirror = pointsOf(*findStep(steps, step), "mirror");
+        ASSERT_TRUE(mirror) << step;
+        EXPECT_EQ(mirror->role, Role::Subject);
+        EXPECT_EQ(mirror->shape, Shape::Polygon);
+        for (const auto& q : mirror->points) {
+            const double c[3] = {q->x, q->y, q->z};
+            EXPECT_EQ(c[zero], 0) << step;
+        }
+    }
+}
+
+TEST(L04, TheEyeIsOffTheHousesDiagonal)
+{
+    // From the old eye (θ = 35°, φ = 65°) vertices 0 and 6 fell within 0.1 of each other on the
+    // screen; the eye now keeps every two vertices of the walls and roof apart.
+    const auto steps = runLesson("L04", {{"angle", 0}, {"A", 1}, {"E", 1}, {"I", 1}});
+    const auto numbers = allPoints(*findStep(steps, "rotate_z"), "transformed_names");
+    const PointsRecord* screen = numbers[0]->dim == 2 ? numbers[0] : numbers[1];
+    for (std::size_t i = 0; i < 10; ++i)
+        for (std::size_t j = i + 1; j < 10; ++j)
+            EXPECT_GT(std::hypot(screen->points[i]->x - screen->points[j]->x, screen->points[i]->y - screen->points[j]->y),
+                      0.15)
+                << i << " " << j;
+}
+
+TEST(L05, OriginArrowTablesAndArcs)
+{
+    const auto steps = runLesson("L05", {});
+    const Step* move = findStep(steps, "move_axes");
+    // O to O′ = (3, 2, 1); the house on the new axes: vertex 0 at (−3, −2, −1), vertex 9
+    // (4, 1.5, 4) at (1, −0.5, 3).
+    const PointsRecord* arrow = pointsOf(*move, "origin_move");
+    ASSERT_TRUE(arrow && arrow->shape == Shape::Arrows);
+    EXPECT_EQ(*arrow->points[0], (Vec3{0, 0, 0}));
+    EXPECT_EQ(*arrow->points[1], (Vec3{3, 2, 1}));
+    const PointsRecord* moved = pointsOf(*move, "vertices");
+    ASSERT_TRUE(moved && moved->table);
+    EXPECT_EQ(*moved->points[0], (Vec3{-3, -2, -1}));
+    EXPECT_EQ(*moved->points[9], (Vec3{1, -0.5, 3}));
+    // The axes turned by −α read the house as the points turned by +α do, row for row.
+    const PointsRecord* onTurned = pointsOf(*findStep(steps, "turn_axes"), "vertices");
+    const PointsRecord* turned = pointsOf(*findStep(steps, "turn_points"), "vertices");
+    ASSERT_TRUE(onTurned && turned);
+    ASSERT_EQ(onTurned->points.size(), turned->points.size());
+    for (std::size_t i = 0; i < turned->points.size(); ++i)
+        EXPECT_NEAR(manhattan(*onTurned->points[i], *turned->points[i]), 0, 1e-12) << i;
+    // Vertex 1 (4, 0, 0) at α = 30: (4 cos 30°, 4 sin 30°, 0) = (2√3, 2, 0).
+    EXPECT_NEAR(manhattan(*turned->points[1], {2 * std::sqrt(3.0), 2, 0}), 0, 1e-12);
+    // The arc of −α ends on X′ = (cos 30°, −sin 30°, 0), 3 out; the arc of +α ends at P′.
+    const PointsRecord* axesArc = pointsOf(*findStep(steps, "turn_axes"), "angle_arc");
+    EXPECT_NEAR(manhattan(*axesArc->points.back(), {1.5 * std::sqrt(3.0), -1.5, 0}), 0, 1e-12);
+    const PointsRecord* pointArc = pointsOf(*findStep(steps, "turn_points"), "angle_arc");
+    const PointsRecord* Pt = pointsOf(*findStep(steps, "turn_points"), "P_turned");
+    EXPECT_EQ(*pointArc->points.front(), (Vec3{5, 4, 2}));
+    EXPECT_NEAR(manhattan(*pointArc->points.back(), *Pt->points[0]), 0, 1e-12);
+}
+
 TEST(L06, EyeAndScreenRecordsKeepEveryVertexInOrder)
 {
     // D = 3 puts the eye inside the house's reach: some vertices are behind it.
