@@ -15,7 +15,7 @@ namespace {
 // The eye of the screen view: off the house's diagonal from vertex 0 to vertex 6 (θ ≈ 37°,
 // φ ≈ 63°), which would put those two vertices on one point of the picture.
 // Nearer than L06's default eye, so that the picture fills more of the screen.
-constexpr Viewer kViewer{60, 60, 16, 6, 2};
+constexpr Viewer kViewer{60, 60, 18, 6, 2};
 
 // The walls and roof: vertices 0–9 are numbered on the drawings and listed in the table (the
 // chimney's eight, 10–17, would crowd the numbers into a knot).

@@ -12,7 +12,7 @@ namespace cg {
 namespace {
 
 // The eye of the screen view, as in L04: off the house's diagonal from vertex 0 to vertex 6.
-constexpr Viewer kViewer{60, 60, 16, 6, 2};
+constexpr Viewer kViewer{60, 60, 18, 6, 2};
 
 // The walls and roof: vertices 0–9 are numbered on the drawings and listed in the table.
 constexpr std::size_t kNumbered = 10;

@@ -72,14 +72,16 @@ void recordSeen(Recorder& rec, const std::string& name, const std::vector<Vec3>&
 {
     if (!rec.tracing()) return;
     record3(rec, name, pts, shape, role, texts);
+    // A point the eye cannot see is left out of the screen's record, with its text.
     PointsRecord seen{name, 2, {}, shape, role};
     const Mat4 T = viewer.v().T;
-    for (const Vec3& p : pts) {
-        const Vec3 e = apply(p, T);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+        const Vec3 e = apply(pts[i], T);
         const auto s = e.z > viewer.near() ? project(e, viewer.d) : std::nullopt;
-        seen.points.push_back(s ? std::optional<Vec3>(Vec3{s->x, s->y, 0}) : std::nullopt);
+        if (!s) continue;
+        seen.points.emplace_back(Vec3{s->x, s->y, 0});
+        if (i < texts.size()) seen.texts.push_back(texts[i]);
     }
-    seen.texts = std::move(texts);
     rec.points(std::move(seen));
 }
 

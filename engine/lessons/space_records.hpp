@@ -49,8 +49,8 @@ void record3(Recorder& rec, const std::string& name, const std::vector<Vec3>& pt
              std::vector<std::string> texts = {});
 
 // `pts` in the world view and, as the viewer's eye sees each of them, on the screen under the
-// same name (a point at or nearer than the near plane has none there): for markers, labels and
-// short polylines (an arc) that stay well in front of the eye.
+// same name (a point at or nearer than the near plane is left out there, with its text): for
+// markers, labels and short polylines (an arc) that stay well in front of the eye.
 void recordSeen(Recorder& rec, const std::string& name, const std::vector<Vec3>& pts, Shape shape, Role role,
                 const Viewer& viewer, std::vector<std::string> texts = {});
 
