@@ -55,8 +55,9 @@ ExerciseBox::ExerciseBox(LessonSession* session, Practice* practice, QWidget* pa
     draw->addWidget(setLabel_);
     draw->addWidget(set_);
     draw->addStretch(1);
-    draw->addWidget(progress_);
     v->addLayout(draw);
+    progress_->setStyleSheet(QStringLiteral("color: #555"));
+    v->addWidget(progress_);
 
     connect(check_, &QPushButton::clicked, this, &ExerciseBox::submit);
     connect(typed_, &QLineEdit::returnPressed, this, &ExerciseBox::submit);
