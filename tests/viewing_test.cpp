@@ -6,6 +6,7 @@
 #include "core/angles.hpp"
 #include "transforms/transform3d.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <random>
@@ -20,6 +21,14 @@ Mat4 closedForm(double theta, double phi, double D)
     const double t = theta * pi / 180, f = phi * pi / 180;
     const double st = std::sin(t), ct = std::cos(t), sf = std::sin(f), cf = std::cos(f);
     return Mat4{{-st, -ct * cf, -ct * sf, 0, ct, -st * cf, -st * sf, 0, 0, sf, -cf, 0, 0, 0, D, 1}};
+}
+
+double maxAbsDiff(const Mat4& a, const Mat4& b)
+{
+    double m = 0;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m = std::max(m, std::abs(a(r, c) - b(r, c)));
+    return m;
 }
 
 void expectNear(Vec3 a, Vec3 b, double tol)
@@ -86,6 +95,76 @@ TEST(Viewing, EachFactorAsPrinted)
     EXPECT_DOUBLE_EQ(v.T3(1, 1), -0.5);
     EXPECT_NEAR(v.T3(1, 2), -std::sqrt(3.0) / 2, 1e-15);
     EXPECT_EQ(v.T4, scale3(-1, 1, 1));
+}
+
+// Issue 12: T2 is L04's Rz(90° − θ), turning points by +(90° − θ), so the axes turn the other
+// way, by θ − 90°; T3 is Rx(φ − 180°), so its axes turn by +(180° − φ): opposite senses.
+TEST(Viewing, T2AndT3TurnTheAxesInOppositeSenses)
+{
+    for (double theta : {20.0, 35.0, 110.0, -60.0})
+        for (double phi : {30.0, 70.0, 150.0}) {
+            const ViewingTransform v = eyeFromWorld(theta, phi, 10);
+            EXPECT_LT(maxAbsDiff(v.T2, rotateZ(90 - theta)), 1e-15);
+            EXPECT_LT(maxAbsDiff(v.T3, rotateX(phi - 180)), 1e-15);
+            // X′ after T2 is X turned about Z by θ − 90°: (cos(θ − 90°), sin(θ − 90°)) = (sinθ, −cosθ).
+            const auto afterT2 = frameAxes(v.T1 * v.T2);
+            const double a = (theta - 90) * pi / 180;
+            expectNear(afterT2[0], {std::cos(a), std::sin(a), 0}, 1e-15);
+            // Y′ after T3 is Y′ after T2 turned about X′ by +(180° − φ), counter-clockwise from X′'s tip.
+            const auto afterT3 = frameAxes(v.T1 * v.T2 * v.T3);
+            const double b = (180 - phi) * pi / 180;
+            const Vec3 up = cross(afterT2[0], afterT2[1]); // the turn's second direction, here +Z
+            expectNear(afterT3[1], std::cos(b) * afterT2[1] + std::sin(b) * up, 1e-15);
+            // The arc drawn for the turn ends on the turned axis.
+            expectNear(arcAbout({0, 0, 0}, afterT2[0], afterT2[1], 180 - phi, 1).back(), afterT3[1], 1e-12);
+        }
+}
+
+// The products on the way, written out: T1·T2's bottom row (0, −D sinφ, −D cosφ), T1·T2·T3's (0, 0, D).
+TEST(Viewing, PartialProductsHaveTheirClosedForms)
+{
+    // θ = 30°, φ = 60°, D = 10: −D sinφ = −5√3, −D cosφ = −5.
+    const ViewingTransform v = eyeFromWorld(30, 60, 10);
+    const Mat4 a = v.T1 * v.T2, b = a * v.T3;
+    EXPECT_NEAR(a(3, 0), 0, 1e-12);
+    EXPECT_NEAR(a(3, 1), -5 * std::sqrt(3.0), 1e-12);
+    EXPECT_NEAR(a(3, 2), -5, 1e-12);
+    EXPECT_NEAR(b(3, 0), 0, 1e-12);
+    EXPECT_NEAR(b(3, 1), 0, 1e-12);
+    EXPECT_NEAR(b(3, 2), 10, 1e-12);
+    // The 3×3 part of T1·T2·T3 is T's with the first column negated (T4 undone).
+    const Mat4 T = closedForm(30, 60, 10);
+    for (int r = 0; r < 3; ++r) {
+        EXPECT_NEAR(b(r, 0), -T(r, 0), 1e-12);
+        EXPECT_NEAR(b(r, 1), T(r, 1), 1e-12);
+        EXPECT_NEAR(b(r, 2), T(r, 2), 1e-12);
+    }
+    EXPECT_EQ(viewT12Symbolic().size(), 16u);
+    EXPECT_EQ(viewT123Symbolic().size(), 16u);
+    EXPECT_EQ(viewT12Symbolic()[13], "\u2212D sin\u03c6");
+    EXPECT_EQ(viewT123Symbolic()[14], "D");
+}
+
+// Fig 2.14 with the thesis's L = 320, M = 240: right is X = L + PCF·xs, Y = M − ys; the printed
+// xs = PCF[xs + L], ys = −[ys + M] sends the centre above the screen.
+TEST(Viewing, PixelsOfFigure214)
+{
+    const Mat3 P = pixelsFromScreen(320, 240, 1);
+    const Vec2 centre = apply(Vec2{0, 0}, P), q = apply(Vec2{100, 50}, P);
+    EXPECT_DOUBLE_EQ(centre.x, 320);
+    EXPECT_DOUBLE_EQ(centre.y, 240);
+    EXPECT_DOUBLE_EQ(q.x, 420);
+    EXPECT_DOUBLE_EQ(q.y, 190);
+    // PCF = 2 doubles x about the centre only: (100, 50) → (520, 190).
+    const Vec2 w = apply(Vec2{100, 50}, pixelsFromScreen(320, 240, 2));
+    EXPECT_DOUBLE_EQ(w.x, 520);
+    EXPECT_DOUBLE_EQ(w.y, 190);
+    const Vec2 printed = printedPixels({0, 0}, 320, 240, 1), printed2 = printedPixels({100, 50}, 320, 240, 2);
+    EXPECT_DOUBLE_EQ(printed.x, 320);
+    EXPECT_DOUBLE_EQ(printed.y, -240);
+    EXPECT_DOUBLE_EQ(printed2.x, 840);
+    EXPECT_DOUBLE_EQ(printed2.y, -290);
+    EXPECT_EQ(pixelsFromScreenSymbolic(), (Symbolic{"PCF", "0", "0", "0", "\u22121", "0", "L", "M", "1"}));
 }
 
 TEST(Viewing, EyeOnTheXAxisWorkedByHand)

@@ -59,6 +59,26 @@ Symbolic viewTSymbolic()
     });
 }
 
+Symbolic viewT12Symbolic()
+{
+    return byRows({
+        {"sin\u03b8", "cos\u03b8", "0", "0"},
+        {kMinus + "cos\u03b8", "sin\u03b8", "0", "0"},
+        {"0", "0", "1", "0"},
+        {"0", kMinus + "D sin\u03c6", kMinus + "D cos\u03c6", "1"},
+    });
+}
+
+Symbolic viewT123Symbolic()
+{
+    return byRows({
+        {"sin\u03b8", kMinus + "cos\u03b8 cos\u03c6", kMinus + "cos\u03b8 sin\u03c6", "0"},
+        {kMinus + "cos\u03b8", kMinus + "sin\u03b8 cos\u03c6", kMinus + "sin\u03b8 sin\u03c6", "0"},
+        {"0", "sin\u03c6", kMinus + "cos\u03c6", "0"},
+        {"0", "0", "D", "1"},
+    });
+}
+
 EyeFrame eyeFrame(const ViewingTransform& v)
 {
     // T1 moves the eye to the origin, so the eye is minus T1's translation; T's 3×3 part has
@@ -98,6 +118,27 @@ std::vector<Vec2> projectSegments(const std::vector<Vec3>& e, double d, double n
 Vec2 parallelProject(Vec3 e, double k) { return {k * e.x, k * e.y}; }
 
 Vec2 pixelFromUnitScreen(Vec2 q, double L, double M) { return {L + L * q.x, M - L * q.y}; }
+
+Mat3 pixelsFromScreen(double L, double M, double pcf) { return Mat3{{pcf, 0, 0, 0, -1, 0, L, M, 1}}; }
+
+Symbolic pixelsFromScreenSymbolic()
+{
+    return byRows({{"PCF", "0", "0"}, {"0", kMinus + "1", "0"}, {"L", "M", "1"}});
+}
+
+Vec2 printedPixels(Vec2 s, double L, double M, double pcf) { return {pcf * (s.x + L), -(s.y + M)}; }
+
+std::vector<Vec3> arcAbout(Vec3 centre, Vec3 axis, Vec3 start, double degrees, double radius, int n)
+{
+    // Rodrigues's turn of a vector across the axis: start·cos α + (axis × start)·sin α.
+    const Vec3 across = cross(axis, start);
+    std::vector<Vec3> out;
+    for (int i = 0; i <= n; ++i) {
+        const double a = degrees * i / n;
+        out.push_back(centre + radius * (cosDeg(a) * start + sinDeg(a) * across));
+    }
+    return out;
+}
 
 std::optional<Vec2> project(Vec3 e, double d)
 {

@@ -14,8 +14,9 @@ namespace cg {
 
 struct ViewingTransform {
     Mat4 T1; // origin to the eye: translate(−D sinφ cosθ, −D sinφ sinθ, −D cosφ)
-    Mat4 T2; // L04's Rz(90° − θ): turns points by 90° − θ, so the axes by θ − 90°
-    Mat4 T3; // L04's Rx(φ − 180°): turns points by φ − 180°, so the axes by 180° − φ
+    // T2 and T3 turn the axes in opposite senses (L05: the axes turn by minus the points' angle).
+    Mat4 T2; // L04's Rz(90° − θ): turns points by +(90° − θ), so the axes by θ − 90° (clockwise for θ < 90°)
+    Mat4 T3; // L04's Rx(φ − 180°): turns points by φ − 180°, so the axes by +(180° − φ)
     Mat4 T4; // x to the viewer's right: diag(−1, 1, 1, 1)
     Mat4 T;  // eyeFromWorld = T1·T2·T3·T4, bottom row (0, 0, D, 1)
 };
@@ -27,6 +28,14 @@ Symbolic viewT2Symbolic();
 Symbolic viewT3Symbolic();
 Symbolic viewT4Symbolic();
 Symbolic viewTSymbolic();
+// The products on the way: T1·T2 (bottom row 0, −D sinφ, −D cosφ) and T1·T2·T3 (bottom row 0, 0, D).
+Symbolic viewT12Symbolic();
+Symbolic viewT123Symbolic();
+
+// The points of an arc about the line through `centre` along the unit `axis`: `start` (a unit
+// vector across the axis) turned by 0…`degrees` counter-clockwise seen from the axis's tip,
+// `radius` out; n + 1 points. The θ and φ of the eye, and the turn of T2 and T3.
+std::vector<Vec3> arcAbout(Vec3 centre, Vec3 axis, Vec3 start, double degrees, double radius, int n = 32);
 
 // The eye's position in world coordinates, and its axes Xe, Ye, Ze as world directions.
 struct EyeFrame {
@@ -57,6 +66,16 @@ Vec2 parallelProject(Vec3 eye, double k);
 
 // A point of the unit screen (±1 across) to pixels of a screen 2L wide, centre (L, M), y down.
 Vec2 pixelFromUnitScreen(Vec2 q, double L, double M);
+
+// §2.2.3.3, fig 2.14: a screen point counted in dots from the screen's centre, (xs, ys) with y
+// up, to the pixel (X, Y) = (L + PCF·xs, M − ys) of a screen with its centre at (L, M) and y
+// down: [xs ys 1]·[[PCF, 0, 0], [0, −1, 0], [L, M, 1]]. PCF corrects x for dots that are not
+// square (L03's SCF).
+Mat3 pixelsFromScreen(double L, double M, double pcf);
+Symbolic pixelsFromScreenSymbolic();
+// What fig 2.14 prints instead, xs = PCF·[xs + L], ys = −[ys + M]: the centre goes to (PCF·L, −M),
+// above the screen's top edge.
+Vec2 printedPixels(Vec2 s, double L, double M, double pcf);
 
 // §2.2.4: eye-space depth Ze in [K1, K2] to the normalised depth Z' = α − β/Ze, with
 // α = K2/(K2 − K1) and β = K1·K2/(K2 − K1): 0 at K1, 1 at K2, a function of 1/Ze.
