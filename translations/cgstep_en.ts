@@ -721,8 +721,8 @@
 <context>
     <name>cgstep::SpaceView</name>
     <message>
-        <source>camera: θ %1°  φ %2°</source>
-        <extracomment>The world view&apos;s own camera, which the user orbits: not the lesson&apos;s eye.</extracomment>
+        <source>view turned %1°, tilted %2°</source>
+        <extracomment>The world view&apos;s own camera, which the user orbits with the mouse: turned about the vertical, tilted from straight down. Not the lesson&apos;s eye; no θ or φ here.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>

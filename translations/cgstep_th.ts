@@ -720,9 +720,9 @@
 <context>
     <name>cgstep::SpaceView</name>
     <message>
-        <source>camera: θ %1°  φ %2°</source>
-        <extracomment>The world view&apos;s own camera, which the user orbits: not the lesson&apos;s eye.</extracomment>
-        <translation>กล้อง: θ %1°  φ %2°</translation>
+        <source>view turned %1°, tilted %2°</source>
+        <extracomment>The world view&apos;s own camera, which the user orbits with the mouse: turned about the vertical, tilted from straight down. Not the lesson&apos;s eye; no θ or φ here.</extracomment>
+        <translation>มุมมองของภาพสามมิติ หมุน %1° เอียง %2°</translation>
     </message>
 </context>
 <context>

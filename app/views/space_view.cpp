@@ -157,8 +157,9 @@ void SpaceView::paintEvent(QPaintEvent*)
     const QRectF legendBox(QPointF(kMargin * 0.6, kMargin * 0.6), legendSize(entries, font(), legendWidth_));
     if (!entries.isEmpty()) labels.block(legendBox);
     // Where the camera is, for a teacher who wants the same view again.
-    //: The world view's own camera, which the user orbits: not the lesson's eye.
-    const QString where = tr("camera: \u03b8 %1\u00b0  \u03c6 %2\u00b0").arg(formatNumber(std::round(theta_)), formatNumber(std::round(phi_)));
+    // Words, not θ and φ, so that they cannot be taken for the lesson's eye (L06's θ and φ).
+    //: The world view's own camera, which the user orbits with the mouse: turned about the vertical, tilted from straight down. Not the lesson's eye; no θ or φ here.
+    const QString where = tr("view turned %1\u00b0, tilted %2\u00b0").arg(formatNumber(std::round(theta_)), formatNumber(std::round(phi_)));
     const QFontMetricsF fm(font());
     const QRectF whereBox(width() - fm.horizontalAdvance(where) - 12, height() - fm.height() - 8, fm.horizontalAdvance(where) + 4, fm.height());
     p.setPen(QColor(0x70, 0x70, 0x70));
