@@ -263,6 +263,51 @@ TEST(L06, ChecksOfTHold)
     EXPECT_EQ(outcomeOf(*t4, "printed_bottom_row"), "misses_D");
 }
 
+// Fig 2.14's preset: d = 6 over S = 3.2 is the thesis's d = 600 dots; each vertex's pixel is
+// (320 + PCF·600·Xe/Ze, 240 − 600·Ye/Ze) from its eye coordinates, the origin the centre.
+TEST(L06, PixelsOfTheFigure214Preset)
+{
+    const LessonProgram* l = findLessonProgram("L06");
+    ASSERT_NE(l, nullptr);
+    const auto preset = l->preset("fig2_14");
+    ASSERT_TRUE(preset);
+    Params p = preset->values;
+    p["PCF"] = 2;
+    const auto steps = runLesson("L06", p);
+    const Step* px = findStep(steps, "pixels");
+    ASSERT_NE(px, nullptr);
+    const ScalarRecord* dots = findRecord<ScalarRecord>(*px, "d_dots");
+    ASSERT_NE(dots, nullptr);
+    EXPECT_NEAR(dots->value, 600, 1e-12);
+    EXPECT_EQ(outcomeOf(*px, "printed_pixels"), "off_screen");
+    const PointsRecord* eye = pointsOf(*findStep(steps, "eye_coords"), "eye");
+    const PointsRecord* pixels = pointsOf(*px, "vertex_pixels");
+    ASSERT_TRUE(eye && pixels);
+    ASSERT_EQ(pixels->points.size(), 18u);
+    EXPECT_NEAR(pixels->points[0]->x, 320, 1e-9);
+    EXPECT_NEAR(pixels->points[0]->y, 240, 1e-9);
+    for (std::size_t i = 0; i < 18; ++i) {
+        const Vec3 e = *eye->points[i];
+        ASSERT_TRUE(pixels->points[i]) << i;
+        EXPECT_NEAR(pixels->points[i]->x, 320 + 2 * 600 * e.x / e.z, 1e-9) << i;
+        EXPECT_NEAR(pixels->points[i]->y, 240 - 600 * e.y / e.z, 1e-9) << i;
+    }
+}
+
+// Every matrix on T1…T4 has its symbolic form, the products included.
+TEST(L06, EveryMatrixHasItsSymbolicForm)
+{
+    const auto steps = runLesson("L06", {});
+    int matrices = 0;
+    for (const char* kind : {"t1", "t2", "t3", "t4", "pixels"})
+        for (const Record& r : findStep(steps, kind)->records)
+            if (const auto* m = std::get_if<MatrixRecord>(&r)) {
+                ++matrices;
+                EXPECT_EQ(m->symbolic.size(), m->values.size()) << kind << " " << m->name;
+            }
+    EXPECT_EQ(matrices, 9); // T1; T1, T2, T1·T2; T3, T1·T2·T3; T4, T; Ts
+}
+
 TEST(L07, DepthEndsAndCrowding)
 {
     const auto steps = runLesson("L07", {{"K1", 1}, {"K2", 10}});
