@@ -117,8 +117,6 @@ std::vector<Vec2> projectSegments(const std::vector<Vec3>& e, double d, double n
 
 Vec2 parallelProject(Vec3 e, double k) { return {k * e.x, k * e.y}; }
 
-Vec2 pixelFromUnitScreen(Vec2 q, double L, double M) { return {L + L * q.x, M - L * q.y}; }
-
 Mat3 pixelsFromScreen(double L, double M, double pcf) { return Mat3{{pcf, 0, 0, 0, -1, 0, L, M, 1}}; }
 
 Symbolic pixelsFromScreenSymbolic()

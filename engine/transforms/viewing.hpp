@@ -64,9 +64,6 @@ std::vector<Vec2> projectSegments(const std::vector<Vec3>& eyePairs, double d, d
 // The parallel projection that perspective tends to as D and d grow together: (k·Xe, k·Ye).
 Vec2 parallelProject(Vec3 eye, double k);
 
-// A point of the unit screen (±1 across) to pixels of a screen 2L wide, centre (L, M), y down.
-Vec2 pixelFromUnitScreen(Vec2 q, double L, double M);
-
 // §2.2.3.3, fig 2.14: a screen point counted in dots from the screen's centre, (xs, ys) with y
 // up, to the pixel (X, Y) = (L + PCF·xs, M − ys) of a screen with its centre at (L, M) and y
 // down: [xs ys 1]·[[PCF, 0, 0], [0, −1, 0], [L, M, 1]]. PCF corrects x for dots that are not
