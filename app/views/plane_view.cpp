@@ -338,6 +338,25 @@ QRectF PlaneView::chooseLegendCorner(const QSizeF& size) const
 void PlaneView::paintEvent(QPaintEvent*)
 {
     QPainter p(this);
+    paintOn(p);
+    if (!painted_) {
+        painted_ = true;
+        emit firstFramePainted();
+    }
+}
+
+void PlaneView::drawVector(QPainter* painter)
+{
+    painter->save();
+    painter->setFont(font());
+    painter->setPen(palette().color(QPalette::WindowText));
+    painter->setBrush(Qt::NoBrush);
+    paintOn(*painter);
+    painter->restore();
+}
+
+void PlaneView::paintOn(QPainter& p)
+{
     p.fillRect(rect(), Qt::white);
     p.setRenderHint(QPainter::Antialiasing);
     LabelLayout labels(QRectF(rect()).adjusted(2, 2, -2, -2));
@@ -366,10 +385,6 @@ void PlaneView::paintEvent(QPaintEvent*)
     if (!legendRect_.isNull()) drawLegend(p, font(), entries, legendRect_.topLeft(), &labels, legendWidth_);
     texts_ = labels.boxes();
     drawCursorReadout(p);
-    if (!painted_) {
-        painted_ = true;
-        emit firstFramePainted();
-    }
 }
 
 void PlaneView::drawGrid(QPainter& p, LabelLayout& labels)

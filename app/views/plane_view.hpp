@@ -28,6 +28,9 @@ public:
     void setStep(const cg::Step* step, const LabelFor& label) override;
     void resetView() override { fit(); }
     QList<TextBox> textBoxes() const override { return texts_; }
+    // Painted straight into `painter` (a PDF page's): QWidget::render into a PDF loses what is
+    // drawn after a picture's clip is restored (the legend, the grid's numbers, ±S).
+    void drawVector(QPainter* painter) override;
 
     // The scene's draggable points; shown on steps that allow dragging.
     void setHandles(std::vector<cg::Handle> handles);
@@ -53,6 +56,7 @@ signals:
 
 protected:
     void paintEvent(QPaintEvent*) override;
+    void paintOn(QPainter& p);
     void resizeEvent(QResizeEvent*) override;
     void wheelEvent(QWheelEvent*) override;
     void mousePressEvent(QMouseEvent*) override;
