@@ -202,12 +202,20 @@ QByteArray thaiForPrivateUse(int code)
     return QByteArray::number(static_cast<int>(kThai[code - 0xF700]), 16).toUpper().rightJustified(4, '0');
 }
 
-bool restoreThaiMarks(const QString& path)
+bool restoreThaiMarksInFile(const QString& path)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadWrite)) return false;
-    QByteArray pdf = f.readAll();
-    bool changed = false;
+    const QByteArray before = f.readAll();
+    const QByteArray pdf = restoreThaiMarks(before);
+    if (pdf == before) return true;
+    return f.seek(0) && f.write(pdf) == pdf.size();
+}
+
+} // namespace
+
+QByteArray restoreThaiMarks(QByteArray pdf)
+{
     for (qsizetype at = 0; (at = pdf.indexOf("begincmap", at)) >= 0;) {
         const qsizetype end = pdf.indexOf("endcmap", at);
         if (end < 0) break;
@@ -217,15 +225,11 @@ bool restoreThaiMarks(const QString& path)
             const QByteArray thai = thaiForPrivateUse(pdf.mid(i + 1, 4).toInt(&ok, 16));
             if (!ok || thai.isEmpty()) continue;
             pdf.replace(i + 1, 4, thai);
-            changed = true;
         }
         at = end;
     }
-    if (!changed) return true;
-    return f.seek(0) && f.write(pdf) == pdf.size();
+    return pdf;
 }
-
-} // namespace
 
 int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, const HandoutOptions& options,
                  QString* error)
@@ -244,6 +248,9 @@ int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, 
     ExportOptions look;
     look.lang = options.lang;
     look.size = options.window;
+    // The document's title is written when painting begins, so it is set before.
+    if (lessons.size() == 1)
+        writer.setTitle(QStringLiteral("%1 · %2").arg(lessons.front()->id, lessons.front()->title(options.lang)));
     int pages = 0;
     // Paper is white: the panels' window grey is left off the page.
     const QPalette screen = window.palette();
@@ -259,7 +266,6 @@ int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, 
         }
         for (const Lesson* lesson : lessons) {
             WindowForExport dressed(window, *lesson, look);
-            if (lessons.size() == 1) writer.setTitle(QStringLiteral("%1 · %2").arg(lesson->id, lesson->title(options.lang)));
             titlePage(out, *lesson, *window.session(), options.lang);
             for (int i = 0; i < window.session()->stepCount(); ++i) {
                 dressed.showStep(i); // laid out as the screenshot would be
@@ -269,7 +275,7 @@ int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, 
         pages = out.count();
     }
     window.setPalette(screen);
-    if (!restoreThaiMarks(options.file)) {
+    if (!restoreThaiMarksInFile(options.file)) {
         *error = QCoreApplication::translate("Export", "cannot write %1").arg(options.file);
         return -1;
     }

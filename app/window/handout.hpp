@@ -6,6 +6,7 @@
 
 #include "session/lesson_catalog.hpp"
 
+#include <QByteArray>
 #include <QSize>
 #include <QString>
 
@@ -25,5 +26,11 @@ struct HandoutOptions {
 // *error set. The window's lesson, step, language and size are put back afterwards.
 int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, const HandoutOptions& options,
                  QString* error);
+
+// Thai fonts of the Tlwg family (Waree, Loma) reach a lowered or shifted tone mark through the
+// Private Use Area (U+F700…U+F71A); each such entry of the PDF's uncompressed ToUnicode maps
+// (between "begincmap" and "endcmap") is given its Thai character back, at the same length, so
+// the file's offsets stay right: "<F70B>" becomes "<0E49>" (◌้). Bytes outside the maps stay.
+QByteArray restoreThaiMarks(QByteArray pdf);
 
 } // namespace cgstep
