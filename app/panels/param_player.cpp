@@ -4,6 +4,7 @@
 
 #include <QCoreApplication>
 #include <QEvent>
+#include <QKeyEvent>
 
 #include <cmath>
 
@@ -33,6 +34,7 @@ void ParamPlayer::play(const QString& name, const cg::ParamSpec& spec)
     if (spec.kind == cg::ParamKind::Choice || !(spec.max > spec.min) || !(spec.step > 0)) return;
     name_ = name;
     spec_ = spec;
+    swallowKey_ = 0;
     if (!timer_.isActive()) {
         QCoreApplication::instance()->installEventFilter(this);
         timer_.start();
@@ -44,7 +46,7 @@ void ParamPlayer::stop()
 {
     if (!timer_.isActive()) return;
     timer_.stop();
-    QCoreApplication::instance()->removeEventFilter(this);
+    if (!swallowKey_) QCoreApplication::instance()->removeEventFilter(this);
     emit playingChanged(false);
 }
 
@@ -56,14 +58,39 @@ void ParamPlayer::frame()
 bool ParamPlayer::eventFilter(QObject* watched, QEvent* event)
 {
     switch (event->type()) {
+    // A key that is a shortcut (Right: the next step) is offered as ShortcutOverride before it is
+    // a KeyPress: accepted here, it is no shortcut, and its press and release are swallowed.
+    case QEvent::ShortcutOverride:
     case QEvent::KeyPress:
+    case QEvent::KeyRelease: {
+        const int key = static_cast<QKeyEvent*>(event)->key();
+        if (event->type() != QEvent::KeyRelease && playing()) {
+            swallowKey_ = key;
+            stop();
+        } else if (key != swallowKey_) {
+            // Another key: the one that stopped the sweep was let go elsewhere.
+            forgetKey();
+            return QObject::eventFilter(watched, event);
+        } else if (event->type() == QEvent::KeyRelease && !static_cast<QKeyEvent*>(event)->isAutoRepeat()) {
+            forgetKey();
+        }
+        event->accept();
+        return true;
+    }
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonDblClick:
+        if (!playing()) return QObject::eventFilter(watched, event);
         stop();
-        return true; // the click or key that stops the sweep does nothing else
+        return true; // the click that stops the sweep does nothing else
     default:
         return QObject::eventFilter(watched, event);
     }
+}
+
+void ParamPlayer::forgetKey()
+{
+    swallowKey_ = 0;
+    if (!playing()) QCoreApplication::instance()->removeEventFilter(this);
 }
 
 } // namespace cgstep

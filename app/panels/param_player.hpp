@@ -36,11 +36,14 @@ protected:
 
 private:
     void frame();
+    void forgetKey(); // the key that stopped the sweep is let go: the filter goes
+
 
     LessonSession* session_;
     QTimer timer_;
     QString name_;
     cg::ParamSpec spec_;
+    int swallowKey_ = 0; // the key that stopped the sweep, swallowed until it is let go
 };
 
 } // namespace cgstep
