@@ -11,6 +11,32 @@
         <source>cannot write %1</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>Handout</name>
+    <message>
+        <source>page %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The thesis: %1</source>
+        <extracomment>The handout&apos;s title page: the thesis&apos;s sections this lesson covers.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988</source>
+        <extracomment>The thesis the lessons follow: its Thai title and where it was written.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <extracomment>The handout&apos;s title page: the heading over the list of the lesson&apos;s steps.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>Lab</name>
@@ -688,6 +714,23 @@
         <source>&amp;Lab: speed against accuracy…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Export &amp;handout (PDF)…</source>
+        <extracomment>File menu: the lesson as a PDF to print, a page per step.</extracomment>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export the handout of %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Handout written: %1 pages, in %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
@@ -708,6 +751,11 @@
     </message>
     <message>
         <source>Figure:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play: sweep this value (a click or a key stops it)</source>
+        <extracomment>The play button beside a parameter&apos;s slider.</extracomment>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -11,6 +11,32 @@
         <source>cannot write %1</source>
         <translation>เขียนไฟล์ %1 ไม่ได้</translation>
     </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>เขียนไฟล์ %1 ไม่ได้: %2</translation>
+    </message>
+</context>
+<context>
+    <name>Handout</name>
+    <message>
+        <source>page %1</source>
+        <translation>หน้า %1</translation>
+    </message>
+    <message>
+        <source>The thesis: %1</source>
+        <extracomment>The handout&apos;s title page: the thesis&apos;s sections this lesson covers.</extracomment>
+        <translation>หัวข้อในวิทยานิพนธ์: %1</translation>
+    </message>
+    <message>
+        <source>Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988</source>
+        <extracomment>The thesis the lessons follow: its Thai title and where it was written.</extracomment>
+        <translation>วิทยานิพนธ์เรื่อง “คอมพิวเตอร์กราฟิก” สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง พ.ศ. 2531</translation>
+    </message>
+    <message>
+        <source>Steps</source>
+        <extracomment>The handout&apos;s title page: the heading over the list of the lesson&apos;s steps.</extracomment>
+        <translation>ขั้นตอน</translation>
+    </message>
 </context>
 <context>
     <name>Lab</name>
@@ -687,6 +713,23 @@
         <source>&amp;Lab: speed against accuracy…</source>
         <translation>ห้องทดลอง: ความเร็วเทียบกับความแม่นยำ… (&amp;L)</translation>
     </message>
+    <message>
+        <source>Export &amp;handout (PDF)…</source>
+        <extracomment>File menu: the lesson as a PDF to print, a page per step.</extracomment>
+        <translation>ส่งออกเอกสารประกอบการเรียน (PDF)… (&amp;H)</translation>
+    </message>
+    <message>
+        <source>Export the handout of %1</source>
+        <translation>ส่งออกเอกสารประกอบการเรียนของ %1</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>ไฟล์ PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Handout written: %1 pages, in %2.</source>
+        <translation>บันทึกเอกสารประกอบการเรียน %1 หน้าไว้ที่ %2 แล้ว</translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MatrixPanel</name>
@@ -708,6 +751,11 @@
     <message>
         <source>Figure:</source>
         <translation>รูป:</translation>
+    </message>
+    <message>
+        <source>Play: sweep this value (a click or a key stops it)</source>
+        <extracomment>The play button beside a parameter&apos;s slider.</extracomment>
+        <translation>เล่น: เปลี่ยนค่านี้ไปเรื่อย ๆ ให้เห็นภาพเคลื่อนไหว (คลิกหรือกดแป้นใดก็ได้เพื่อหยุด)</translation>
     </message>
 </context>
 <context>
