@@ -66,7 +66,7 @@ cgstep_qt_tests(app_tests main_window_test.cpp interaction_test.cpp lab_window_t
 target_link_libraries(app_tests PRIVATE QCustomPlotQt6::QCustomPlotQt6)
 cgstep_qt_tests(layout_tests layout_test.cpp)
 cgstep_qt_tests(views_tests views_test.cpp)
-cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp frame_test.cpp)
+cgstep_qt_tests(cli_tests cli_test.cpp export_test.cpp frame_test.cpp animation_test.cpp handout_test.cpp)
 add_dependencies(cli_tests cgstep)
 # The window driven by seeded random actions; a hang is ended by the test's watchdog, else here.
 cgstep_qt_tests(soak_tests soak/soak_test.cpp soak/soak_fixture.cpp soak/soak_actions.cpp
