@@ -4,6 +4,7 @@
 
 #include "panels/matrix_panel.hpp"
 #include "panels/param_panel.hpp"
+#include "panels/param_player.hpp"
 #include "panels/step_bar.hpp"
 #include "panels/text_panel.hpp"
 #include "session/language.hpp"
@@ -22,7 +23,11 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolButton>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
 
 namespace cgstep {
 
@@ -282,6 +287,120 @@ TEST(WindowSettings, ThePresentationLayoutIsRemembered)
     QSettings settings(path, QSettings::IniFormat);
     MainWindow again(&catalog(), &settings);
     EXPECT_TRUE(again.presentation());
+}
+
+// The play button's sweep: a stride of whole slider steps, about a hundred frames over the range,
+// from the top round to the bottom.
+TEST(ParamPlayer, NextStepsByWholeSliderStepsAndWraps)
+{
+    const cg::ParamSpec theta{"theta", cg::ParamKind::Angle, -360, 360, 35, 5}; // 144 steps: a stride of 1
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(theta, 35), 40);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(theta, 355), 360);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(theta, 360), -360);
+    const cg::ParamSpec columns{"columns", cg::ParamKind::Integer, 4, 640, 64, 1}; // 636 steps: 6 at a time
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(columns, 64), 70);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(columns, 638), 640); // the top itself is shown
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(columns, 640), 4);
+    const cg::ParamSpec d{"d", cg::ParamKind::Real, 0.1, 50, 6, 0.1}; // 499 steps: 5 at a time
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(d, 0.1), 0.6);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(d, 6), 6.5);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(d, 6.03), 6.5); // a typed value goes back onto the slider's steps
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(d, 49.8), 50);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(d, 50), 0.1);
+    const cg::ParamSpec count{"count", cg::ParamKind::Integer, 1, 60, 15, 1}; // fewer than 100 steps: one at a time
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(count, 15), 16);
+    EXPECT_DOUBLE_EQ(ParamPlayer::next(count, 60), 1);
+}
+
+TEST(ParamPlayer, ASweepOfThetaVisitsEverySliderStepOnceARound)
+{
+    const cg::ParamSpec theta{"theta", cg::ParamKind::Angle, -360, 360, 35, 5};
+    double v = -360;
+    int frames = 0;
+    std::set<long> seen;
+    do {
+        const double k = v / theta.step;
+        EXPECT_DOUBLE_EQ(k, std::round(k)) << v; // a value the slider can hold
+        EXPECT_GE(v, theta.min);
+        EXPECT_LE(v, theta.max);
+        seen.insert(std::lround(k));
+        v = ParamPlayer::next(theta, v);
+        ASSERT_LT(++frames, 1000);
+    } while (v != -360);
+    EXPECT_EQ(frames, 720 / 5 + 1); // −360, −355, …, 360
+    EXPECT_EQ(seen.size(), 145u);
+}
+
+// ▶ beside θ sweeps it on the step that is shown; the key that stops it does nothing else.
+TEST_F(WindowFixture, PlayButtonSweepsAndAKeyStopsItWithoutMovingTheStep)
+{
+    go(QStringLiteral("L06"), QStringLiteral("t2"));
+    LessonSession* s = window->session();
+    const int step = s->stepIndex();
+    const double before = s->param(QStringLiteral("theta"));
+    QToolButton* play = window->paramPanel()->playButton(QStringLiteral("theta"));
+    ASSERT_NE(play, nullptr);
+    EXPECT_FALSE(play->isChecked());
+    window->activateWindow();
+    QTest::mouseClick(play, Qt::LeftButton);
+    EXPECT_TRUE(window->paramPanel()->player()->playing());
+    EXPECT_TRUE(play->isChecked());
+    // 25 frames a second: a third of a second is several frames.
+    QTest::qWait(330);
+    const double during = s->param(QStringLiteral("theta"));
+    EXPECT_GE(during, before + 2 * 5) << during;
+    EXPECT_DOUBLE_EQ(std::fmod(during - before, 5), 0) << during;
+    EXPECT_EQ(s->stepIndex(), step);
+    EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("t2"));
+
+    QTest::keyClick(window.get(), Qt::Key_Right);
+    EXPECT_FALSE(window->paramPanel()->player()->playing());
+    EXPECT_FALSE(play->isChecked());
+    EXPECT_EQ(s->stepIndex(), step); // Right did not go to the next step
+    const double stopped = s->param(QStringLiteral("theta"));
+    QTest::qWait(200);
+    EXPECT_EQ(s->param(QStringLiteral("theta")), stopped);
+    // The next key is a key again.
+    QTest::keyClick(window.get(), Qt::Key_Right);
+    EXPECT_EQ(s->stepIndex(), step + 1);
+}
+
+TEST_F(WindowFixture, AClickStopsTheSweepAndDoesNothingElse)
+{
+    go(QStringLiteral("L06"), QStringLiteral("t2"));
+    LessonSession* s = window->session();
+    const int step = s->stepIndex();
+    QToolButton* play = window->paramPanel()->playButton(QStringLiteral("phi"));
+    ASSERT_NE(play, nullptr);
+    QTest::mouseClick(play, Qt::LeftButton);
+    ASSERT_TRUE(window->paramPanel()->player()->playing());
+    QTest::qWait(200);
+    auto* next = window->stepBar()->findChild<QToolButton*>(QStringLiteral("nextStep"));
+    ASSERT_NE(next, nullptr);
+    QTest::mouseClick(next, Qt::LeftButton);
+    EXPECT_FALSE(window->paramPanel()->player()->playing());
+    EXPECT_EQ(s->stepIndex(), step); // the click stopped the sweep, it did not go on a step
+    EXPECT_FALSE(play->isChecked());
+    // A click on ■ itself stops it too.
+    QTest::mouseClick(play, Qt::LeftButton);
+    ASSERT_TRUE(window->paramPanel()->player()->playing());
+    QTest::mouseClick(play, Qt::LeftButton);
+    EXPECT_FALSE(window->paramPanel()->player()->playing());
+    EXPECT_FALSE(play->isChecked());
+}
+
+TEST_F(WindowFixture, EveryNumberHasAPlayButtonAndAChoiceHasNone)
+{
+    go(QStringLiteral("L03"), QStringLiteral("1"));
+    ParamPanel* panel = window->paramPanel();
+    EXPECT_EQ(panel->playButton(QStringLiteral("display")), nullptr);
+    go(QStringLiteral("L06"), QStringLiteral("t2"));
+    for (const QString& name : {QStringLiteral("theta"), QStringLiteral("phi"), QStringLiteral("D")}) {
+        QToolButton* b = panel->playButton(name);
+        ASSERT_NE(b, nullptr) << name.toStdString();
+        EXPECT_TRUE(b->isVisible()) << name.toStdString();
+        EXPECT_FALSE(b->toolTip().isEmpty());
+    }
 }
 
 } // namespace cgstep
