@@ -25,17 +25,17 @@
     <message>
         <source>The thesis: %1</source>
         <extracomment>The handout&apos;s title page: the thesis&apos;s sections this lesson covers.</extracomment>
-        <translation>ตามวิทยานิพนธ์: %1</translation>
+        <translation>หัวข้อในวิทยานิพนธ์: %1</translation>
     </message>
     <message>
         <source>Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988</source>
         <extracomment>The thesis the lessons follow: its Thai title and where it was written.</extracomment>
-        <translation>คอมพิวเตอร์กราฟิก สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง พ.ศ. 2531</translation>
+        <translation>วิทยานิพนธ์เรื่อง “คอมพิวเตอร์กราฟิก” สถาบันเทคโนโลยีพระจอมเกล้าเจ้าคุณทหารลาดกระบัง พ.ศ. 2531</translation>
     </message>
     <message>
         <source>Steps</source>
         <extracomment>The handout&apos;s title page: the heading over the list of the lesson&apos;s steps.</extracomment>
-        <translation>ขั้นตอนของบทเรียน</translation>
+        <translation>ขั้นตอน</translation>
     </message>
 </context>
 <context>
@@ -832,7 +832,7 @@
     <message>
         <source>Export &amp;handout (PDF)…</source>
         <extracomment>File menu: the lesson as a PDF to print, a page per step.</extracomment>
-        <translation>ส่งออกเอกสารประกอบการสอน (PDF)… (&amp;H)</translation>
+        <translation>ส่งออกเอกสารประกอบการเรียน (PDF)… (&amp;H)</translation>
     </message>
     <message>
         <source>&amp;Practice: predict, then reveal</source>
@@ -846,7 +846,7 @@
     </message>
     <message>
         <source>Export the handout of %1</source>
-        <translation>ส่งออกเอกสารประกอบการสอนของ %1</translation>
+        <translation>ส่งออกเอกสารประกอบการเรียนของ %1</translation>
     </message>
     <message>
         <source>PDF files (*.pdf)</source>
@@ -854,7 +854,7 @@
     </message>
     <message>
         <source>Handout written: %1 pages, in %2.</source>
-        <translation>เขียนเอกสารประกอบการสอนแล้ว %1 หน้า ที่ %2</translation>
+        <translation>บันทึกเอกสารประกอบการเรียน %1 หน้าไว้ที่ %2 แล้ว</translation>
     </message>
 </context>
 <context>
@@ -881,7 +881,7 @@
     <message>
         <source>Play: sweep this value (a click or a key stops it)</source>
         <extracomment>The play button beside a parameter&apos;s slider.</extracomment>
-        <translation>เล่น: เปลี่ยนค่านี้ไปเรื่อย ๆ (คลิกหรือกดแป้นใดก็ได้เพื่อหยุด)</translation>
+        <translation>เล่น: เปลี่ยนค่านี้ไปเรื่อย ๆ ให้เห็นภาพเคลื่อนไหว (คลิกหรือกดแป้นใดก็ได้เพื่อหยุด)</translation>
     </message>
 </context>
 <context>
