@@ -233,7 +233,7 @@ int runFrame(const Options& o, const QStringList& args, const FrameOptions& f)
     }
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
-    const auto params = settingsOf(o, *lesson, cg::sceneView(*scene), &error);
+    const auto params = settingsOf(o, *lesson, lesson->program->sceneParams(*scene), &error);
     if (!params) return fail(error);
     const QImage image =
         frameImage(lesson->program->frame(*params, *scene, method.toStdString(), size.width(), size.height()));
@@ -272,7 +272,7 @@ int runTrace(const Options& o, const QStringList& args)
     if (!lesson) return fail(error);
     const auto scene = sceneOption(o, *lesson, &error);
     if (!scene) return fail(error);
-    const auto params = settingsOf(o, *lesson, cg::sceneView(*scene), &error);
+    const auto params = settingsOf(o, *lesson, lesson->program->sceneParams(*scene), &error);
     if (!params) return fail(error);
     LessonSession session;
     session.open(lesson, *params, *scene);
@@ -305,7 +305,7 @@ int runExport(QApplication& app, const Options& o, const QStringList& args, cons
     if (lessons->size() == 1) {
         // Only what is given: the lesson opens at its defaults, and each change runs it again.
         if (o.parser.isSet(o.scene) && !(scene = sceneOption(o, *lessons->front(), &error))) return fail(error);
-        const cg::Params view = scene ? cg::sceneView(*scene) : cg::Params{};
+        const cg::Params view = scene ? lessons->front()->program->sceneParams(*scene) : cg::Params{};
         if ((o.parser.isSet(o.set) || o.parser.isSet(o.preset) || !view.empty()) &&
             !(params = settingsOf(o, *lessons->front(), view, &error)))
             return fail(error);
@@ -367,7 +367,7 @@ std::optional<WindowStart> windowStart(const Options& o, const LessonCatalog& ca
         *error = QStringLiteral("--step needs --lesson ID");
     if (!error->isEmpty()) return std::nullopt;
     if (w.lesson && o.parser.isSet(o.scene) && !(w.scene = sceneOption(o, *w.lesson, error))) return std::nullopt;
-    const cg::Params view = w.scene ? cg::sceneView(*w.scene) : cg::Params{};
+    const cg::Params view = w.scene ? w.lesson->program->sceneParams(*w.scene) : cg::Params{};
     if (w.lesson && (o.parser.isSet(o.set) || o.parser.isSet(o.preset) || !view.empty()) &&
         !(w.params = settingsOf(o, *w.lesson, view, error)))
         return std::nullopt;

@@ -22,7 +22,12 @@ void LessonSession::setLesson(const Lesson* lesson)
 void LessonSession::open(const Lesson* lesson, const cg::Params& params, const cg::Scene& scene)
 {
     remember();
-    start(lesson, lesson ? lesson->program->withDefaults(params) : cg::Params{}, lesson ? scene : cg::Scene{});
+    if (!lesson) return start(nullptr, {}, {});
+    // Parameters set over the scene's own (--set over --scene) are written into it.
+    cg::Scene s = scene;
+    const cg::Params given = lesson->program->withDefaults(params);
+    lesson->program->followParams(s, lesson->program->withDefaults(lesson->program->sceneParams(scene)), given);
+    start(lesson, given, std::move(s));
 }
 
 // The lesson being left keeps its parameters and scene for when it is opened again.
@@ -56,7 +61,9 @@ void LessonSession::setParam(const QString& name, double value)
     if (!lesson_ || lesson_->program->check(name.toStdString(), value) != cg::ParamProblem::None) return;
     auto it = params_.find(name.toStdString());
     if (it->second == value) return;
+    const cg::Params before = params_;
     it->second = value;
+    lesson_->program->followParams(scene_, before, params_);
     rerunKeepingStep();
 }
 
@@ -70,11 +77,17 @@ void LessonSession::setScene(const cg::Scene& scene)
 void LessonSession::openScene(const cg::Scene& scene)
 {
     if (!lesson_) return;
-    for (const auto& [name, v] : cg::sceneView(scene))
+    scene_ = scene;
+    takeSceneParams();
+    rerunKeepingStep();
+}
+
+// The scene's own parameters (its view, or what the parameters mirror of it) over the user's.
+void LessonSession::takeSceneParams()
+{
+    for (const auto& [name, v] : lesson_->program->sceneParams(scene_))
         if (auto it = params_.find(name); it != params_.end() && lesson_->program->check(name, v) == cg::ParamProblem::None)
             it->second = v;
-    scene_ = scene;
-    rerunKeepingStep();
 }
 
 std::vector<cg::Handle> LessonSession::handles() const
@@ -104,6 +117,7 @@ bool LessonSession::rubberBand(const cg::Rect& r)
     if (!lesson_ || !step()) return false;
     const auto next = lesson_->program->rubberBand(scene_, params_, *step(), r);
     if (!next) return false;
+    takeSceneParams();
     rerun();
     if (const int i = indexOfStep(QString::fromStdString(*next)); i >= 0) index_ = i;
     emit stepsChanged();
@@ -134,7 +148,9 @@ void LessonSession::rerunKeepingStep()
 void LessonSession::setParams(const cg::Params& params)
 {
     if (!lesson_) return;
+    const cg::Params before = params_;
     params_ = lesson_->program->withDefaults(params);
+    lesson_->program->followParams(scene_, before, params_);
     rerun();
     emit stepsChanged();
     emit stepChanged();

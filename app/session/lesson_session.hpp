@@ -63,6 +63,7 @@ signals:
 
 private:
     void remember();
+    void takeSceneParams();
     QString filledText(int index, QString StepText::*part) const;
     void start(const Lesson* lesson, cg::Params params, cg::Scene scene);
     void rerun();

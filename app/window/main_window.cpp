@@ -615,7 +615,7 @@ QString MainWindow::loadScene(const QString& path)
     const auto scene = readSceneFile(path, l->program->defaultScene(), &error);
     if (!scene) return error;
     // The scene's own view must be one the lesson's controls can show.
-    for (const auto& [name, v] : cg::sceneView(*scene))
+    for (const auto& [name, v] : l->program->sceneParams(*scene))
         if (l->program->check(name, v) != cg::ParamProblem::None)
             return tr("%1: view.%2 = %3 is out of the lesson's range")
                 .arg(QFileInfo(path).fileName(), QString::fromStdString(name), formatNumber(v));

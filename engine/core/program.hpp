@@ -83,6 +83,14 @@ public:
         return std::nullopt;
     }
 
+    // The parameters a scene starts its lesson with (sceneView: a polygon scene's view), and for a
+    // lesson whose parameters mirror part of its scene, that part (L03's first zoom window): set
+    // when a scene is opened or a rubber band changed it. Only values in range are given.
+    virtual Params sceneParams(const Scene& scene) const { return sceneView(scene); }
+    // The parameters went from `before` to `after`: a lesson whose parameters mirror part of its
+    // scene writes them in (L03: a zoom window typed in becomes the first and only zoom).
+    virtual void followParams(Scene&, const Params& /*before*/, const Params& /*after*/) const {}
+
     // A click at `at` on the canvas of `step` (one whose options are clickable): the parameters
     // to run with next, or nothing when the click means nothing there.
     virtual std::optional<Params> click(const Params&, const Step& /*step*/, Vec2 /*at*/) const { return std::nullopt; }
