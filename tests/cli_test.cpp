@@ -396,9 +396,11 @@ TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
             !byName.contains(v[QStringLiteral("name")].toString()))
             byName.insert(v[QStringLiteral("name")].toString(), v.toObject());
     for (const char* n : {"Tw", "S", "Tv", "W", "F", "O"}) EXPECT_TRUE(byName.contains(QLatin1String(n))) << n;
-    // Defaults by hand: S = diag(56, 50, 1); W's bottom row (40, 40); O = translate(0, 348).
-    EXPECT_EQ(byName[QStringLiteral("S")][QStringLiteral("rows")].toArray()[0].toArray()[0].toDouble(), 56);
-    EXPECT_EQ(byName[QStringLiteral("W")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{40, 40, 1}));
+    // Defaults by hand: window (−1, −1)–(11, 9) to viewport (20, 40)–(620, 440), S = diag(600/12,
+    // 400/10, 1) = diag(50, 40, 1); W's bottom row (20 − 50·(−1), 40 − 40·(−1)) = (70, 80);
+    // O = translate(0, 348).
+    EXPECT_EQ(byName[QStringLiteral("S")][QStringLiteral("rows")].toArray()[0].toArray()[0].toDouble(), 50);
+    EXPECT_EQ(byName[QStringLiteral("W")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{70, 80, 1}));
     EXPECT_EQ(byName[QStringLiteral("O")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{0, 348, 1}));
     EXPECT_EQ(byName[QStringLiteral("F")][QStringLiteral("rows")].toArray()[1].toArray(), (QJsonArray{0, -1, 0}));
 }
@@ -406,7 +408,7 @@ TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
 TEST(Cli, ChoiceAndOrderErrors)
 {
     expectRefused({"trace", "L03", "--set", "display=vga"}, {"vga", "cga, hercules, digiimage, square"});
-    expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 10"});
+    expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 11"});
 }
 
 TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)

@@ -84,11 +84,11 @@ TEST_F(Window, RectangleZoomsAndAStepBackRestores)
     EXPECT_NEAR(z.xmin, 1, 0.1);
     EXPECT_NEAR(z.xmax, 4, 0.1);
     EXPECT_NEAR(z.ymin, 0.5, 0.1);
-    // The mapping's matrices changed: S1 = 560 / 3 for a zoom window 3 wide.
+    // The mapping's matrices changed: S1 = 600 / 3 for a zoom window 3 wide.
     bool seen = false;
     for (const cg::Record& r : s->step()->records)
         if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "S1") {
-            EXPECT_NEAR(sc->value, 560 / (z.xmax - z.xmin), 1e-9);
+            EXPECT_NEAR(sc->value, 600 / (z.xmax - z.xmin), 1e-9);
             seen = true;
         }
     EXPECT_TRUE(seen);
@@ -99,12 +99,11 @@ TEST_F(Window, RectangleZoomsAndAStepBackRestores)
 
 TEST_F(Window, ZoomingFurtherFromAZoomStepNestsTheWindows)
 {
-    // On zoom 1 (window [4, 3]–[10, 8], S1 = 560/6, S2 = 80) a rectangle in viewport units
-    // (40 + 560/6, 120)–(40 + 3·560/6, 200) is the world window [5, 4]–[7, 5].
+    // On zoom 1 (window [4, 3.5]–[10, 7.5] to viewport [20, 40]–[620, 440], S1 = S2 = 100) a
+    // rectangle in viewport units (120, 90)–(320, 190) is the world window [5, 4]–[7, 5].
     go(QStringLiteral("L03"), QStringLiteral("zoom1"));
     LessonSession* s = window->session();
-    const double s1 = 560.0 / 6;
-    ASSERT_TRUE(s->rubberBand({40 + s1, 120, 40 + 3 * s1, 200}));
+    ASSERT_TRUE(s->rubberBand({120, 90, 320, 190}));
     EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom2"));
     const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
     ASSERT_EQ(zooms.size(), 2u);
@@ -112,6 +111,57 @@ TEST_F(Window, ZoomingFurtherFromAZoomStepNestsTheWindows)
     EXPECT_NEAR(zooms[1].ymin, 4, 1e-9);
     EXPECT_NEAR(zooms[1].xmax, 7, 1e-9);
     EXPECT_NEAR(zooms[1].ymax, 5, 1e-9);
+}
+
+TEST_F(Window, AZoomWindowTypedInIsTheFirstAndOnlyZoom)
+{
+    go(QStringLiteral("L03"), QStringLiteral("zoom1"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({120, 90, 320, 190})); // a second level, as above
+    ASSERT_EQ(std::get<cg::ZoomScene>(s->scene()).zooms.size(), 2u);
+    // Typed: (1, 0.5)–(4, 3.5) around the door. The deeper zoom was chosen on another window.
+    s->setParam(QStringLiteral("xzmin"), 1);
+    s->setParam(QStringLiteral("yzmin"), 0.5);
+    s->setParam(QStringLiteral("xzmax"), 4);
+    s->setParam(QStringLiteral("yzmax"), 3.5);
+    const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
+    ASSERT_EQ(zooms.size(), 1u);
+    EXPECT_EQ(zooms[0], (cg::Rect{1, 0.5, 4, 3.5}));
+    const int z1 = s->indexOfStep(QStringLiteral("zoom1"));
+    ASSERT_GE(z1, 0);
+    for (const cg::Record& r : s->steps()[static_cast<std::size_t>(z1)].records)
+        if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "S1")
+            EXPECT_DOUBLE_EQ(sc->value, 600.0 / 3); // (620 − 20)/(4 − 1)
+}
+
+TEST_F(Window, ARubberBandSetsTheZoomWindowsParameters)
+{
+    go(QStringLiteral("L03"), QStringLiteral("zoom_select"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({1, 0.5, 4, 3.5}));
+    EXPECT_EQ(s->param(QStringLiteral("xzmin")), 1);
+    EXPECT_EQ(s->param(QStringLiteral("yzmin")), 0.5);
+    EXPECT_EQ(s->param(QStringLiteral("xzmax")), 4);
+    EXPECT_EQ(s->param(QStringLiteral("yzmax")), 3.5);
+}
+
+TEST_F(Window, ARectangleOnTheBeforeViewChoosesThisZoomAgain)
+{
+    // Zoom 1's "before" box is the viewport moved left by its width and 12 % more:
+    // (20 − 72 − 600, 40)–(20 − 72, 440) = (−652, 40)–(−52, 440), the window (−1, −1)–(11, 9) in
+    // it at S1 = 50, S2 = 40. The world rectangle (1, 0.5)–(4, 3.5) is there
+    // (−652 + 2·50, 40 + 1.5·40)–(−652 + 5·50, 40 + 4.5·40) = (−552, 100)–(−402, 220).
+    go(QStringLiteral("L03"), QStringLiteral("zoom1"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({-552, 100, -402, 220}));
+    EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom1"));
+    const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
+    ASSERT_EQ(zooms.size(), 1u);
+    EXPECT_NEAR(zooms[0].xmin, 1, 1e-12);
+    EXPECT_NEAR(zooms[0].ymin, 0.5, 1e-12);
+    EXPECT_NEAR(zooms[0].xmax, 4, 1e-12);
+    EXPECT_NEAR(zooms[0].ymax, 3.5, 1e-12);
+    EXPECT_NEAR(s->param(QStringLiteral("xzmin")), 1, 1e-12);
 }
 
 TEST_F(Window, OpeningABadSceneChangesNothing)

@@ -33,6 +33,70 @@ TEST(Viewport, WindowNotAtTheOrigin)
     EXPECT_DOUBLE_EQ(p.y, 100);
 }
 
+TEST(Viewport, LessonDefaultsByHand)
+{
+    // L03's defaults: window (−1, −1)–(11, 9), viewport (20, 40)–(620, 440).
+    // S1 = (620 − 20)/(11 − (−1)) = 600/12 = 50, S2 = (440 − 40)/(9 − (−1)) = 400/10 = 40;
+    // Tw = translate(1, 1); W's bottom row (20 − 50·(−1), 40 − 40·(−1)) = (70, 80).
+    const Rect w{-1, -1, 11, 9}, v{20, 40, 620, 440};
+    const auto m = viewportFromWindow(w, v);
+    ASSERT_TRUE(m);
+    EXPECT_DOUBLE_EQ(m->S1, 50);
+    EXPECT_DOUBLE_EQ(m->S2, 40);
+    EXPECT_EQ(m->Tw, (Mat3{{1, 0, 0, 0, 1, 0, 1, 1, 1}}));
+    EXPECT_EQ(m->W, (Mat3{{50, 0, 0, 0, 40, 0, 70, 80, 1}}));
+    // The house's base corner (1, 1): (50·2 + 20, 40·2 + 40) = (120, 120); on the IBM PC screen
+    // with L = 0, M = 480: (120, 480 − 120) = (120, 360). Ws's bottom row (70 + 0, 480 − 80).
+    const Mat3 Ws = m->W * flipY() * Mat3{{1, 0, 0, 0, 1, 0, 0, 480, 1}};
+    EXPECT_EQ(apply(Vec2{1, 1}, m->W), (Vec2{120, 120}));
+    EXPECT_EQ(apply(Vec2{1, 1}, Ws), (Vec2{120, 360}));
+    EXPECT_EQ(Ws, (Mat3{{50, 0, 0, 0, -40, 0, 70, 400, 1}}));
+    // The zoom window (4, 3.5)–(10, 7.5): S1 = 600/6 = S2 = 400/4 = 100, bottom row (20 − 400, 40 − 350).
+    const auto z = viewportFromWindow({4, 3.5, 10, 7.5}, v);
+    ASSERT_TRUE(z);
+    EXPECT_EQ(z->W, (Mat3{{100, 0, 0, 0, 100, 0, -380, -310, 1}}));
+}
+
+TEST(Viewport, TheThesisLettersAsPrintedAndCorrected)
+{
+    // §2.1.4.2 names the picture's bounds Xmin…Xmax (our window) and the screen's Xwmin…Xwmax
+    // (our viewport). As printed, S1 = (Xwmax − Xwmin)/(Xwmax − Xwmin) = 1 and the first translate
+    // is by the screen's −Xwmin: the chain translate(−20, −40)·I·translate(20, 40) moves nothing.
+    const Rect picture{-1, -1, 11, 9}, screen{20, 40, 620, 440};
+    const Mat3 printed = Mat3{{1, 0, 0, 0, 1, 0, -screen.xmin, -screen.ymin, 1}} *
+                         Mat3{{(screen.xmax - screen.xmin) / (screen.xmax - screen.xmin), 0, 0, 0,
+                               (screen.ymax - screen.ymin) / (screen.ymax - screen.ymin), 0, 0, 0, 1}} *
+                         Mat3{{1, 0, 0, 0, 1, 0, screen.xmin, screen.ymin, 1}};
+    EXPECT_EQ(apply(Vec2{11, 9}, printed), (Vec2{11, 9}));
+    // Corrected, in the thesis's letters: [S1(X − Xmin) + Xwmin, S2(Y − Ymin) + Ywmin] with
+    // S1 = (Xwmax − Xwmin)/(Xmax − Xmin): the final +Xwmin and the numerator stay as printed.
+    const double S1 = (screen.xmax - screen.xmin) / (picture.xmax - picture.xmin),
+                 S2 = (screen.ymax - screen.ymin) / (picture.ymax - picture.ymin);
+    const auto m = viewportFromWindow(picture, screen);
+    ASSERT_TRUE(m);
+    for (Vec2 p : {Vec2{-1, -1}, Vec2{11, 9}, Vec2{3.5, 6.5}, Vec2{8.2, 7.4}}) {
+        const Vec2 q = apply(p, m->W);
+        EXPECT_NEAR(q.x, S1 * (p.x - picture.xmin) + screen.xmin, 1e-12);
+        EXPECT_NEAR(q.y, S2 * (p.y - picture.ymin) + screen.ymin, 1e-12);
+    }
+}
+
+TEST(Viewport, OneFactorCentredByHand)
+{
+    // s = min(50, 40) = 40; the picture 40·12 = 480 wide in 600: 60 spare on each side, so
+    // (Xc, Yc) = (20 + 60, 40 + 0) = (80, 40); Wu's bottom row (80 − 40·(−1), 40 − 40·(−1)) = (120, 80).
+    const auto u = uniformViewportFromWindow({-1, -1, 11, 9}, {20, 40, 620, 440});
+    EXPECT_DOUBLE_EQ(u.s, 40);
+    EXPECT_EQ(u.corner, (Vec2{80, 40}));
+    EXPECT_EQ(u.Su, (Mat3{{40, 0, 0, 0, 40, 0, 0, 0, 1}}));
+    EXPECT_EQ(u.Tvu, (Mat3{{1, 0, 0, 0, 1, 0, 80, 40, 1}}));
+    EXPECT_EQ(u.Wu, (Mat3{{40, 0, 0, 0, 40, 0, 120, 80, 1}}));
+    // The sun, radius 1 about (8.2, 6.4), stays a circle of radius s: its top (8.2, 7.4) at (448, 376).
+    const Vec2 top = apply(Vec2{8.2, 7.4}, u.Wu);
+    EXPECT_NEAR(top.x, 40 * 8.2 + 120, 1e-9);
+    EXPECT_NEAR(top.y, 40 * 7.4 + 80, 1e-9);
+}
+
 TEST(Viewport, CornersGoToCorners)
 {
     std::mt19937 rng(11);

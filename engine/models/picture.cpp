@@ -13,6 +13,9 @@ std::vector<Vec2> loopEdges(const std::vector<Vec2>& loop)
     return out;
 }
 
+Vec2 sunCentre() { return {8.2, 6.4}; }
+double sunRadius() { return 1; }
+
 const std::vector<Vec2>& housePicture()
 {
     static const std::vector<Vec2> edges = [] {
@@ -27,10 +30,12 @@ const std::vector<Vec2>& housePicture()
         add({{4, 2}, {5.2, 2}, {5.2, 3.2}, {4, 3.2}});     // window of the house
         add({{5, 5.6}, {5.6, 5.6}, {5.6, 6.6}, {5, 6.6}}); // chimney (through the roof line)
         const int n = 36;
-        for (int i = 0; i < n; ++i) { // the sun, radius 1 about (8.2, 6.4)
+        const Vec2 c = sunCentre();
+        const double r = sunRadius();
+        for (int i = 0; i < n; ++i) { // the sun
             const double a = 2 * pi * i / n, b = 2 * pi * (i + 1) / n;
-            e.push_back({8.2 + std::cos(a), 6.4 + std::sin(a)});
-            e.push_back({8.2 + std::cos(b), 6.4 + std::sin(b)});
+            e.push_back({c.x + r * std::cos(a), c.y + r * std::sin(a)});
+            e.push_back({c.x + r * std::cos(b), c.y + r * std::sin(b)});
         }
         return e;
     }();

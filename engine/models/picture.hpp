@@ -11,6 +11,10 @@ namespace cg {
 // The picture's edges as pairs of points (from, to, from, to, …), ready for clipping.
 const std::vector<Vec2>& housePicture();
 
+// The sun: a circle of radius 1 about (8.2, 6.4).
+Vec2 sunCentre();
+double sunRadius();
+
 // A closed loop as pairs of points: p0 p1, p1 p2, …, pn p0.
 std::vector<Vec2> loopEdges(const std::vector<Vec2>& loop);
 

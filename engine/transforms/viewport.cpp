@@ -22,12 +22,16 @@ std::optional<ViewportFromWindow> viewportFromWindow(const Rect& w, const Rect& 
     return m;
 }
 
-Mat3 uniformViewportFromWindow(const Rect& w, const Rect& v)
+UniformViewportFromWindow uniformViewportFromWindow(const Rect& w, const Rect& v)
 {
-    const double s = std::min(v.width() / w.width(), v.height() / w.height());
-    // Centred: the spare room of the tighter axis split evenly on both sides.
-    const double padX = (v.width() - s * w.width()) / 2, padY = (v.height() - s * w.height()) / 2;
-    return translate(-w.xmin, -w.ymin) * scale(s, s) * translate(v.xmin + padX, v.ymin + padY);
+    UniformViewportFromWindow u;
+    u.s = std::min(v.width() / w.width(), v.height() / w.height());
+    // Centred: the spare room of the looser axis split evenly on both sides.
+    u.corner = {v.xmin + (v.width() - u.s * w.width()) / 2, v.ymin + (v.height() - u.s * w.height()) / 2};
+    u.Su = scale(u.s, u.s);
+    u.Tvu = translate(u.corner.x, u.corner.y);
+    u.Wu = translate(-w.xmin, -w.ymin) * u.Su * u.Tvu;
+    return u;
 }
 
 std::optional<Rect> windowFromViewportRect(const Rect& w, const Rect& v, const Rect& r)

@@ -22,8 +22,15 @@ struct ViewportFromWindow {
 std::optional<ViewportFromWindow> viewportFromWindow(const Rect& window, const Rect& viewport);
 
 // The same window with one scale s = min(S1, S2) for both axes, centred in `viewport`: the
-// undistorted picture beside the distorted one.
-Mat3 uniformViewportFromWindow(const Rect& window, const Rect& viewport);
+// undistorted picture against the distorted one. Wu = Tw · Su · Tvu, with Su = scale(s, s) and
+// Tvu = translate(Xc, Yc), (Xc, Yc) where the window's corner lands: the viewport's corner plus
+// half the spare room, Xc = Xvmin + (Xvmax − Xvmin − s·(Xwmax − Xwmin)) / 2 and the same along y.
+struct UniformViewportFromWindow {
+    double s = 1;
+    Vec2 corner; // (Xc, Yc)
+    Mat3 Su, Tvu, Wu;
+};
+UniformViewportFromWindow uniformViewportFromWindow(const Rect& window, const Rect& viewport);
 
 // A rectangle drawn on the viewport of zoom window `window`, back in world units (§2.1.4.4):
 // the next, smaller zoom window.
