@@ -105,12 +105,13 @@ TEST(ClipEnds, ASnappedPointIsReportedOnItsStep)
     clipSegment({-0.06, 1.02}, {1.344, -0.033}, w, &rec, 0);
     int cuts = 0, snaps = 0;
     for (const Step& s : rec.steps()) {
-        if (s.kind == "clip_edge") ++cuts;
+        const bool cut = s.kind.rfind("clip_edge", 0) == 0; // clip_edge_inside, _outside, _again
+        if (cut) ++cuts;
         for (const Record& r : s.records)
             if (const auto* d = std::get_if<DecisionRecord>(&r); d && d->test == "snap") {
                 ++snaps;
                 EXPECT_EQ(d->outcome, "snapped");
-                EXPECT_EQ(s.kind, "clip_edge");
+                EXPECT_TRUE(cut) << s.kind;
                 // A hair: a power of ten well below the window's 0.6 (5.6×10⁻¹⁷, say).
                 const std::string by = std::get<std::string>(d->inputs[2].second);
                 EXPECT_NE(by.find("\u00d710\u207b\u00b9"), std::string::npos) << by;

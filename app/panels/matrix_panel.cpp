@@ -237,6 +237,38 @@ static QString pointsTable(const cg::PointsRecord& t, const MatrixPanel::LabelFo
     return html + QStringLiteral("</table>");
 }
 
+// A decision is a row of a table when the lesson names the columns of its test
+// (test.TEST.columns: "#, P1, P2, …"), one per input in order and the last for the outcome.
+static bool isTableRow(const cg::DecisionRecord& d, const MatrixPanel::LabelFor& label)
+{
+    const QString key = QStringLiteral("test.%1.columns").arg(QString::fromStdString(d.test));
+    return label(key) != key;
+}
+
+static QString decisionTableHead(const cg::DecisionRecord& d, const MatrixPanel::LabelFor& label)
+{
+    QString html = QStringLiteral("<table cellspacing='0' cellpadding='3'><tr>");
+    for (const QString& c : label(QStringLiteral("test.%1.columns").arg(QString::fromStdString(d.test))).split(QStringLiteral(", ")))
+        html += QStringLiteral("<th align='left'>%1</th>").arg(c.toHtmlEscaped());
+    return html + QStringLiteral("</tr>");
+}
+
+// The inputs in order, then the outcome in bold; the first cell links to the step it was decided on.
+static QString decisionTableRow(const cg::DecisionRecord& d, const MatrixPanel::LabelFor& label)
+{
+    QString html = QStringLiteral("<tr>");
+    bool first = true;
+    for (const auto& [k, v] : d.inputs) {
+        QString cell = formatValue(v).toHtmlEscaped();
+        if (first && !d.link.empty())
+            cell = QStringLiteral("<a href='step:%1'>%2</a>").arg(QString::fromStdString(d.link).toHtmlEscaped(), cell);
+        html += QStringLiteral("<td>%1</td>").arg(cell);
+        first = false;
+    }
+    const QString outcome = label(QStringLiteral("outcome.") + QString::fromStdString(d.outcome));
+    return html + QStringLiteral("<td><b>%1</b></td></tr>").arg(outcome.toHtmlEscaped());
+}
+
 MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
 {
     auto* outer = new QVBoxLayout(this);
@@ -277,6 +309,9 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
     }
     QStringList scalars, lines;
     int count = 0;
+    qsizetype tableAt = -1; // the decision table being filled, in `lines`
+    std::string tableTest;
+    QList<qsizetype> tables;
     if (step) {
         for (const cg::Record& r : step->records) {
             if (const auto* m = std::get_if<cg::MatrixRecord>(&r)) {
@@ -297,6 +332,14 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
                                          .arg(label(name).toHtmlEscaped(),
                                               keepTogether(QString::fromStdString(s->formula)).toHtmlEscaped(), value);
                 scalars << line;
+            } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r); d && isTableRow(*d, label)) {
+                // Decisions of one test that the lesson gives columns for: one table, a row each.
+                if (tableAt < 0 || tableAt != lines.size() - 1 || tableTest != d->test) {
+                    lines << decisionTableHead(*d, label);
+                    tableAt = lines.size() - 1, tableTest = d->test;
+                    tables << tableAt;
+                }
+                lines[tableAt] += decisionTableRow(*d, label);
             } else if (const auto* d = std::get_if<cg::DecisionRecord>(&r)) {
                 QHash<QString, QString> inputs;
                 for (const auto& [k, v] : d->inputs) inputs.insert(QString::fromStdString(k), formatValue(v));
@@ -327,6 +370,7 @@ void MatrixPanel::setStep(const cg::Step* step, const LabelFor& label)
             }
         }
     }
+    for (qsizetype t : tables) lines[t] += QStringLiteral("</table>");
     scalars_->setText(scalars.join(QStringLiteral("<br/>")));
     scalars_->setVisible(!scalars.isEmpty());
     values_->setText(lines.join(QStringLiteral("<br/>")));

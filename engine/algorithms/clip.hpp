@@ -27,6 +27,16 @@ void recordWindowRegions(Recorder& rec, const Rect& window, Role codes);
 // What the outcode tests say before any intersection: line 1, lines 2–3, lines 4–6 of fig 2.6.
 enum class OutcodeVerdict { Inside, Outside, Partial };
 
+// The thesis's four cases (§2.1.4.1) for endpoint codes c1, c2: 1 the OR is 0, wholly inside
+// (line 1); 2 the AND is not 0, wholly outside (lines 2, 3); 3 both ends outside with AND 0, it may
+// or may not cross the window (lines 5, 6); 4 one end inside and one outside, partly visible
+// (line 4). Cases 3 and 4 are OutcodeVerdict::Partial.
+int thesisCase(std::uint8_t c1, std::uint8_t c2);
+
+// The nine regions tinted by their bits, a corner mixing its two neighbours' tints, the window
+// white: a picture over the regions that recordWindowRegions draws (the regions step, fig 2.5).
+void recordRegionShading(Recorder& rec, const Rect& window);
+
 struct ClipResult {
     OutcodeVerdict verdict = OutcodeVerdict::Inside;
     bool visible = false;

@@ -16,13 +16,14 @@ namespace {
 
 // Fig 2.6 is lost; this reconstruction has one segment per case the text names, with numbers
 // that work out by hand: 1 inside; 2 and 3 outside; 4 one end inside; 5 crossing the window
-// with both ends outside; 6 both ends outside, missing it.
+// with both ends outside; 6 both ends outside, missing it. Segment 1 runs steeply up from near
+// the bottom-left corner, apart from 4 (once (3, 3)–(8, 6), almost on 4's line, over it).
 ClipScene figure26()
 {
     ClipScene s;
     s.window = {2, 2, 10, 8};
     s.segments = {
-        {{3, 3}, {8, 6}},   // 1: 0000 0000
+        {{3, 3}, {5, 7}},   // 1: 0000 0000
         {{3, 9}, {9, 11}},  // 2: 1000 1000
         {{11, 1}, {12, 6}}, // 3: 0110 0010
         {{6, 5}, {12, 8}},  // 4: 0000 0010 → (10, 7)
@@ -63,30 +64,75 @@ void windowStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 void regionsStep(Recorder& rec, const ClipScene& sc, const Drawing& d)
 {
     rec.beginStep("regions");
+    recordRegionShading(rec, sc.window);
     rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
     recordWindowRegions(rec, sc.window, Role::Subject);
 }
 
+// What the summary needs of one segment's walk: its result and the parts thrown away.
+struct Clipped {
+    ClipResult result;
+    std::string edges = "\u2014", part = "\u2014"; // the edges cut at, the visible part (its result step's)
+};
+
 // Each segment through the outcode tests and its cuts (the steps are clipSegment's own).
-std::vector<Vec2> segmentSteps(Recorder& rec, const ClipScene& sc)
+std::vector<Clipped> segmentSteps(Recorder& rec, const ClipScene& sc)
 {
-    std::vector<Vec2> visible;
+    std::vector<Clipped> out;
     for (std::size_t i = 0; i < sc.segments.size(); ++i) {
         const ClipResult r =
             clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
         rec.answer("clipped", {r.visible ? 1.0 : 0.0, r.a.x, r.a.y, r.b.x, r.b.y});
-        if (r.visible && rec.tracing()) visible.insert(visible.end(), {r.a, r.b});
+        if (!rec.tracing()) continue;
+        Clipped c{r};
+        // The walk's own words for it, from its last step.
+        const Step& last = rec.steps().back();
+        for (const auto& [k, v] : last.vars) {
+            if (k == "edges") c.edges = v;
+            if (k == "part") c.part = v;
+        }
+        out.push_back(std::move(c));
     }
-    return visible;
+    return out;
 }
 
-void summaryStep(Recorder& rec, const ClipScene& sc, const Drawing& d, const std::vector<Vec2>& visible)
+// The whole scene clipped: the visible parts, what was thrown away, and a row per segment with
+// its codes, their OR and AND, the edges cut at, the result and the thesis's case.
+void summaryStep(Recorder& rec, const ClipScene& sc, const Drawing& d, const std::vector<Clipped>& clipped)
 {
     rec.beginStep("summary");
     rec.points("window", corners(sc.window), Shape::Polygon, Role::Reference);
-    rec.points("segments", d.ends, Shape::Segments, Role::Ghost);
+    std::vector<Vec2> visible, away;
+    for (std::size_t i = 0; i < clipped.size(); ++i) {
+        const ClipResult& r = clipped[i].result;
+        const Vec2 a = sc.segments[i].a, b = sc.segments[i].b;
+        if (!r.visible) {
+            away.insert(away.end(), {a, b});
+            continue;
+        }
+        visible.insert(visible.end(), {r.a, r.b});
+        if (a != r.a) away.insert(away.end(), {a, r.a});
+        if (b != r.b) away.insert(away.end(), {r.b, b});
+    }
+    rec.points("discarded", away, Shape::Segments, Role::Discarded);
     rec.points("clipped", visible, Shape::Segments, Role::Result);
     rec.points(d.numbers);
+    for (std::size_t i = 0; i < clipped.size(); ++i) {
+        const std::uint8_t c1 = outcode(sc.segments[i].a, sc.window), c2 = outcode(sc.segments[i].b, sc.window);
+        const int thesis = thesisCase(c1, c2);
+        const std::string n = std::to_string(i + 1);
+        DecisionRecord row{"summary_row",
+                           {{"n", n},
+                            {"code1", outcodeBits(c1)},
+                            {"code2", outcodeBits(c2)},
+                            {"or", outcodeBits(c1 | c2)},
+                            {"and", outcodeBits(c1 & c2)},
+                            {"cuts", clipped[i].edges},
+                            {"part", clipped[i].part}},
+                           "case" + std::to_string(thesis),
+                           "seg" + n + ".result"};
+        rec.decision(std::move(row));
+    }
 }
 
 class ClippingLesson final : public LessonProgram {
@@ -101,7 +147,11 @@ public:
 
     std::vector<std::string> stepKinds() const override
     {
-        return {"window", "regions", "clip_outcodes", "clip_or", "clip_and", "clip_edge", "clip_result", "summary"};
+        return {"window",           "regions",         "clip_outcodes",    "clip_or_zero",      "clip_or_nonzero",
+                "clip_and_outside", "clip_and_partly", "clip_and_maybe",   "clip_edge_inside",  "clip_edge_outside",
+                "clip_edge_again",  "clip_result_whole", "clip_result_part", "clip_result_cross", "clip_result_none",
+                "clip_result_none_after_cut",
+                "summary"};
     }
 
     Scene defaultScene() const override { return figure26(); }
@@ -118,8 +168,8 @@ public:
         const Drawing d = rec.tracing() ? drawing(sc) : Drawing{}; // a silent run draws nothing
         windowStep(rec, sc, d);
         regionsStep(rec, sc, d);
-        const std::vector<Vec2> visible = segmentSteps(rec, sc);
-        summaryStep(rec, sc, d, visible);
+        const std::vector<Clipped> clipped = segmentSteps(rec, sc);
+        summaryStep(rec, sc, d, clipped);
     }
 
     std::vector<Handle> handles(const Scene& scene, const Step* step) const override
