@@ -181,10 +181,11 @@ TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
         EXPECT_EQ(in[QStringLiteral("code2")].toString(), QLatin1String(c2)) << i;
         EXPECT_EQ(codes[i][QStringLiteral("outcome")].toString(), QLatin1String(outcome)) << i;
     };
-    expectCodes(0, "0001", "1000", "partial");
-    expectCodes(1, "1000", "1000", "outside");
-    expectCodes(2, "0000", "0000", "inside");
-    expectCodes(3, "0001", "0010", "partial");
+    // The outcome is the thesis's case (§2.1.4.1): both ends outside, AND 0, is case 3.
+    expectCodes(0, "0001", "1000", "case3");
+    expectCodes(1, "1000", "1000", "case2");
+    expectCodes(2, "0000", "0000", "case1");
+    expectCodes(3, "0001", "0010", "case3");
     EXPECT_EQ(clipped[0][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 6}, QJsonArray{4, 8}}));
     EXPECT_FALSE(clipped[1][QStringLiteral("visible")].toBool());
     EXPECT_FALSE(clipped[1].contains(QStringLiteral("points")));

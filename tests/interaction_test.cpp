@@ -31,10 +31,10 @@ struct Window : WindowTest {
 
 TEST_F(Window, DraggingAnEndpointInsideMakesTheSegmentInside)
 {
-    // Segment 4, (6, 5)–(12, 8), is partial; drag its outside end to (9, 7) inside the window.
+    // Segment 4, (6, 5)–(12, 8), is partly visible (case 4); drag its outside end to (9, 7) inside.
     go(QStringLiteral("L02"), QStringLiteral("seg4.and"));
     LessonSession* s = window->session();
-    EXPECT_EQ(outcodeDecision(*s->step()), "partial");
+    EXPECT_EQ(outcodeDecision(*s->step()), "case4");
     PlaneView* plane = window->planeView();
     QTest::mousePress(plane, Qt::LeftButton, {}, screenOf(12, 8));
     QTest::mouseMove(plane, screenOf(10.5, 7.5));
@@ -47,7 +47,7 @@ TEST_F(Window, DraggingAnEndpointInsideMakesTheSegmentInside)
     EXPECT_EQ(QString::fromStdString(s->step()->id).left(5), QStringLiteral("seg4."));
     const int or4 = s->indexOfStep(QStringLiteral("seg4.or"));
     ASSERT_GE(or4, 0);
-    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or4)]), "inside");
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or4)]), "case1");
     EXPECT_LT(s->indexOfStep(QStringLiteral("seg4.and")), 0);
 }
 
@@ -59,7 +59,7 @@ TEST_F(Window, DraggingAWindowCornerChangesTheCodes)
     ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x1y1"), {13, 12}));
     EXPECT_EQ(std::get<cg::ClipScene>(s->scene()).window, (cg::Rect{2, 2, 13, 12}));
     const int or2 = s->indexOfStep(QStringLiteral("seg2.or"));
-    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or2)]), "inside");
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or2)]), "case1");
     // A corner cannot turn the window inside out: it stops just short of the other side.
     ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x0y0"), {20, 20}));
     const cg::Rect w = std::get<cg::ClipScene>(s->scene()).window;
@@ -226,6 +226,22 @@ TEST_F(Window, ARowOfTheDecisionTableGoesToItsStep)
     ASSERT_TRUE(panel);
     emit panel->stepLinkActivated(QString::fromStdString(link));
     EXPECT_EQ(s->step()->id, "pair_0_1_depth");
+}
+
+// L02's summary table: a row per segment in the values panel, and its number goes to the
+// segment's last step.
+TEST_F(Window, TheClippingSummaryIsATableWhoseRowsGoToTheirSegments)
+{
+    go(QStringLiteral("L02"), QStringLiteral("summary"));
+    auto* panel = window->findChild<MatrixPanel*>();
+    ASSERT_TRUE(panel);
+    const QString shown = panel->shownTexts().join(u'\n');
+    EXPECT_TRUE(shown.contains(QStringLiteral("cut at"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("(6, 5) \u2013 (10, 7)"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("4: partly visible"))) << shown.toStdString();
+    EXPECT_TRUE(panel->valuesText().contains(QStringLiteral("<table"))) << panel->valuesText().toStdString();
+    emit panel->stepLinkActivated(QStringLiteral("seg5.result"));
+    EXPECT_EQ(window->session()->step()->id, "seg5.result");
 }
 
 } // namespace cgstep

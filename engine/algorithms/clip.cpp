@@ -505,6 +505,8 @@ void resultStep(const Walk& t, const ClipResult& r, Vec2 p1, Vec2 p2, std::uint8
     } else {
         const std::array<Vec2, 2> all = {t.given1, t.given2};
         t.rec.points("discarded", all, Shape::Polyline, Role::Discarded);
+        // The ends as the AND test last saw them, with the codes that share a bit.
+        endpointMarkers(t.rec, "endpoints", p1, c1, p2, c2, p1 != t.given1, p2 != t.given2);
         // The edge both ends lie beyond: the bit that discarded it.
         edgeMarks(t.rec, t.w, andCode,
                   [&](std::uint8_t bit) { return beyondText(bit, c1, c2, p1 != t.given1, p2 != t.given2); });
