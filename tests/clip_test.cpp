@@ -383,7 +383,7 @@ TEST(ClipLesson, TheTextsVariablesSayWhy)
     EXPECT_EQ(var(o, "why1"), "T: y = 9 > ymax = 8");
     EXPECT_EQ(var(o, "why2"), "T: y = 11 > ymax = 8");
     EXPECT_EQ(var(l02Step("seg1.outcodes"), "why1"), "2 \u2264 x = 3 \u2264 10, 2 \u2264 y = 3 \u2264 8");
-    EXPECT_EQ(var(l02Step("seg3.outcodes"), "why1"), "B: y = 1 < ymin = 2, R: x = 11 > xmax = 10");
+    EXPECT_EQ(var(l02Step("seg3.outcodes"), "why1"), "B: y = 1 < ymin = 2; R: x = 11 > xmax = 10");
     const Step& c = l02Step("seg5.clip1");
     EXPECT_EQ(c.kind, "clip_edge_again");
     EXPECT_EQ(var(c, "moved"), "P1\u2032");

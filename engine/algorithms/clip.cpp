@@ -169,7 +169,8 @@ std::string bitLetters(std::uint8_t code)
     return out.empty() ? "\u2014" : out;
 }
 
-// Why a point has its code, in symbols: "y = 9 > ymax = 8" for each 1 bit, the two ranges for 0000.
+// Why a point has its code, in symbols: "T: y = 9 > ymax = 8" for each 1 bit (joined by "; "), the
+// two ranges for 0000.
 std::string codeReason(Vec2 p, const Rect& w)
 {
     const std::uint8_t c = outcode(p, w);
@@ -178,7 +179,7 @@ std::string codeReason(Vec2 p, const Rect& w)
         return formatNumber(w.xmin) + " \u2264 x = " + x + " \u2264 " + formatNumber(w.xmax) + ", " +
                formatNumber(w.ymin) + " \u2264 y = " + y + " \u2264 " + formatNumber(w.ymax);
     std::string out;
-    auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+    auto add = [&](const std::string& part) { out += (out.empty() ? "" : "; ") + part; };
     if (c & kTop) add("T: y = " + y + " > ymax = " + formatNumber(w.ymax));
     if (c & kBottom) add("B: y = " + y + " < ymin = " + formatNumber(w.ymin));
     if (c & kRight) add("R: x = " + x + " > xmax = " + formatNumber(w.xmax));
