@@ -181,10 +181,11 @@ TEST(Cli, TraceL02SceneGivesOutcodesAndClippedSegments)
         EXPECT_EQ(in[QStringLiteral("code2")].toString(), QLatin1String(c2)) << i;
         EXPECT_EQ(codes[i][QStringLiteral("outcome")].toString(), QLatin1String(outcome)) << i;
     };
-    expectCodes(0, "0001", "1000", "partial");
-    expectCodes(1, "1000", "1000", "outside");
-    expectCodes(2, "0000", "0000", "inside");
-    expectCodes(3, "0001", "0010", "partial");
+    // The outcome is the thesis's case (§2.1.4.1): both ends outside, AND 0, is case 3.
+    expectCodes(0, "0001", "1000", "case3");
+    expectCodes(1, "1000", "1000", "case2");
+    expectCodes(2, "0000", "0000", "case1");
+    expectCodes(3, "0001", "0010", "case3");
     EXPECT_EQ(clipped[0][QStringLiteral("points")].toArray(), (QJsonArray{QJsonArray{2, 6}, QJsonArray{4, 8}}));
     EXPECT_FALSE(clipped[1][QStringLiteral("visible")].toBool());
     EXPECT_FALSE(clipped[1].contains(QStringLiteral("points")));
@@ -396,9 +397,11 @@ TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
             !byName.contains(v[QStringLiteral("name")].toString()))
             byName.insert(v[QStringLiteral("name")].toString(), v.toObject());
     for (const char* n : {"Tw", "S", "Tv", "W", "F", "O"}) EXPECT_TRUE(byName.contains(QLatin1String(n))) << n;
-    // Defaults by hand: S = diag(56, 50, 1); W's bottom row (40, 40); O = translate(0, 348).
-    EXPECT_EQ(byName[QStringLiteral("S")][QStringLiteral("rows")].toArray()[0].toArray()[0].toDouble(), 56);
-    EXPECT_EQ(byName[QStringLiteral("W")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{40, 40, 1}));
+    // Defaults by hand: window (−1, −1)–(11, 9) to viewport (20, 40)–(620, 440), S = diag(600/12,
+    // 400/10, 1) = diag(50, 40, 1); W's bottom row (20 − 50·(−1), 40 − 40·(−1)) = (70, 80);
+    // O = translate(0, 348).
+    EXPECT_EQ(byName[QStringLiteral("S")][QStringLiteral("rows")].toArray()[0].toArray()[0].toDouble(), 50);
+    EXPECT_EQ(byName[QStringLiteral("W")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{70, 80, 1}));
     EXPECT_EQ(byName[QStringLiteral("O")][QStringLiteral("rows")].toArray()[2].toArray(), (QJsonArray{0, 348, 1}));
     EXPECT_EQ(byName[QStringLiteral("F")][QStringLiteral("rows")].toArray()[1].toArray(), (QJsonArray{0, -1, 0}));
 }
@@ -406,7 +409,7 @@ TEST(Cli, TraceL03NamesTheMatricesOfTheWayToTheScreen)
 TEST(Cli, ChoiceAndOrderErrors)
 {
     expectRefused({"trace", "L03", "--set", "display=vga"}, {"vga", "cga, hercules, digiimage, square"});
-    expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 10"});
+    expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 11"});
 }
 
 TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)

@@ -31,10 +31,10 @@ struct Window : WindowTest {
 
 TEST_F(Window, DraggingAnEndpointInsideMakesTheSegmentInside)
 {
-    // Segment 4, (6, 5)–(12, 8), is partial; drag its outside end to (9, 7) inside the window.
+    // Segment 4, (6, 5)–(12, 8), is partly visible (case 4); drag its outside end to (9, 7) inside.
     go(QStringLiteral("L02"), QStringLiteral("seg4.and"));
     LessonSession* s = window->session();
-    EXPECT_EQ(outcodeDecision(*s->step()), "partial");
+    EXPECT_EQ(outcodeDecision(*s->step()), "case4");
     PlaneView* plane = window->planeView();
     QTest::mousePress(plane, Qt::LeftButton, {}, screenOf(12, 8));
     QTest::mouseMove(plane, screenOf(10.5, 7.5));
@@ -47,7 +47,7 @@ TEST_F(Window, DraggingAnEndpointInsideMakesTheSegmentInside)
     EXPECT_EQ(QString::fromStdString(s->step()->id).left(5), QStringLiteral("seg4."));
     const int or4 = s->indexOfStep(QStringLiteral("seg4.or"));
     ASSERT_GE(or4, 0);
-    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or4)]), "inside");
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or4)]), "case1");
     EXPECT_LT(s->indexOfStep(QStringLiteral("seg4.and")), 0);
 }
 
@@ -59,7 +59,7 @@ TEST_F(Window, DraggingAWindowCornerChangesTheCodes)
     ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x1y1"), {13, 12}));
     EXPECT_EQ(std::get<cg::ClipScene>(s->scene()).window, (cg::Rect{2, 2, 13, 12}));
     const int or2 = s->indexOfStep(QStringLiteral("seg2.or"));
-    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or2)]), "inside");
+    EXPECT_EQ(outcodeDecision(s->steps()[static_cast<std::size_t>(or2)]), "case1");
     // A corner cannot turn the window inside out: it stops just short of the other side.
     ASSERT_TRUE(s->moveHandle(QStringLiteral("window.x0y0"), {20, 20}));
     const cg::Rect w = std::get<cg::ClipScene>(s->scene()).window;
@@ -84,11 +84,11 @@ TEST_F(Window, RectangleZoomsAndAStepBackRestores)
     EXPECT_NEAR(z.xmin, 1, 0.1);
     EXPECT_NEAR(z.xmax, 4, 0.1);
     EXPECT_NEAR(z.ymin, 0.5, 0.1);
-    // The mapping's matrices changed: S1 = 560 / 3 for a zoom window 3 wide.
+    // The mapping's matrices changed: S1 = 600 / 3 for a zoom window 3 wide.
     bool seen = false;
     for (const cg::Record& r : s->step()->records)
         if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "S1") {
-            EXPECT_NEAR(sc->value, 560 / (z.xmax - z.xmin), 1e-9);
+            EXPECT_NEAR(sc->value, 600 / (z.xmax - z.xmin), 1e-9);
             seen = true;
         }
     EXPECT_TRUE(seen);
@@ -99,12 +99,11 @@ TEST_F(Window, RectangleZoomsAndAStepBackRestores)
 
 TEST_F(Window, ZoomingFurtherFromAZoomStepNestsTheWindows)
 {
-    // On zoom 1 (window [4, 3]–[10, 8], S1 = 560/6, S2 = 80) a rectangle in viewport units
-    // (40 + 560/6, 120)–(40 + 3·560/6, 200) is the world window [5, 4]–[7, 5].
+    // On zoom 1 (window [4, 3.5]–[10, 7.5] to viewport [20, 40]–[620, 440], S1 = S2 = 100) a
+    // rectangle in viewport units (120, 90)–(320, 190) is the world window [5, 4]–[7, 5].
     go(QStringLiteral("L03"), QStringLiteral("zoom1"));
     LessonSession* s = window->session();
-    const double s1 = 560.0 / 6;
-    ASSERT_TRUE(s->rubberBand({40 + s1, 120, 40 + 3 * s1, 200}));
+    ASSERT_TRUE(s->rubberBand({120, 90, 320, 190}));
     EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom2"));
     const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
     ASSERT_EQ(zooms.size(), 2u);
@@ -112,6 +111,57 @@ TEST_F(Window, ZoomingFurtherFromAZoomStepNestsTheWindows)
     EXPECT_NEAR(zooms[1].ymin, 4, 1e-9);
     EXPECT_NEAR(zooms[1].xmax, 7, 1e-9);
     EXPECT_NEAR(zooms[1].ymax, 5, 1e-9);
+}
+
+TEST_F(Window, AZoomWindowTypedInIsTheFirstAndOnlyZoom)
+{
+    go(QStringLiteral("L03"), QStringLiteral("zoom1"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({120, 90, 320, 190})); // a second level, as above
+    ASSERT_EQ(std::get<cg::ZoomScene>(s->scene()).zooms.size(), 2u);
+    // Typed: (1, 0.5)–(4, 3.5) around the door. The deeper zoom was chosen on another window.
+    s->setParam(QStringLiteral("xzmin"), 1);
+    s->setParam(QStringLiteral("yzmin"), 0.5);
+    s->setParam(QStringLiteral("xzmax"), 4);
+    s->setParam(QStringLiteral("yzmax"), 3.5);
+    const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
+    ASSERT_EQ(zooms.size(), 1u);
+    EXPECT_EQ(zooms[0], (cg::Rect{1, 0.5, 4, 3.5}));
+    const int z1 = s->indexOfStep(QStringLiteral("zoom1"));
+    ASSERT_GE(z1, 0);
+    for (const cg::Record& r : s->steps()[static_cast<std::size_t>(z1)].records)
+        if (const auto* sc = std::get_if<cg::ScalarRecord>(&r); sc && sc->name == "S1")
+            EXPECT_DOUBLE_EQ(sc->value, 600.0 / 3); // (620 − 20)/(4 − 1)
+}
+
+TEST_F(Window, ARubberBandSetsTheZoomWindowsParameters)
+{
+    go(QStringLiteral("L03"), QStringLiteral("zoom_select"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({1, 0.5, 4, 3.5}));
+    EXPECT_EQ(s->param(QStringLiteral("xzmin")), 1);
+    EXPECT_EQ(s->param(QStringLiteral("yzmin")), 0.5);
+    EXPECT_EQ(s->param(QStringLiteral("xzmax")), 4);
+    EXPECT_EQ(s->param(QStringLiteral("yzmax")), 3.5);
+}
+
+TEST_F(Window, ARectangleOnTheBeforeViewChoosesThisZoomAgain)
+{
+    // Zoom 1's "before" box is the viewport moved left by its width and 12 % more:
+    // (20 − 72 − 600, 40)–(20 − 72, 440) = (−652, 40)–(−52, 440), the window (−1, −1)–(11, 9) in
+    // it at S1 = 50, S2 = 40. The world rectangle (1, 0.5)–(4, 3.5) is there
+    // (−652 + 2·50, 40 + 1.5·40)–(−652 + 5·50, 40 + 4.5·40) = (−552, 100)–(−402, 220).
+    go(QStringLiteral("L03"), QStringLiteral("zoom1"));
+    LessonSession* s = window->session();
+    ASSERT_TRUE(s->rubberBand({-552, 100, -402, 220}));
+    EXPECT_EQ(QString::fromStdString(s->step()->id), QStringLiteral("zoom1"));
+    const auto& zooms = std::get<cg::ZoomScene>(s->scene()).zooms;
+    ASSERT_EQ(zooms.size(), 1u);
+    EXPECT_NEAR(zooms[0].xmin, 1, 1e-12);
+    EXPECT_NEAR(zooms[0].ymin, 0.5, 1e-12);
+    EXPECT_NEAR(zooms[0].xmax, 4, 1e-12);
+    EXPECT_NEAR(zooms[0].ymax, 3.5, 1e-12);
+    EXPECT_NEAR(s->param(QStringLiteral("xzmin")), 1, 1e-12);
 }
 
 TEST_F(Window, OpeningABadSceneChangesNothing)
@@ -226,6 +276,22 @@ TEST_F(Window, ARowOfTheDecisionTableGoesToItsStep)
     ASSERT_TRUE(panel);
     emit panel->stepLinkActivated(QString::fromStdString(link));
     EXPECT_EQ(s->step()->id, "pair_0_1_depth");
+}
+
+// L02's summary table: a row per segment in the values panel, and its number goes to the
+// segment's last step.
+TEST_F(Window, TheClippingSummaryIsATableWhoseRowsGoToTheirSegments)
+{
+    go(QStringLiteral("L02"), QStringLiteral("summary"));
+    auto* panel = window->findChild<MatrixPanel*>();
+    ASSERT_TRUE(panel);
+    const QString shown = panel->shownTexts().join(u'\n');
+    EXPECT_TRUE(shown.contains(QStringLiteral("cut at"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("(6, 5) \u2013 (10, 7)"))) << shown.toStdString();
+    EXPECT_TRUE(shown.contains(QStringLiteral("4: partly visible"))) << shown.toStdString();
+    EXPECT_TRUE(panel->valuesText().contains(QStringLiteral("<table"))) << panel->valuesText().toStdString();
+    emit panel->stepLinkActivated(QStringLiteral("seg5.result"));
+    EXPECT_EQ(window->session()->step()->id, "seg5.result");
 }
 
 } // namespace cgstep
