@@ -344,8 +344,9 @@ QHash<QString, Exercise> parseExercises(const QJsonValue& v, const cg::LessonPro
             continue;
         }
         e.hides = strings(o.value(QLatin1String("hides")));
-        const bool words = readWords(o, QStringLiteral("question"), e.question, kind, problem) &
-                           readWords(o, QStringLiteral("hint"), e.hint, kind, problem);
+        bool words = readWords(o, QStringLiteral("question"), e.question, kind, problem) &
+                     readWords(o, QStringLiteral("hint"), e.hint, kind, problem);
+        if (o.contains(QLatin1String("title"))) words = readWords(o, QStringLiteral("title"), e.title, kind, problem) && words;
         if (words) out.insert(kind, e);
     }
     return out;

@@ -43,6 +43,7 @@ struct Exercise {
     QStringList choices;                      // for Choice: the outcome ids offered
     QStringList hides;                        // records (names or tests) not drawn until revealed
     QHash<QString, QString> question, hint;   // language → words, with {placeholders}
+    QHash<QString, QString> title;            // while asking, when the step's own title tells the answer
 };
 
 struct ExpectedAnswer {

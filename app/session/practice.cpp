@@ -124,6 +124,16 @@ QString Practice::questionMarkdown() const
     return md;
 }
 
+QString Practice::title() const
+{
+    const int i = session_->stepIndex();
+    const Exercise* e = exercise();
+    const QString lang = Language::instance().current();
+    if (!e || !concealed() || e->title.value(lang).isEmpty()) return session_->stepTitle(i);
+    return fillPlaceholders(e->title.value(lang), session_->placeholderValues(i),
+                            [this, i](const QString& n) { return session_->recordValue(i, n); });
+}
+
 AnswerCheck Practice::answer(const QString& given)
 {
     const auto want = expected();

@@ -41,6 +41,8 @@ public:
     const cg::Step* shownStep();
     // The question, and after a wrong try the hint, with the step's placeholders filled.
     QString questionMarkdown() const;
+    // The step's title while it asks: the exercise's own when the step's would tell the answer.
+    QString title() const;
     // Checks an answer and moves the state on: Right reveals; Wrong hints the first time and
     // reveals the second; Unreadable changes nothing.
     AnswerCheck answer(const QString& given);

@@ -540,15 +540,15 @@ void MainWindow::onStepChanged()
     }
     plane_->setHandles(session_->handles());
     matrices_->setStep(shown, label);
-    text_->setStepText(session_->stepTitle(i),
-                       practice_->concealed() ? practice_->questionMarkdown() : session_->stepBody(i));
+    const QString title = practice_->title();
+    text_->setStepText(title, practice_->concealed() ? practice_->questionMarkdown() : session_->stepBody(i));
     exerciseBox_->setVisible(practice_->enabled());
     exerciseBox_->refresh();
     practiceAction_->setChecked(practice_->enabled());
     params_->refresh();
     paramsBox_->setVisible(params_->rowCount() > 0);
     shareSideColumn();
-    stepBar_->setPosition(i, session_->stepCount(), session_->stepTitle(i));
+    stepBar_->setPosition(i, session_->stepCount(), title);
     remember();
 }
 
