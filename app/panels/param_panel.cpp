@@ -12,6 +12,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 
+#include <algorithm>
 #include <cmath>
 
 namespace cgstep {
@@ -33,6 +34,30 @@ public:
         return t;
     }
 };
+
+// A log slider's positions: 100 to each factor of ten, from the parameter's minimum.
+constexpr double kLogSteps = 100;
+
+int sliderPosition(const cg::ParamSpec& spec, double v)
+{
+    if (spec.log) return static_cast<int>(std::lround(kLogSteps * std::log10(std::max(v, spec.min) / spec.min)));
+    return static_cast<int>(std::lround(v / spec.step));
+}
+
+// The value at a slider's position: in equal ratios to three significant digits (1, 1.02, 1.05 …)
+// for a log slider, else a multiple of the step (3 × 0.1 is 0.3, not 0.30000000000000004).
+double sliderValue(const cg::ParamSpec& spec, int position)
+{
+    if (spec.log) {
+        const double v = spec.min * std::pow(10.0, position / kLogSteps);
+        // Divided by a whole power of ten, so that 0.1 comes out as 0.1 (100 / 1000).
+        const double digits = 2 - std::floor(std::log10(v));
+        const double rounded = digits >= 0 ? std::round(v * std::pow(10.0, digits)) / std::pow(10.0, digits)
+                                           : std::round(v / std::pow(10.0, -digits)) * std::pow(10.0, -digits);
+        return std::clamp(rounded, spec.min, spec.max);
+    }
+    return std::round(position * spec.step * 1e9) / 1e9;
+}
 
 } // namespace
 
@@ -94,7 +119,7 @@ void ParamPanel::refresh()
         }
         const QSignalBlocker b1(r.spin), b2(r.slider);
         r.spin->setValue(v);
-        r.slider->setValue(static_cast<int>(std::lround(v / r.spec->step)));
+        r.slider->setValue(sliderPosition(*r.spec, v));
     }
 }
 
@@ -133,13 +158,17 @@ void ParamPanel::rebuild(const QStringList& names)
             continue;
         }
         auto* slider = new QSlider(Qt::Horizontal, this);
-        slider->setRange(static_cast<int>(std::lround(spec->min / spec->step)),
-                         static_cast<int>(std::lround(spec->max / spec->step)));
+        slider->setRange(sliderPosition(*spec, spec->min), sliderPosition(*spec, spec->max));
         slider->setMinimumWidth(90);
         auto* spin = new ParamSpinBox(this);
         spin->setRange(spec->min, spec->max);
         spin->setSingleStep(spec->step);
-        spin->setDecimals(spec->kind == cg::ParamKind::Integer ? 0 : spec->step < 0.1 ? 2 : spec->step < 1 ? 1 : 0);
+        // A log slider's values keep three significant digits down to its minimum (0.1 → 0.102).
+        spin->setDecimals(spec->kind == cg::ParamKind::Integer ? 0
+                          : spec->log ? std::max(0, 2 - static_cast<int>(std::floor(std::log10(spec->min))))
+                          : spec->step < 0.1 ? 2
+                          : spec->step < 1   ? 1
+                                             : 0);
         if (spec->kind == cg::ParamKind::Angle) spin->setSuffix(QStringLiteral("\u00b0"));
         spin->setKeyboardTracking(false);
         spin->setObjectName(QStringLiteral("param_") + name);
@@ -150,10 +179,8 @@ void ParamPanel::rebuild(const QStringList& names)
         h->addWidget(slider, 1);
         h->addWidget(spin);
         form_->addRow(label, field);
-        const double step = spec->step;
-        connect(slider, &QSlider::valueChanged, this, [this, name, step](int v) {
-            session_->setParam(name, std::round(v * step * 1e9) / 1e9); // 3 × 0.1 is 0.3, not 0.30000000000000004
-        });
+        connect(slider, &QSlider::valueChanged, this,
+                [this, name, spec](int v) { session_->setParam(name, sliderValue(*spec, v)); });
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, name](double v) { session_->setParam(name, v); });
         Row row{name, label};
         row.slider = slider;

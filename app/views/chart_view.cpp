@@ -3,6 +3,8 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
+#include <optional>
 #include <qcustomplot.h>
 
 namespace cgstep {
@@ -48,6 +50,8 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
 {
     plot();
     plot_->clearPlottables();
+    plot_->clearItems();
+    labels_.clear();
     plot_->setFont(font());
     plot_->legend->setFont(font());
     for (QCPAxis* a : {plot_->xAxis, plot_->yAxis}) {
@@ -57,6 +61,21 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
     if (!step) {
         plot_->replot(QCustomPlot::rpQueuedReplot);
         return;
+    }
+    // An axis in equal ratios (1, 10, 100 equally spaced) when the step asks, else linear.
+    for (auto [a, log] : {std::pair{plot_->xAxis, step->options.xLog}, std::pair{plot_->yAxis, step->options.yLog}}) {
+        if (log == (a->scaleType() == QCPAxis::stLogarithmic)) continue;
+        a->setScaleType(log ? QCPAxis::stLogarithmic : QCPAxis::stLinear);
+        if (log) {
+            auto ticker = QSharedPointer<QCPAxisTickerLog>::create();
+            ticker->setLogBase(10);
+            ticker->setSubTickCount(8);
+            a->setTicker(ticker);
+            a->setNumberFormat(QStringLiteral("g"));
+        } else {
+            a->setTicker(QSharedPointer<QCPAxisTicker>::create());
+            a->setNumberFormat(QStringLiteral("gbd"));
+        }
     }
     plot_->xAxis->setLabel(step->options.xAxis.empty() ? QString() : label(QString::fromStdString(step->options.xAxis)));
     plot_->yAxis->setLabel(step->options.yAxis.empty() ? QString() : label(QString::fromStdString(step->options.yAxis)));
@@ -81,16 +100,45 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
     };
     std::stable_sort(order.begin(), order.end(), [&](const auto& a, const auto& b) { return rank(a.first->role) < rank(b.first->role); });
     for (const auto& [p, s] : order) {
-        QVector<double> xs, ys;
-        for (const auto& q : p->points)
-            if (q) {
-                xs << q->x;
-                ys << q->y;
+        if (p->shape == cg::Shape::Labels) {
+            QFont f = font();
+            f.setBold(s.bold);
+            const QColor colour = p->role == cg::Role::Reference ? QColor(0x60, 0x60, 0x60) : s.colour.darker(115);
+            for (std::size_t i = 0; i < p->points.size() && i < p->texts.size(); ++i) {
+                if (!p->points[i]) continue;
+                auto* at = new QCPItemTracer(plot_);
+                at->setStyle(QCPItemTracer::tsNone);
+                at->position->setCoords(p->points[i]->x, p->points[i]->y);
+                auto* t = new QCPItemText(plot_);
+                t->position->setParentAnchor(at->position);
+                t->position->setType(QCPItemPosition::ptAbsolute);
+                t->setText(fillLabelKeys(p->texts[i], label));
+                t->setFont(f);
+                t->setColor(colour);
+                t->setBrush(QColor(255, 255, 255, 200));
+                t->setPadding(QMargins(2, 0, 2, 0));
+                t->setClipToAxisRect(false);
+                labels_.append({t, at});
             }
+            continue;
+        }
+        // Segments: one curve per pair, the first named in the legend.
+        std::vector<std::pair<QVector<double>, QVector<double>>> pieces(1);
+        for (std::size_t i = 0; i < p->points.size(); ++i) {
+            if (p->shape == cg::Shape::Segments && i % 2 == 0 && !pieces.back().first.isEmpty()) pieces.emplace_back();
+            if (const auto& q = p->points[i]) {
+                pieces.back().first << q->x;
+                pieces.back().second << q->y;
+            }
+        }
+        bool first = true;
+        for (const auto& [xs, ys] : pieces) {
         // A curve keeps its points' order (a graph would sort them by x).
         auto* c = new QCPCurve(plot_->xAxis, plot_->yAxis);
         c->setData(xs, ys);
         c->setName(label(QString::fromStdString(p->name)));
+        if (!first) c->removeFromLegend();
+        first = false;
         if (p->shape == cg::Shape::Markers) {
             c->setLineStyle(QCPCurve::lsNone);
             // A disc is filled with its pen's colour; the other shapes with their brush.
@@ -99,10 +147,14 @@ void ChartView::setStep(const cg::Step* step, const LabelFor& label)
         } else {
             c->setPen(s.pen());
         }
+        }
     }
     plot_->rescaleAxes();
-    for (QCPAxis* a : {plot_->xAxis, plot_->yAxis}) a->scaleRange(1.08, a->range().center());
+    for (QCPAxis* a : {plot_->xAxis, plot_->yAxis})
+        a->scaleRange(1.08, a->scaleType() == QCPAxis::stLogarithmic ? std::sqrt(a->range().lower * a->range().upper)
+                                                                      : a->range().center());
     placeLegend();
+    placeLabels();
     // Queued: a chart just shown has no size until its layout runs, and a 0×0 buffer cannot be painted.
     plot_->replot(QCustomPlot::rpQueuedReplot);
 }
@@ -158,10 +210,69 @@ void ChartView::placeLegend()
     }
 }
 
+void ChartView::placeLabels()
+{
+    if (!plot_ || plot_->size().isEmpty() || labels_.isEmpty()) return;
+    plot_->replot(QCustomPlot::rpImmediateRefresh); // the legend and the axes laid out
+    const QRectF area = plot_->axisRect()->rect();
+    std::vector<QRectF> taken;
+    if (plot_->legend->visible()) taken.push_back(QRectF(plot_->legend->outerRect()));
+    // What the labels must not cover: the markers, and the lines every few pixels along.
+    std::vector<QPointF> pts;
+    for (int i = 0; i < plot_->plottableCount(); ++i) {
+        auto* c = qobject_cast<QCPCurve*>(plot_->plottable(i));
+        if (!c) continue;
+        std::optional<QPointF> last;
+        for (auto it = c->data()->constBegin(); it != c->data()->constEnd(); ++it) {
+            const QPointF q(plot_->xAxis->coordToPixel(it->key), plot_->yAxis->coordToPixel(it->value));
+            if (last && c->lineStyle() != QCPCurve::lsNone) {
+                const int n = std::min(400, static_cast<int>(QLineF(*last, q).length() / 3));
+                for (int k = 1; k < n; ++k) pts.push_back(*last + (q - *last) * (double(k) / n));
+            }
+            pts.push_back(q);
+            last = q;
+        }
+    }
+    for (const Label& l : labels_) {
+        constexpr double gap = 7;
+        // Beside the point: above right first, then the other corners, then the sides.
+        const std::pair<Qt::Alignment, QPointF> places[] = {
+            {Qt::AlignLeft | Qt::AlignBottom, {gap, -gap}},  {Qt::AlignRight | Qt::AlignBottom, {-gap, -gap}},
+            {Qt::AlignLeft | Qt::AlignTop, {gap, gap}},      {Qt::AlignRight | Qt::AlignTop, {-gap, gap}},
+            {Qt::AlignLeft | Qt::AlignVCenter, {gap, 0}},    {Qt::AlignRight | Qt::AlignVCenter, {-gap, 0}},
+            {Qt::AlignHCenter | Qt::AlignBottom, {0, -gap}}, {Qt::AlignHCenter | Qt::AlignTop, {0, gap}},
+        };
+        // The text's own box where it would stand (QCustomPlot measures it with the text's font).
+        auto boxAt = [&](const std::pair<Qt::Alignment, QPointF>& place) {
+            l.item->setPositionAlignment(place.first);
+            l.item->position->setCoords(place.second);
+            return QRectF(l.item->topLeft->pixelPosition(), l.item->bottomRight->pixelPosition());
+        };
+        std::size_t best = 0;
+        int fewest = -1;
+        for (std::size_t i = 0; i < std::size(places); ++i) {
+            const QRectF box = boxAt(places[i]);
+            // Over another text is worst, then out of the plot, then over the data.
+            int bad = area.contains(box) ? 0 : 5000;
+            for (const QRectF& t : taken) bad += box.intersects(t) ? 10000 : 0;
+            for (const QPointF& q : pts) bad += box.adjusted(-2, -2, 2, 2).contains(q) ? 1 : 0;
+            if (fewest < 0 || bad < fewest) {
+                fewest = bad;
+                best = i;
+            }
+            if (bad == 0) break;
+        }
+        taken.push_back(boxAt(places[best]));
+    }
+}
+
 void ChartView::resizeEvent(QResizeEvent* e)
 {
     QWidget::resizeEvent(e);
-    if (plot_ && plot_->isVisible()) placeLegend();
+    if (plot_ && plot_->isVisible()) {
+        placeLegend();
+        placeLabels();
+    }
 }
 
 void ChartView::prepareGrab(double scale)
@@ -170,6 +281,7 @@ void ChartView::prepareGrab(double scale)
     plot_->setBufferDevicePixelRatio(scale);
     if (!plot_->size().isEmpty()) {
         placeLegend();
+        placeLabels();
         plot_->replot();
     }
 }
@@ -190,6 +302,9 @@ QList<TextBox> ChartView::textBoxes() const
     for (int i = 0; i < plot_->legend->itemCount(); ++i)
         if (auto* item = qobject_cast<QCPPlottableLegendItem*>(plot_->legend->item(i)))
             out.append({QRectF(item->rect()).translated(at), item->plottable()->name()});
+    for (const Label& l : labels_)
+        out.append({QRectF(l.item->topLeft->pixelPosition(), l.item->bottomRight->pixelPosition()).translated(at),
+                    l.item->text()});
     // The tick numbers along each axis, where QCustomPlot puts them.
     for (QCPAxis* a : {plot_->xAxis, plot_->yAxis}) {
         const QFontMetricsF fm(a->tickLabelFont());

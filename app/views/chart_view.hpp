@@ -1,5 +1,6 @@
-// A chart of a step's 2D records (QCustomPlot): curves as lines, markers as dots, in their
-// roles' styles, with the axis titles and legend in the current language. The legend goes in
+// A chart of a step's 2D records (QCustomPlot): curves as lines, segments as separate lines,
+// markers as dots, labels as texts beside their points, in their roles' styles, with the axis
+// titles and legend in the current language; an axis in equal ratios when the step asks. The legend goes in
 // the corner of the plot that holds no data, or below the plot when every corner does. The
 // only file that includes qcustomplot.h.
 #pragma once
@@ -10,6 +11,8 @@
 #include <QWidget>
 
 class QCustomPlot;
+class QCPItemText;
+class QCPItemTracer;
 
 namespace cgstep {
 
@@ -36,7 +39,13 @@ protected:
 private:
     QCustomPlot* plot();
     void placeLegend();
+    void placeLabels(); // each label in the first place beside its point that covers no data or text
     QCustomPlot* plot_ = nullptr;
+    struct Label {
+        QCPItemText* item; // placed by pixels from `at`
+        QCPItemTracer* at; // its point, in the chart's coordinates
+    };
+    QList<Label> labels_;
     Palette palette_;
 };
 

@@ -23,6 +23,7 @@ struct ParamSpec {
     double min = 0, max = 1, defaultValue = 0;
     double step = 0.1;                     // a sensible increment for a slider or spin box
     std::vector<std::string> choices = {}; // for Choice: the value is an index into these ids
+    bool log = false; // a slider in equal ratios (min > 0): a range 0.1…1000 keeps 1 and 10 off its left end
 };
 
 // Two parameters whose values must keep an order: `lower` < `upper` (a window's xmin and xmax).

@@ -119,6 +119,7 @@ struct StepOptions {
     // still (the world, the device); a step with none is fitted alone.
     std::string frame;
     std::string xAxis, yAxis;     // a chart's axis titles, as label ids
+    bool xLog = false, yLog = false; // a chart's axis in equal ratios (1, 10, 100 equally spaced); its values > 0
     std::vector<std::string> fit; // the records the canvas fits (the screen's edge); none: all
     bool yDown = false;       // screen coordinates: origin top left, y downwards (§2.1.4.3)
     bool dragHandles = false; // the scene's points can be dragged
