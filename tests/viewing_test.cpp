@@ -155,4 +155,57 @@ TEST(Depth, ZeroAtK1OneAtK2AndIncreasing)
     EXPECT_NEAR(m.levelSpan(15, 16), 10 - 6.4, 1e-12);
 }
 
+// Two surfaces in the last of 16 levels, worked by hand: K1 = 1, K2 = 10, α = β = 10/9. Ze = 7.3
+// gives Z′ = (10/9)(1 − 1/7.3) = 0.9589 and Ze = 9.1 gives 0.9890; 16·Z′ = 15.34 and 15.82, both
+// level 15. The same gap of 1.8 near the eye, 1.45 and 3.25: Z′ = 0.3448 and 0.7692, levels 5 and 12.
+TEST(Depth, TwoFarSurfacesShareALevelAndTwoNearOnesDoNot)
+{
+    const DepthMap m{1, 10};
+    EXPECT_EQ(m.level(7.3, 16), 15);
+    EXPECT_EQ(m.level(9.1, 16), 15);
+    EXPECT_EQ(m.level(1.45, 16), 5);
+    EXPECT_EQ(m.level(3.25, 16), 12);
+    EXPECT_EQ(m.level(1, 16), 0);
+    EXPECT_EQ(m.level(10, 16), 15); // K2 is in the last level, not a 17th
+    EXPECT_DOUBLE_EQ(m.levelStart(0, 16), 1);
+    EXPECT_NEAR(m.levelStart(15, 16), 6.4, 1e-12);
+    EXPECT_DOUBLE_EQ(m.levelStart(16, 16), 10);
+}
+
+TEST(Depth, WhatIsWrongWithARange)
+{
+    EXPECT_EQ((DepthMap{1, 10}.fault()), DepthMap::Fault::None);
+    EXPECT_EQ((DepthMap{10, 5}.fault()), DepthMap::Fault::Reversed);
+    EXPECT_EQ((DepthMap{4, 4}.fault()), DepthMap::Fault::NoThickness);
+    EXPECT_EQ((DepthMap{0, 4}.fault()), DepthMap::Fault::BehindEye);
+    EXPECT_EQ((DepthMap{-1, -4}.fault()), DepthMap::Fault::BehindEye);
+    // Backwards, the formulas still give 0 at K1 and 1 at K2, but K2 is now the nearer end:
+    // K1 = 10, K2 = 5, α = 5/(−5) = −1, β = 50/(−5) = −10, Z′(5) = −1 + 10/5 = 1.
+    const DepthMap back{10, 5};
+    EXPECT_DOUBLE_EQ(back.alpha(), -1);
+    EXPECT_DOUBLE_EQ(back.beta(), -10);
+    EXPECT_DOUBLE_EQ(back.normalised(5), 1);
+    EXPECT_DOUBLE_EQ(back.normalised(10), 0);
+}
+
+// Along an edge seen in a side view: the ray from the eye through the screen point at distance
+// d meets the edge from (xa, za) to (xb, zb); its depth there, found by intersecting the two lines,
+// is depthAlongImage of the fraction of the way along the edge's image. For an edge from depth 1
+// to 10, halfway along its image is at 20/11, not 5.5.
+TEST(Depth, DepthAlongAnEdgesImageIsHarmonic)
+{
+    const double d = 1, xa = -0.5, za = 1, xb = 5, zb = 10;
+    const double sa = d * xa / za, sb = d * xb / zb;
+    for (int i = 0; i <= 10; ++i) {
+        const double s = i / 10.0, xs = sa + s * (sb - sa);
+        // The ray x = xs·z/d and the edge x = xa + t (xb − xa), z = za + t (zb − za).
+        const double t = (xs * za / d - xa) / ((xb - xa) - xs * (zb - za) / d);
+        const double z = za + t * (zb - za);
+        EXPECT_NEAR(depthAlongImage(za, zb, s), z, 1e-12) << s;
+        // And Z′ of that point is s itself: Z′ is linear along the image.
+        EXPECT_NEAR((DepthMap{za, zb}.normalised(z)), s, 1e-12) << s;
+    }
+    EXPECT_NEAR(depthAlongImage(1, 10, 0.5), 20.0 / 11, 1e-15);
+}
+
 } // namespace cg

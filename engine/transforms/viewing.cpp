@@ -3,6 +3,9 @@
 #include "core/angles.hpp"
 #include "transforms/transform3d.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace cg {
 
 namespace {
@@ -123,5 +126,28 @@ double DepthMap::levelSpan(int k, int levels) const
     const double to = k + 1 == levels ? K2 : depthAt(double(k + 1) / levels);
     return to - from;
 }
+
+double DepthMap::levelStart(int k, int levels) const
+{
+    if (k <= 0) return K1;
+    if (k >= levels) return K2;
+    return depthAt(double(k) / levels);
+}
+
+int DepthMap::level(double Ze, int levels) const
+{
+    const int k = static_cast<int>(std::floor(normalised(Ze) * levels));
+    return std::clamp(k, 0, levels - 1);
+}
+
+DepthMap::Fault DepthMap::fault() const
+{
+    if (!(K1 > 0)) return Fault::BehindEye;
+    if (K1 == K2) return Fault::NoThickness;
+    if (K1 > K2) return Fault::Reversed;
+    return Fault::None;
+}
+
+double depthAlongImage(double za, double zb, double s) { return 1 / ((1 - s) / za + s / zb); }
 
 } // namespace cg

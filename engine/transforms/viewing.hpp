@@ -70,6 +70,24 @@ struct DepthMap {
     double depthAt(double zPrime) const { return beta() / (alpha() - zPrime); }
     // The depth that level k of `levels` equal steps of Z' covers, [depthAt(k/n), depthAt((k+1)/n)].
     double levelSpan(int k, int levels) const;
+    // The depth where level k of `levels` begins: K1 for k = 0, K2 for k = levels.
+    double levelStart(int k, int levels) const;
+    // The level Z' is stored as with `levels` equal steps: floor(n·Z'), K2 itself in the last.
+    int level(double Ze, int levels) const;
+
+    // What is wrong with a range that is not valid(), in the order it is checked.
+    enum class Fault {
+        None,
+        BehindEye,   // K1 ≤ 0: the near end at or behind the eye, where β/Ze breaks down
+        NoThickness, // K1 = K2: the formulas divide by K2 − K1 = 0
+        Reversed,    // K1 > K2: the nearer end gets 1 and the farther 0
+    };
+    Fault fault() const;
 };
+
+// The depth of the point of an eye-space edge, from depth za to depth zb, whose image is the
+// fraction s of the way along the edge's image on the screen: 1/Ze, not Ze, is linear there, so
+// 1/Ze = (1 − s)/za + s/zb.
+double depthAlongImage(double za, double zb, double s);
 
 } // namespace cg
