@@ -409,6 +409,32 @@ TEST(Cli, ChoiceAndOrderErrors)
     expectRefused({"trace", "L03", "--set", "xwmin=20"}, {"xwmin = 20", "less than xwmax = 10"});
 }
 
+// K1 ≥ K2 is not refused: L07 reports it. The export walks to the degenerate step, whose test
+// says what is wrong (backwards here; no thickness for K1 = K2), and the trace shows the same.
+TEST(Cli, L07DepthRangeBackwardsIsExportedAsTheDegenerateStep)
+{
+    QTemporaryDir dir;
+    const Result r = runCgstep({"export", "L07", "--set", "K1=10", "--set", "K2=5", "--out", dir.path(), "--size", "1440x900"});
+    ASSERT_EQ(r.code, 0) << r.err.toStdString();
+    const QStringList files = QDir(dir.path()).entryList({QStringLiteral("*.png")}, QDir::Files, QDir::Name);
+    EXPECT_EQ(files, (QStringList{QStringLiteral("L07-01-size_with_depth.png"), QStringLiteral("L07-02-degenerate.png")}));
+    const QJsonArray records = traceJson({QStringLiteral("L07"), QStringLiteral("--set"), QStringLiteral("K1=10"),
+                                          QStringLiteral("--set"), QStringLiteral("K2=5")})[QStringLiteral("records")]
+                                   .toArray();
+    bool found = false;
+    for (const auto& v : records) {
+        const QJsonObject o = v.toObject();
+        if (o[QStringLiteral("test")].toString() != QStringLiteral("depth_range")) continue;
+        found = true;
+        EXPECT_EQ(o[QStringLiteral("outcome")].toString(), QStringLiteral("reversed"));
+    }
+    EXPECT_TRUE(found);
+    for (const char* k2 : {"K2=10", "K2=3.5"}) {
+        const Result t = runCgstep({"trace", "L07", "--set", "K1=10", "--set", k2, "--step", "degenerate"});
+        EXPECT_EQ(t.code, 0) << k2 << ": " << t.err.toStdString();
+    }
+}
+
 TEST(Cli, TraceL06GivesTheViewingMatricesAndEveryVertexOnTheScreen)
 {
     // θ = 35, φ = 65, D = 3 (the eye close enough that some vertices are behind it), d = 6.

@@ -179,7 +179,18 @@ TEST_F(Window, ChartStepsShowTheChartAlone)
     go(QStringLiteral("L07"), QStringLiteral("normalise"));
     EXPECT_TRUE(window->chartView()->isVisible());
     EXPECT_FALSE(window->planeView()->isVisible());
-    EXPECT_EQ(window->chartView()->curveCount(), 2); // Z′ and its two ends
+    // Z′, the straight map, the two probes and their two gaps (a curve each), the two ends.
+    EXPECT_EQ(window->chartView()->curveCount(), 6);
+    // A wide range: the Ze axis in equal ratios, and the names of the two surfaces written.
+    LessonSession* s = window->session();
+    s->setParam(QStringLiteral("K2"), 200);
+    s->setStepIndex(s->indexOfStep(QStringLiteral("same_level")));
+    QCoreApplication::processEvents();
+    QStringList texts;
+    for (const TextBox& t : window->chartView()->textBoxes()) texts << t.text;
+    EXPECT_TRUE(texts.contains(QStringLiteral("surface 1"))) << texts.join(u'|').toStdString();
+    EXPECT_TRUE(texts.contains(QStringLiteral("surface 2")));
+    EXPECT_TRUE(texts.contains(QStringLiteral("100"))); // a tick of the log axis: 1, 10, 100
 }
 
 } // namespace cgstep

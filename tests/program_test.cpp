@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <gtest/gtest.h>
 
 namespace cg {
@@ -28,6 +29,7 @@ TEST(LessonPrograms, EveryStepOfARunIsOfADeclaredKind)
         for (const ParamSpec& spec : p->params()) {
             EXPECT_LE(spec.min, spec.defaultValue) << spec.name;
             EXPECT_LE(spec.defaultValue, spec.max) << spec.name;
+            if (spec.log) EXPECT_GT(spec.min, 0) << spec.name; // a slider in equal ratios starts above 0
         }
     }
 }
@@ -155,7 +157,106 @@ TEST(L07, DepthEndsAndCrowding)
     EXPECT_EQ(outcomeOf(*findStep(steps, "precision"), "crowding"), "near_K1");
     const auto bad = runLesson("L07", {{"K1", 5}, {"K2", 2}});
     ASSERT_NE(findStep(bad, "degenerate"), nullptr);
-    EXPECT_EQ(outcomeOf(*findStep(bad, "degenerate"), "depth_range"), "degenerate");
+    EXPECT_EQ(outcomeOf(*findStep(bad, "degenerate"), "depth_range"), "reversed");
+    const auto flat = runLesson("L07", {{"K1", 4}, {"K2", 4}});
+    ASSERT_NE(findStep(flat, "degenerate"), nullptr);
+    EXPECT_EQ(outcomeOf(*findStep(flat, "degenerate"), "depth_range"), "no_thickness");
+}
+
+// K1 = 10, K2 = 5: the formulas give α = −1, β = −10 and still Z′ = 0 at K1, 1 at K2; the
+// degenerate step draws the nearer end, K2, at 1.
+TEST(L07, BackwardsRangeIsDrawnWithTheNearerEndAtOne)
+{
+    const auto steps = runLesson("L07", {{"K1", 10}, {"K2", 5}});
+    ASSERT_EQ(steps.size(), 2u); // the size chart and the degenerate step
+    const Step& d = steps.back();
+    EXPECT_EQ(d.id, "degenerate");
+    const PointsRecord* ends = pointsOf(d, "reversed_ends");
+    ASSERT_NE(ends, nullptr);
+    EXPECT_DOUBLE_EQ(ends->points[0]->x, 5);
+    EXPECT_DOUBLE_EQ(ends->points[0]->y, 1);
+    EXPECT_DOUBLE_EQ(ends->points[1]->x, 10);
+    EXPECT_DOUBLE_EQ(ends->points[1]->y, 0);
+    EXPECT_EQ(inputOf(*decisionOf(d, "depth_range"), "range_width"), -5);
+}
+
+// Worked by hand for K1 = 1, K2 = 10, n = 16: the last level runs from Ze = 6.4 to 10 (centre
+// 8.2); the gap is the smaller of half of it (1.8) and the depth of Z′'s first half, 20/11 − 1 =
+// 9/11. Surfaces 1 and 2 at 8.2 ∓ 9/22 = 7.7909 and 8.6091: Z′ = 0.9685 and 0.9821, 16·Z′ = 15.5
+// and 15.7, both level 15. Surfaces 3 and 4 at 1 + 0.9/11 = 1.0818 and 1.9: Z′ = 0.0840 and
+// 0.5263, 16·Z′ = 1.34 and 8.42, levels 1 and 8.
+TEST(L07, TwoFarSurfacesShareTheLastLevel)
+{
+    const auto steps = runLesson("L07");
+    const Step* s = findStep(steps, "same_level");
+    ASSERT_NE(s, nullptr);
+    const DecisionRecord* far = decisionOf(*s, "same_level");
+    ASSERT_NE(far, nullptr);
+    EXPECT_EQ(far->outcome, "one_level");
+    EXPECT_NEAR(*inputOf(*far, "ze_1"), 8.2 - 9.0 / 22, 1e-12);
+    EXPECT_NEAR(*inputOf(*far, "ze_2"), 8.2 + 9.0 / 22, 1e-12);
+    EXPECT_NEAR(*inputOf(*far, "zprime_1"), 0.96849, 1e-5);
+    EXPECT_EQ(inputOf<std::int64_t>(*far, "level_1"), 15);
+    EXPECT_EQ(inputOf<std::int64_t>(*far, "level_2"), 15);
+    const DecisionRecord* near = decisionOf(*s, "near_pair");
+    ASSERT_NE(near, nullptr);
+    EXPECT_EQ(near->outcome, "two_levels");
+    EXPECT_NEAR(*inputOf(*near, "ze_3"), 1 + 0.9 / 11, 1e-12);
+    EXPECT_NEAR(*inputOf(*near, "ze_4"), 1.9, 1e-12);
+    EXPECT_EQ(inputOf<std::int64_t>(*near, "level_3"), 1);
+    EXPECT_EQ(inputOf<std::int64_t>(*near, "level_4"), 8);
+    // A wide range, K1 = 0.5, K2 = 200, n = 8: the far pair still shares a level, and the near
+    // pair, 0.4975 apart from 0.5498, is still told apart (levels 0 and 4).
+    const auto wide = runLesson("L07", {{"K1", 0.5}, {"K2", 200}, {"levels", 8}});
+    const Step* w = findStep(wide, "same_level");
+    EXPECT_EQ(outcomeOf(*w, "same_level"), "one_level");
+    EXPECT_EQ(outcomeOf(*w, "near_pair"), "two_levels");
+    EXPECT_EQ(inputOf<std::int64_t>(*decisionOf(*w, "near_pair"), "level_3"), 0);
+    EXPECT_EQ(inputOf<std::int64_t>(*decisionOf(*w, "near_pair"), "level_4"), 4);
+}
+
+// Halfway along the image of an edge from depth 1 to 10 the edge is at 2·1·10/11 = 20/11 =
+// 1.8182, which is what Z′ = ½ turns back into; Ze interpolated linearly says 5.5.
+TEST(L07, AlongAnEdgeZPrimeInterpolatesAndZeDoesNot)
+{
+    const auto steps = runLesson("L07");
+    const Step* e = findStep(steps, "edge");
+    ASSERT_NE(e, nullptr);
+    const DecisionRecord* d = decisionOf(*e, "interpolation");
+    ASSERT_NE(d, nullptr);
+    EXPECT_EQ(d->outcome, "zprime_matches");
+    EXPECT_NEAR(*inputOf(*d, "along_edge"), 20.0 / 11, 1e-12);
+    EXPECT_NEAR(*inputOf(*d, "from_zprime"), 20.0 / 11, 1e-12);
+    EXPECT_DOUBLE_EQ(*inputOf(*d, "linear_ze"), 5.5);
+}
+
+// The Ze axis is logarithmic from K2/K1 = 20 on: not at 1 and 10, at 0.5 and 200.
+TEST(L07, WideRangesAreChartedOnALogAxis)
+{
+    EXPECT_FALSE(findStep(runLesson("L07"), "normalise")->options.xLog);
+    EXPECT_FALSE(findStep(runLesson("L07", {{"K1", 1}, {"K2", 19}}), "precision")->options.xLog);
+    const auto wide = runLesson("L07", {{"K1", 0.5}, {"K2", 200}});
+    EXPECT_TRUE(findStep(wide, "normalise")->options.xLog);
+    EXPECT_EQ(findStep(wide, "normalise")->options.xAxis, "axis.ze_log");
+    EXPECT_TRUE(findStep(wide, "precision")->options.xLog);
+    EXPECT_TRUE(findStep(wide, "edge")->options.yLog);
+    EXPECT_FALSE(findStep(wide, "reciprocal")->options.xLog);
+}
+
+// K1 and K2 have log sliders whose defaults are inside, not at an end; and no order between
+// them: K1 ≥ K2 is reported by the degenerate step, not refused.
+TEST(L07, DepthSlidersAreLogAndUnordered)
+{
+    const LessonProgram* p = findLessonProgram("L07");
+    for (const char* name : {"K1", "K2"}) {
+        const ParamSpec* s = p->param(name);
+        ASSERT_NE(s, nullptr);
+        EXPECT_TRUE(s->log) << name;
+        const double at = std::log(s->defaultValue / s->min) / std::log(s->max / s->min);
+        EXPECT_GT(at, 0.2) << name;
+        EXPECT_LT(at, 0.8) << name;
+    }
+    EXPECT_FALSE(p->breachedOrder(p->withDefaults({{"K1", 10}, {"K2", 5}})));
 }
 
 } // namespace cg
