@@ -154,6 +154,21 @@ TEST_P(ThaiScreen, ShowsNoEnglish)
     }
 }
 
+// An answer that is readable and wrong for the exercise on screen.
+QString wrongAnswer(const Practice& p)
+{
+    const ExpectedAnswer a = *p.expected();
+    switch (a.kind) {
+    case AnswerKind::Number: return QString::number(a.number + 1000);
+    case AnswerKind::Point: return QStringLiteral("%1, %2").arg(a.x + 1000).arg(a.y);
+    case AnswerKind::Bits: return (a.text[0] == u'0' ? QStringLiteral("1") : QStringLiteral("0")) + a.text.mid(1);
+    case AnswerKind::Choice:
+        for (const QString& c : p.exercise()->choices)
+            if (c != a.text) return c;
+    }
+    return {};
+}
+
 // With practice on, each exercise step as it asks: the question fits the text pane, the answer's
 // box and the values fit theirs, and a Thai screen shows no English.
 class PracticeScreen : public EveryScreen {};
@@ -173,12 +188,21 @@ TEST_P(PracticeScreen, AsksInItsLanguageAndFits)
         EXPECT_LE(t->contentHeight(t->viewport()->width()), t->viewport()->height()) << stepName(i) << ": the question needs a scroll";
         EXPECT_TRUE(window->matrixPanel()->fitsRoom()) << stepName(i) << ": the values need a scroll";
         EXPECT_TRUE(window->exerciseBox()->isVisible()) << stepName(i);
-        if (!thai) continue;
-        QStringList texts = {t->toPlainText()};
-        texts += window->exerciseBox()->shownTexts();
-        for (const QString& text : texts)
-            for (const QString& w : unlistedLatin(text, lesson->latin))
-                ADD_FAILURE() << stepName(i) << ": \"" << w.toStdString() << "\" in \"" << text.left(120).toStdString() << "\"";
+        // A wrong first answer: the hint joins the question, and it must fit and read as well.
+        for (int attempt = 0; attempt < 2; ++attempt) {
+            if (thai) {
+                QStringList texts = {t->toPlainText()};
+                texts += window->exerciseBox()->shownTexts();
+                for (const QString& text : texts)
+                    for (const QString& w : unlistedLatin(text, lesson->latin))
+                        ADD_FAILURE() << stepName(i) << ": \"" << w.toStdString() << "\" in \"" << text.left(120).toStdString() << "\"";
+            }
+            if (attempt == 1) break;
+            ASSERT_EQ(window->practice()->answer(wrongAnswer(*window->practice())), AnswerCheck::Wrong) << stepName(i);
+            for (int k = 0; k < 3; ++k) QCoreApplication::processEvents();
+            EXPECT_TRUE(t->toPlainText().contains(thai ? QStringLiteral("คำใบ้") : QStringLiteral("Hint"))) << stepName(i);
+            EXPECT_LE(t->contentHeight(t->viewport()->width()), t->viewport()->height()) << stepName(i) << ": the hint needs a scroll";
+        }
     }
     EXPECT_GT(asked, 0) << "no exercise step asks at the defaults";
 }
