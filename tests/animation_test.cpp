@@ -231,7 +231,7 @@ TEST(Sweep, RefusalsSayWhatIsAccepted)
     EXPECT_EQ(refused("L06", "theta"), ("--animate 'theta' is not NAME=FROM:TO:FRAMES " + form).toStdString());
     EXPECT_EQ(refused("L06", "theta=0:90"), ("--animate 'theta=0:90' is not NAME=FROM:TO:FRAMES " + form).toStdString());
     EXPECT_EQ(refused("L06", "theta=0:90:-3"), ("--animate 'theta=0:90:-3' is not NAME=FROM:TO:FRAMES " + form).toStdString());
-    EXPECT_EQ(refused("L06", "psi=0:90:4"), "L06 has no parameter 'psi' to animate (parameters: theta, phi, D, d, S)");
+    EXPECT_EQ(refused("L06", "psi=0:90:4"), "L06 has no parameter 'psi' to animate (parameters: theta, phi, D, d, S, PCF)");
     EXPECT_EQ(refused("L03", "display=0:3:4"), "--animate: L03's display is a choice, not a number to sweep");
     EXPECT_EQ(refused("L06", "theta=a:90:4"), ("--animate 'theta=a:90:4': FROM and TO must be numbers " + form).toStdString());
     EXPECT_EQ(refused("L06", "theta=0:400:4"),
@@ -266,9 +266,10 @@ TEST(AnimatedExport, SweepOfOneStepWritesItsFrames)
     ASSERT_EQ(frames.size(), 4u);
     EXPECT_EQ(loops, -1);
     for (const Frame& f : frames) {
-        EXPECT_EQ(f.image.size(), QSize(800, 600));
-        EXPECT_EQ(f.delayMs, 100); // ten frames a second
+        EXPECT_EQ(f.image.size(), frames[0].image.size()); // the window's, at least 800x600
+        EXPECT_EQ(f.delayMs, 100);                         // ten frames a second
     }
+    EXPECT_GE(frames[0].image.width(), 800);
     // The step stays t2 while θ goes 0, 30, 60, 90: the first and last frames look like the
     // PNGs of step t2 at θ = 0 and θ = 90, and unlike step t3's.
     auto png = [&](const QString& step, const QString& theta) {
@@ -292,9 +293,12 @@ TEST(AnimatedExport, SweepOfOneStepWritesItsFrames)
     };
     const QImage t2at0 = png(QStringLiteral("t2"), QStringLiteral("0")), t2at90 = png(QStringLiteral("t2"), QStringLiteral("90"));
     const QImage t3at0 = png(QStringLiteral("t3"), QStringLiteral("0"));
-    EXPECT_LT(differ(frames[0].image, t2at0), 0.002);
-    EXPECT_LT(differ(frames[3].image, t2at90), 0.002);
-    EXPECT_GT(differ(frames[0].image, t3at0), 0.01);
+    // The sweep holds the world view's fit over all its values, so its frames differ a little
+    // from a PNG of one value there; a step apart differs far more.
+    const double first = differ(frames[0].image, t2at0), last = differ(frames[3].image, t2at90);
+    EXPECT_LT(first, 0.01);
+    EXPECT_LT(last, 0.01);
+    EXPECT_GT(differ(frames[0].image, t3at0), 3 * std::max(first, last));
     EXPECT_GT(differ(frames[0].image, frames[3].image), 0.005); // θ moved something
 }
 

@@ -49,9 +49,14 @@ SpaceView::SpaceView(QWidget* parent) : QWidget(parent)
 void SpaceView::setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor&)
 {
     palette_.assign(steps);
-    // One bounding box over the whole lesson, so that the scene does not jump between steps.
-    lessonPoints_.clear();
+    // One bounding box over the whole lesson, so that the scene does not jump between steps
+    // (and, while a sweep holds it, over every run of the sweep).
+    if (!held_) lessonPoints_.clear();
     double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+    for (const cg::Vec3& q : lessonPoints_) {
+        const double v[3] = {q.x, q.y, q.z};
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+    }
     for (const cg::Step& s : steps)
         for (const cg::Record& r : s.records)
             if (const auto* p = std::get_if<cg::PointsRecord>(&r); p && p->dim == 3 && !p->table)

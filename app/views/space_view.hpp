@@ -25,6 +25,7 @@ public:
     QWidget* widget() override { return this; }
     bool shows(const cg::Step& step) const override { return step.options.view == cg::ViewKind::Space; }
     void setLessonSteps(const std::vector<cg::Step>& steps, const StepLabelFor& label) override;
+    void holdFit(bool on) override { held_ = on; }
     void setStep(const cg::Step* step, const LabelFor& label) override;
     void resetView() override { resetCamera(); }
     QList<TextBox> textBoxes() const override { return texts_; }
@@ -59,6 +60,7 @@ private:
 
     std::vector<Drawing> drawings_;
     std::vector<cg::Vec3> lessonPoints_; // every 3D point of the lesson, for a fit that holds still
+    bool held_ = false;                  // a sweep: keep the points of earlier runs too
     Palette palette_;
     LabelFor label_;
     cg::Mat4 camera_ = cg::Mat4::identity(); // eyeFromWorld of the camera, about the centre

@@ -35,6 +35,9 @@ public:
     virtual void prepareGrab(double /*scale*/) {}
     // Every text drawn at the last paint, in the widget's coordinates.
     virtual QList<TextBox> textBoxes() const = 0;
+    // While held (a sweep of one number, live or exported), a rerun only widens the view's fit,
+    // so that the picture does not jump from frame to frame.
+    virtual void holdFit(bool /*on*/) {}
     // The view drawn again into `painter` (a PDF page's) as lines and text, at the widget's size.
     virtual void drawVector(QPainter* painter) { widget()->render(painter, {}, {}, QWidget::DrawChildren); }
 };

@@ -2,6 +2,7 @@
 
 #include "session/lesson_session.hpp"
 #include "session/number_format.hpp"
+#include "views/step_view.hpp"
 #include "window/gif_writer.hpp"
 #include "window/main_window.hpp"
 
@@ -195,6 +196,11 @@ int exportAnimation(MainWindow& window, const Lesson& lesson, const ExportOption
         if (!sink) return -1;
         written = 0;
         const int count = o.sweep ? o.sweep->frames : s->stepCount();
+        // A sweep's views are fitted once over all its values, so that the frames hold still.
+        if (o.sweep) {
+            for (StepView* v : window.stepViews()) v->holdFit(true);
+            for (int k = 0; k < count; ++k) s->setParam(QString::fromStdString(o.sweep->param), o.sweep->value(k));
+        }
         for (int k = 0; k < count; ++k) {
             QImage frame;
             if (o.sweep) {
@@ -216,6 +222,7 @@ int exportAnimation(MainWindow& window, const Lesson& lesson, const ExportOption
             written = -1;
         }
     }
+    for (StepView* v : window.stepViews()) v->holdFit(false);
     s->setParams(paramsBefore);
     return written;
 }

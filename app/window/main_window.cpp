@@ -3,6 +3,7 @@
 #include "panels/exercise_box.hpp"
 #include "panels/matrix_panel.hpp"
 #include "panels/param_panel.hpp"
+#include "panels/param_player.hpp"
 #include "panels/step_bar.hpp"
 #include "panels/text_panel.hpp"
 #include "session/language.hpp"
@@ -49,6 +50,9 @@ MainWindow::MainWindow(const LessonCatalog* catalog, QSettings* settings, QWidge
     connect(session_, &LessonSession::stepChanged, this, &MainWindow::onStepChanged);
     connect(&Language::instance(), &Language::changed, this, &MainWindow::onLanguageChanged);
     connect(practice_, &Practice::changed, this, &MainWindow::onStepChanged);
+    connect(params_->player(), &ParamPlayer::playingChanged, this, [this](bool on) {
+        for (StepView* v : stepViews_) v->holdFit(on);
+    });
     connect(practice_, &Practice::progressChanged, this, &MainWindow::fillLessonList);
     connect(plane_, &PlaneView::firstFramePainted, this, &MainWindow::firstFramePainted);
     fillLessonList();
