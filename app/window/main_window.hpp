@@ -15,7 +15,9 @@ class QSplitter;
 
 namespace cgstep {
 
+class ExerciseBox;
 class LabWindow;
+class Practice;
 class ChartView;
 class LessonSession;
 class StepView;
@@ -57,8 +59,12 @@ public:
     MatrixPanel* matrixPanel() const { return matrices_; }
     TextPanel* textPanel() const { return text_; }
     ParamPanel* paramPanel() const { return params_; }
+    Practice* practice() const { return practice_; }
+    ExerciseBox* exerciseBox() const { return exerciseBox_; }
     StepBar* stepBar() const { return stepBar_; }
     QListWidget* lessonList() const { return lessonList_; }
+    // Every view of a step (world, plane or screen, chart), in the order they are laid out.
+    const std::vector<StepView*>& stepViews() const { return stepViews_; }
 
 signals:
     void firstFramePainted();
@@ -85,6 +91,7 @@ private:
     void onLanguageChanged();
     void goToStep(int index);
     void exportCurrentLesson();
+    void exportHandout();
     void openScene();
     void saveScene();
     void inform(QMessageBox::Icon icon, const QString& title, const QString& text);
@@ -102,6 +109,8 @@ private:
     const LessonCatalog* catalog_;
     QSettings* settings_;
     LessonSession* session_;
+    Practice* practice_;
+    ExerciseBox* exerciseBox_ = nullptr;
 
     QListWidget* lessonList_ = nullptr;
     TextPanel* text_ = nullptr;
@@ -123,7 +132,8 @@ private:
     QMenu *fileMenu_ = nullptr, *viewMenu_ = nullptr, *stepMenu_ = nullptr, *languageMenu_ = nullptr,
           *helpMenu_ = nullptr;
     QAction *openSceneAction_ = nullptr, *saveSceneAction_ = nullptr, *resetSceneAction_ = nullptr;
-    QAction *exportAction_ = nullptr, *quitAction_ = nullptr;
+    QAction *exportAction_ = nullptr, *handoutAction_ = nullptr, *quitAction_ = nullptr;
+    QAction *practiceAction_ = nullptr, *anotherAction_ = nullptr;
     QAction *fitAction_ = nullptr, *zoomInAction_ = nullptr, *zoomOutAction_ = nullptr, *largerTextAction_ = nullptr,
             *smallerTextAction_ = nullptr, *fullScreenAction_ = nullptr;
     QAction *firstAction_ = nullptr, *previousAction_ = nullptr, *nextAction_ = nullptr, *lastAction_ = nullptr;
