@@ -68,7 +68,9 @@ private:
     double radius_ = 5;
     // From the side of the scene away from a lesson's default eye (θ 35°), so that the eye, its
     // line of sight and the object are seen apart.
-    static constexpr double kTheta = -40, kPhi = 65;
+    // The camera starts off the house's diagonals: from −40° vertices 3 and 5 fell 0.3 apart
+    // across the line of sight; from −55° no two of vertices 0–9 come closer than 1.2.
+    static constexpr double kTheta = -55, kPhi = 65;
     double theta_ = kTheta, phi_ = kPhi; // degrees
     double zoom_ = 1;  // the user's wheel, over the fit
     double fit_ = 1;   // pixels per unit of d·X/Z that fit the scene beside the legend
