@@ -132,7 +132,7 @@ QString usage()
         "  cgstep handout LESSON|all --out FILE.pdf [--lang th|en] [--size WxH] [--preset ID] [--set NAME=VALUE]...\n"
         "      A handout to print: a title page (the lesson, the thesis's sections, the date, the\n"
         "      steps), then a page per step with its text, its drawing as lines and text, and its\n"
-        "      matrices and values, laid out as in a window of --size (1280x800 if not given).\n"
+        "      matrices and values, laid out as in a window of --size (1440x900 if not given).\n"
         "  cgstep frame LESSON [--method METHOD] [--size WxH] [--scene FILE]\n"
         "               [--out FILE.png] [--preset ID] [--set NAME=VALUE]...\n"
         "      Write the picture the lesson computes pixel by pixel, the image itself:\n"

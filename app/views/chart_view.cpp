@@ -1,6 +1,7 @@
 #include "views/chart_view.hpp"
 
 #include <QPicture>
+#include <QSet>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -326,8 +327,32 @@ QList<TextBox> ChartView::textBoxes() const
     return out;
 }
 
+namespace {
+QSet<const QPainter*> pagePainters; // those of pagePainter: QCPPainters, which QPainter cannot tell
+}
+
+ChartView::PagePainter ChartView::pagePainter(QPaintDevice* device)
+{
+    auto* p = new QCPPainter(device);
+    pagePainters.insert(p);
+    return PagePainter(p, [](QPainter* q) {
+        pagePainters.remove(q);
+        delete static_cast<QCPPainter*>(q); // QPainter's destructor is not virtual
+    });
+}
+
 void ChartView::drawVector(QPainter* painter)
 {
+    // Mixed Thai and Latin text replayed from a QPicture loses its baseline; QCustomPlot drawing
+    // on the page itself keeps it.
+    if (pagePainters.contains(painter)) {
+        auto* page = static_cast<QCPPainter*>(painter);
+        page->save();
+        page->translate(plot()->pos());
+        plot()->toPainter(page, plot()->width(), plot()->height());
+        page->restore();
+        return;
+    }
     QPicture picture;
     {
         QCPPainter p(&picture);

@@ -10,6 +10,8 @@
 
 #include <QWidget>
 
+#include <memory>
+
 class QCustomPlot;
 class QCPItemText;
 class QCPItemTracer;
@@ -28,8 +30,12 @@ public:
     void resetView() override {}
     void prepareGrab(double scale) override;
     QList<TextBox> textBoxes() const override;
-    // QCustomPlot paints from a pixmap buffer; a PDF page gets its lines replayed instead.
+    // QCustomPlot paints from a pixmap buffer; a PDF page gets its lines and text instead:
+    // drawn by QCustomPlot itself when the page's painter is one of pagePainter's, else replayed.
     void drawVector(QPainter* painter) override;
+    // A painter on `device` that QCustomPlot can draw a chart with (a QCPPainter), active.
+    using PagePainter = std::unique_ptr<QPainter, void (*)(QPainter*)>;
+    static PagePainter pagePainter(QPaintDevice* device);
 
     int curveCount() const;
     // Where the legend is, in this widget's coordinates.

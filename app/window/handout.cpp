@@ -4,6 +4,7 @@
 #include "panels/text_panel.hpp"
 #include "session/language.hpp"
 #include "session/lesson_session.hpp"
+#include "views/chart_view.hpp"
 #include "views/step_view.hpp"
 #include "window/export.hpp"
 #include "window/main_window.hpp"
@@ -20,6 +21,7 @@
 #include <QPdfWriter>
 
 #include <algorithm>
+#include <memory>
 #include <climits>
 
 namespace cgstep {
@@ -70,7 +72,9 @@ QRect placeIn(QWidget* w, QWidget* window)
 
 class Pages {
 public:
-    Pages(QPdfWriter& writer, const QString& lang) : writer_(writer), painter_(&writer), lang_(lang) {}
+    // The page's painter is the chart's kind (ChartView::pagePainter), so that a chart draws
+    // itself onto the page as lines and text.
+    Pages(QPdfWriter& writer, const QString& lang) : writer_(writer), owned_(ChartView::pagePainter(&writer)), painter_(*owned_), lang_(lang) {}
     QPainter& painter() { return painter_; }
     bool ok() const { return painter_.isActive(); }
     // The printable part of the page, in device units.
@@ -95,7 +99,8 @@ public:
 
 private:
     QPdfWriter& writer_;
-    QPainter painter_;
+    ChartView::PagePainter owned_;
+    QPainter& painter_;
     QString lang_;
     int count_ = 0;
 };

@@ -19,7 +19,7 @@ class MainWindow;
 struct HandoutOptions {
     QString file;
     QString lang = QStringLiteral("en");
-    QSize window{1280, 800}; // the window's size while each step is laid out
+    QSize window{1440, 900}; // the window's size while each step is laid out: one the text is fitted at
 };
 
 // Writes the handout of `lessons` (one after another) into one PDF; its page count, or −1 with
