@@ -92,7 +92,10 @@ private:
                         .arg(lesson.id, known.join(QLatin1String(", "))));
             return;
         }
-        lesson.thesis = root.value(QLatin1String("thesis")).toString();
+        // "thesis": the sections in words of each language, or one text for all.
+        const QJsonValue thesis = root.value(QLatin1String("thesis"));
+        for (const QString& lang : Language::codes())
+            lesson.thesis.insert(lang, thesis.isObject() ? thesis.toObject().value(lang).toString() : thesis.toString());
         for (const QJsonValue& w : root.value(QLatin1String("latin")).toArray()) lesson.latin << w.toString();
         readSteps(lesson, root.value(QLatin1String("steps")));
         readLabels(lesson, root.value(QLatin1String("labels")));

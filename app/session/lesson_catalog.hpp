@@ -22,7 +22,7 @@ struct Lesson {
     QString id;
     QString folder; // where it was read from, for messages
     const cg::LessonProgram* program = nullptr;
-    QString thesis;                                 // the thesis sections it covers
+    QHash<QString, QString> thesis;                 // language → the thesis sections it covers
     QStringList latin; // words a Thai screen may show in Latin letters: symbols, units, names
     QHash<QString, QString> titles;                 // language → lesson title
     QHash<QString, QHash<QString, StepText>> steps; // language → kind → text

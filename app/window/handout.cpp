@@ -120,7 +120,7 @@ void titlePage(Pages& pages, const Lesson& lesson, LessonSession& s, const QStri
     };
     line(QStringLiteral("%1 · %2").arg(lesson.id, lesson.title(lang)), font(26, true));
     //: The handout's title page: the thesis's sections this lesson covers.
-    line(QCoreApplication::translate("Handout", "The thesis: %1").arg(lesson.thesis), font(13), QColor(0x40, 0x40, 0x40));
+    line(QCoreApplication::translate("Handout", "The thesis: %1").arg(lesson.thesis.value(lang)), font(13), QColor(0x40, 0x40, 0x40));
     //: The thesis the lessons follow: its Thai title and where it was written.
     line(QCoreApplication::translate("Handout", "Computer graphics (คอมพิวเตอร์กราฟิก), KMITL, 1988"), font(11), QColor(0x40, 0x40, 0x40));
     line(today(lang), font(11), QColor(0x40, 0x40, 0x40));
