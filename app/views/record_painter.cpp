@@ -255,12 +255,14 @@ void RecordPainter::drawAll(const std::vector<Drawing>& drawings)
 QList<LegendEntry> legendEntries(const std::vector<Drawing>& drawings)
 {
     // Labels carry their own words on the drawing; everything else gets a line here.
-    // Records of one name (the visible part of each edge) share a look and one entry.
+    // Records of one name (the visible part of each edge) share a look and one entry; so do an
+    // outline and the arrows along it (its direction), drawn in one colour under one name.
     QList<LegendEntry> entries;
     for (const Drawing& d : drawings) {
         if (d.rec.shape == cg::Shape::Labels) continue;
         const bool seen = std::any_of(entries.begin(), entries.end(), [&](const LegendEntry& e) {
-            return e.label == d.label && e.shape == d.rec.shape;
+            return e.label == d.label &&
+                   (e.shape == d.rec.shape || (d.rec.shape == cg::Shape::Arrows && e.style.colour == d.style.colour));
         });
         if (!seen) entries.append({d.label, d.rec.shape, d.style});
     }

@@ -273,7 +273,7 @@ void t4Step(Run& r)
     record3(r.rec, "mirror_plane",
             {r.f.at + m * (before[1] + before[2]), r.f.at + m * (before[1] - before[2]),
              r.f.at - m * (before[1] + before[2]), r.f.at - m * (before[1] - before[2])},
-            Shape::Polygon, Role::Reference);
+            Shape::Polygon, Role::Subject); // T4 is this mirror: the step's boldest mark, as L04's mirrors are
     r.axesBefore(r.v.T1 * r.v.T2 * r.v.T3);
     r.eyeAxes(r.v.T, true);
     record3(r.rec, "screen_plane", screenCorners(r.f, r.d, r.S), Shape::Polygon, Role::Reference);
