@@ -54,7 +54,7 @@ QImage WindowForExport::grabStep(int index)
 
 QImage WindowForExport::grabCurrent()
 {
-    for (int pass = 0; pass < 3; ++pass) QCoreApplication::processEvents();
+    showStep(window_.session()->stepIndex());
     return window_.grabImage(options_.scale);
 }
 

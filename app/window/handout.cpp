@@ -30,11 +30,10 @@ namespace {
 
 constexpr double kMarginMm = 12;
 
+// The application's font (its Latin and Thai families, set once by setUpApplicationLook) at a size.
 QFont font(double points, bool bold = false)
 {
     QFont f;
-    f.setFamilies({QStringLiteral("DejaVu Sans"), QStringLiteral("Waree"), QStringLiteral("Loma"),
-                   QStringLiteral("Garuda"), QStringLiteral("Noto Sans Thai")});
     f.setPointSizeF(points);
     f.setBold(bold);
     return f;
@@ -74,7 +73,7 @@ class Pages {
 public:
     // The page's painter is the chart's kind (ChartView::pagePainter), so that a chart draws
     // itself onto the page as lines and text.
-    Pages(QPdfWriter& writer, const QString& lang) : writer_(writer), owned_(ChartView::pagePainter(&writer)), painter_(*owned_), lang_(lang) {}
+    explicit Pages(QPdfWriter& writer) : writer_(writer), owned_(ChartView::pagePainter(&writer)), painter_(*owned_) {}
     QPainter& painter() { return painter_; }
     bool ok() const { return painter_.isActive(); }
     // The printable part of the page, in device units.
@@ -101,7 +100,6 @@ private:
     QPdfWriter& writer_;
     ChartView::PagePainter owned_;
     QPainter& painter_;
-    QString lang_;
     int count_ = 0;
 };
 
@@ -263,7 +261,7 @@ int writeHandout(MainWindow& window, const std::vector<const Lesson*>& lessons, 
     paper.setColor(QPalette::Window, Qt::white);
     window.setPalette(paper);
     {
-        Pages out(writer, options.lang);
+        Pages out(writer);
         if (!out.ok()) {
             window.setPalette(screen);
             *error = QCoreApplication::translate("Export", "cannot write %1").arg(options.file);
