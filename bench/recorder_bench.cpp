@@ -2,10 +2,10 @@
 // - a lesson program's silent run (Recorder::silent()) against its algorithms called directly
 //   with a null recorder on the same scene: L02 on 1,000 segments, L09 on 30 to 300 quads.
 //   Target: the silent run within 5 % of the direct calls.
-// - the clipper's silent path (cg::clipSegment, no recorder) against a plain Cohen–Sutherland
-//   written here, on clip_bench's segments, both inlined into the loop as written and through a
-//   call as the engine's is reached. Target: within 1.3×. The setup first checks that the two
-//   agree on every segment, and stops the program when they do not.
+// - the clipper's silent path (cg::clipSegment, no recorder: clip_loop.hpp's loop inlined)
+//   against a plain Cohen–Sutherland written here, on clip_bench's segments, both inlined into
+//   the loop, and for scale the plain one through a call. Target: within 1.3×. The setup first
+//   checks that the two agree on every segment, and stops the program when they do not.
 // Times are the machine's, shared: compare ratios within one run (scripts/figures.sh makes one).
 #include "algorithms/backface.hpp"
 #include "algorithms/clip.hpp"
@@ -71,8 +71,8 @@ void BM_ClipPlainCohenSutherland(benchmark::State& state)
 }
 BENCHMARK(BM_ClipPlainCohenSutherland);
 
-// The plain loop as the engine's clipSegment is reached: through a call it cannot be inlined
-// into (the engine is a library of its own, built without link-time optimisation).
+// For scale, the plain loop through a call it cannot be inlined into: what the engine's silent
+// clipSegment cost when it lived in the library (built without link-time optimisation).
 [[gnu::noinline]] bench::PlainClip plainCalled(cg::Vec2 a, cg::Vec2 b, const cg::Rect& w)
 {
     return bench::plainCohenSutherland(a, b, w);

@@ -56,10 +56,10 @@ awk -F, '$1 ~ /_median"$/ { name = $1; gsub(/"|BM_|_median/, "", name); cpu[name
   function row(what, a, b, target) {
     printf "| %s | %.4g µs | %.4g µs | %.3g× | %s |\n", what, cpu[a], cpu[b], cpu[a] / cpu[b], target }
   END {
-    print "| comparison | silent | against | ratio | target |"
+    print "| comparison | measured | against | ratio | target |"
     print "| --- | --- | --- | --- | --- |"
     row("clipSegment silent / plain Cohen–Sutherland inlined, 4,096 segments", "ClipSilentPath", "ClipPlainCohenSutherland", "≤ 1.3×")
-    row("clipSegment silent / plain Cohen–Sutherland through a call", "ClipSilentPath", "ClipPlainCalled", "≤ 1.3×")
+    row("for scale: the plain one through a call / inlined", "ClipPlainCalled", "ClipPlainCohenSutherland", "")
     row("L02 silent run / clipSegment over its 1,000 segments", "L02SilentRun", "L02Direct", "≤ 1.05×")
     split("30 100 300", quads, " ")
     for (k = 1; k <= 3; ++k)

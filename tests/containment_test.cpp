@@ -58,6 +58,19 @@ TEST(Containment, OutsideOnAnEdgeAndOnACorner)
     EXPECT_EQ(v.edge, 2);
 }
 
+// Regression: the boundary test compares squared lengths, and an edge of no length (a vertex
+// given twice) has u · u = 0; a point 2 away from it must not be "on" it.
+TEST(Containment, AnEdgeOfNoLengthHoldsNoPoint)
+{
+    const std::vector<Vec2> repeated = {{0, 0}, {4, 0}, {4, 0}, {4, 4}, {0, 4}};
+    EXPECT_EQ(containsByAngleSum(repeated, {2, 2}).outcome, Containment::Inside);
+    // (The half planes see Z = 0 on that edge, so no point is strictly inside all of them.)
+    EXPECT_NE(containsByHalfPlanes(repeated, {2, 2}).outcome, Containment::OnEdge);
+    // Within the tolerance (1e-12 of the size 4) of an edge, and just past it.
+    EXPECT_EQ(containsByHalfPlanes(kSquare, {2, 4 + 3e-12}).outcome, Containment::OnEdge);
+    EXPECT_EQ(containsByHalfPlanes(kSquare, {2, 4 + 5e-12}).outcome, Containment::Outside);
+}
+
 TEST(Containment, SeededPointsAgreeWithCrossingsAndWithEachOther)
 {
     std::mt19937 rng(12);

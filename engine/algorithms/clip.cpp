@@ -7,22 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <optional>
 #include <tuple>
 #include <vector>
 
 namespace cg {
-
-std::uint8_t outcode(Vec2 p, const Rect& w)
-{
-    std::uint8_t c = 0;
-    if (p.y > w.ymax) c |= kTop;
-    if (p.y < w.ymin) c |= kBottom;
-    if (p.x > w.xmax) c |= kRight;
-    if (p.x < w.xmin) c |= kLeft;
-    return c;
-}
 
 std::string outcodeBits(std::uint8_t c)
 {
@@ -127,8 +116,9 @@ void drawScene(Recorder& rec, const Rect& w, Vec2 p1, Vec2 p2, Role segment)
 
 const std::string kPrime = "\u2032";
 
-// The letter of an edge's bit.
-char edgeName(std::uint8_t bit) { return bit == kTop ? 'T' : bit == kBottom ? 'B' : bit == kRight ? 'R' : 'L'; }
+using clip::Cut;
+using clip::edgeName;
+using clip::Snap;
 
 // "P1", or "P1′" once a cut has moved it.
 std::string endName(int e, bool moved)
@@ -268,33 +258,29 @@ struct Walk {
 using Vars = std::vector<std::pair<std::string, std::string>>;
 
 // The OR and AND tests on the two codes, as decisions (each on a step of its own the first
-// time); returns the verdict.
-OutcodeVerdict testCodes(const Walk* t, std::uint8_t c1, std::uint8_t c2, bool splitSteps, Vec2 p1, Vec2 p2)
+// time).
+void traceCodes(const Walk& t, std::uint8_t c1, std::uint8_t c2, bool splitSteps, Vec2 p1, Vec2 p2)
 {
     const std::uint8_t orCode = c1 | c2, andCode = c1 & c2;
-    const OutcodeVerdict v = orCode == 0    ? OutcodeVerdict::Inside
-                             : andCode != 0 ? OutcodeVerdict::Outside
-                                            : OutcodeVerdict::Partial;
-    if (!t) return v;
-    Recorder& rec = t->rec;
-    const Value seg = static_cast<std::int64_t>(t->segment);
-    const Vars codes = {{"segment", t->segNo}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)},
+    Recorder& rec = t.rec;
+    const Value seg = static_cast<std::int64_t>(t.segment);
+    const Vars codes = {{"segment", t.segNo}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)},
                         {"or", outcodeBits(orCode)}, {"or_bits", bitLetters(orCode)}};
     auto openStep = [&](const char* test, const std::string& kind, Vars vars, int rows) {
         if (!splitSteps) return false;
-        rec.beginStep(t->id + test, kind, std::move(vars));
-        drawScene(rec, t->w, p1, p2, Role::Subject);
+        rec.beginStep(t.id + test, kind, std::move(vars));
+        drawScene(rec, t.w, p1, p2, Role::Subject);
         endpointMarkers(rec, "endpoints", p1, c1, p2, c2);
         bitTable(rec, c1, c2, rows);
         return true;
     };
     if (openStep(".or", orCode == 0 ? "clip_or_zero" : "clip_or_nonzero", codes, 3))
-        edgeMarks(rec, t->w, orCode, [&](std::uint8_t bit) { return beyondText(bit, c1, c2); });
+        edgeMarks(rec, t.w, orCode, [&](std::uint8_t bit) { return beyondText(bit, c1, c2); });
     rec.decision(
         "or_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"or", outcodeBits(orCode)}},
         orCode == 0 ? "zero" : "nonzero");
-    if (orCode == 0) return v;
+    if (orCode == 0) return;
     const int thesis = thesisCase(c1, c2);
     Vars vars = codes;
     vars.insert(vars.end(), {{"and", outcodeBits(andCode)}, {"and_bits", bitLetters(andCode)},
@@ -304,12 +290,11 @@ OutcodeVerdict testCodes(const Walk* t, std::uint8_t c1, std::uint8_t c2, bool s
     const char* kind = thesis == 2 ? "clip_and_outside" : thesis == 4 ? "clip_and_partly" : "clip_and_maybe";
     // The deciding bit's edge when the AND is not 0; else the edges with one end beyond them only.
     if (openStep(".and", kind, std::move(vars), 4))
-        edgeMarks(rec, t->w, andCode != 0 ? andCode : orCode, [&](std::uint8_t bit) { return beyondText(bit, c1, c2); });
+        edgeMarks(rec, t.w, andCode != 0 ? andCode : orCode, [&](std::uint8_t bit) { return beyondText(bit, c1, c2); });
     rec.decision(
         "and_test",
         {{"segment", seg}, {"code1", outcodeBits(c1)}, {"code2", outcodeBits(c2)}, {"and", outcodeBits(andCode)}},
         andCode != 0 ? "nonzero" : "zero");
-    return v;
 }
 
 // "x = x1 + (x2 − x1)·(ymax − y1) / (y2 − y1)" with the numbers in: where the segment meets an
@@ -321,51 +306,11 @@ std::string cutFormula(const char* u, double u1, double u2, double bound, double
            formulaNumber(bound) + m + formulaTerm(v1) + ") / (" + formulaNumber(v2) + m + formulaTerm(v1) + ")";
 }
 
-// Two endpoints, one cut on each axis: the loop's bound, which no input can pass.
-constexpr int kMaxCuts = 4;
-constexpr std::uint8_t kAxisY = kTop | kBottom, kAxisX = kRight | kLeft;
-
-// An endpoint moved onto the line of one window edge.
-struct Cut {
-    char edge = 'T';
-    std::uint8_t bit = kTop;
-    Vec2 at;
-};
-
-// Where a–b meets the first edge that `code` (the moving endpoint's) names, in the order T B R L.
-// The edge chosen has the other endpoint on its inside, so the divisor is not zero.
-Cut cutAtEdge(Vec2 a, Vec2 b, std::uint8_t code, const Rect& w)
-{
-    if (code & (kTop | kBottom)) {
-        const double y = code & kTop ? w.ymax : w.ymin;
-        return {
-            code & kTop ? 'T' : 'B', code & kTop ? kTop : kBottom, {a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}};
-    }
-    const double x = code & kRight ? w.xmax : w.xmin;
-    return {
-        code & kRight ? 'R' : 'L', code & kRight ? kRight : kLeft, {x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}};
-}
-
 // cutAtEdge's formula with the numbers in, read from a = P1 to b = P2 whichever moves.
 std::string cutFormulaFor(const Cut& c, Vec2 a, Vec2 b)
 {
     if (c.edge == 'T' || c.edge == 'B') return cutFormula("x", a.x, b.x, c.at.y, a.y, b.y);
     return cutFormula("y", a.y, b.y, c.at.x, a.x, b.x);
-}
-
-std::uint8_t axisOf(std::uint8_t edgeBit) { return edgeBit & kAxisY ? kAxisY : kAxisX; }
-
-// What rounding did to a cut point, and what was done about it.
-struct Snap {
-    Vec2 at;
-    std::uint8_t code = 0; // the code before any snap
-    char edge = 0;         // the edge it was set onto; 0 when it needed none
-    double by = 0;         // how far outside rounding had left it
-};
-
-double pastEdge(Vec2 p, std::uint8_t bit, const Rect& w)
-{
-    return bit == kTop ? p.y - w.ymax : bit == kBottom ? w.ymin - p.y : bit == kRight ? p.x - w.xmax : w.xmin - p.x;
 }
 
 // The first edge a code names, in the order T B R L.
@@ -374,25 +319,6 @@ std::uint8_t firstBit(std::uint8_t code)
     for (std::uint8_t bit : {kTop, kBottom, kRight, kLeft})
         if (code & bit) return bit;
     return 0;
-}
-
-// An endpoint cut on an axis before lies on that axis's edge line and moves towards the other
-// endpoint, which is inside that edge: in exact arithmetic it stays within the axis's range. Past
-// it, either rounding did it (set the point onto the edge) or the other endpoint is past the same
-// edge and the AND test rejects the segment (leave it). So no endpoint is cut twice on one axis.
-Snap snapToCutAxes(Vec2 p, std::uint8_t code, std::uint8_t cutAxes, std::uint8_t otherCode, const Rect& w)
-{
-    Snap s{p, code};
-    for (std::uint8_t bit : {kTop, kBottom, kRight, kLeft}) {
-        if (!(code & cutAxes & ~otherCode & bit)) continue;
-        s.edge = edgeName(bit);
-        s.by = pastEdge(p, bit, w);
-        if (bit & kAxisY)
-            s.at.y = bit == kTop ? w.ymax : w.ymin;
-        else
-            s.at.x = bit == kRight ? w.xmax : w.xmin;
-    }
-    return s;
 }
 
 // When a cut point's code names an edge it is past by no more than rounding (a segment through a
@@ -404,7 +330,7 @@ std::optional<std::pair<char, double>> roundingOvershoot(Vec2 p, std::uint8_t co
                                        std::abs(a.x), std::abs(a.y), std::abs(b.x), std::abs(b.y)});
     const double hair = 16 * std::numeric_limits<double>::epsilon() * magnitude;
     const std::uint8_t bit = firstBit(code);
-    const double by = pastEdge(p, bit, w);
+    const double by = clip::pastEdge(p, bit, w);
     if (by > hair) return std::nullopt;
     return std::pair{edgeName(bit), by};
 }
@@ -547,74 +473,51 @@ void outcodesStep(const Walk& t, std::uint8_t c1, std::uint8_t c2)
 }
 
 // A traced segment's walk begun: its group and its first step, the endpoints' codes.
-[[gnu::noinline]] std::unique_ptr<Walk> beginWalk(Recorder& rec, const Rect& w, int segment, Vec2 p1, Vec2 p2,
-                                                  std::uint8_t c1, std::uint8_t c2)
+Walk beginWalk(Recorder& rec, const Rect& w, int segment, Vec2 p1, Vec2 p2)
 {
     const std::string segNo = std::to_string(segment + 1);
-    auto t = std::make_unique<Walk>(Walk{rec, w, segment, segNo, "seg" + segNo, p1, p2});
-    rec.beginGroup(t->id);
-    outcodesStep(*t, c1, c2);
+    Walk t{rec, w, segment, segNo, "seg" + segNo, p1, p2};
+    rec.beginGroup(t.id);
+    outcodesStep(t, outcode(p1, w), outcode(p2, w));
     return t;
 }
+
+// clip_loop's trace for a recorder: each test, cut and result of one segment's walk as its steps.
+struct Traced {
+    Walk& t;
+    void tested(std::uint8_t c1, std::uint8_t c2, bool first, Vec2 p1, Vec2 p2)
+    {
+        traceCodes(t, c1, c2, first, p1, p2);
+        if (!first) return;
+        const int thesis = thesisCase(c1, c2);
+        t.rec.decision("outcode",
+                       {{"segment", static_cast<std::int64_t>(t.segment)},
+                        {"code1", outcodeBits(c1)},
+                        {"code2", outcodeBits(c2)},
+                        {"case", static_cast<std::int64_t>(thesis)}},
+                       "case" + std::to_string(thesis));
+    }
+    void cut(int k, bool first, const Cut& cut, const Snap& snap, const std::array<Vec2, 2>& before, Vec2 p1,
+             Vec2 p2, std::uint8_t c1, std::uint8_t c2)
+    {
+        cutStep(t, k, first, cut, snap, before, p1, p2, c1, c2);
+    }
+    void result(const ClipResult& r, Vec2 p1, Vec2 p2, std::uint8_t c1, std::uint8_t c2)
+    {
+        resultStep(t, r, p1, p2, c1, c2);
+        t.rec.endGroup();
+    }
+};
 
 } // namespace
 
 ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& w, Recorder* rec, int segment)
 {
-    ClipResult r;
-    std::uint8_t c1 = outcode(p1, w), c2 = outcode(p2, w);
-    // The trace's names, on the heap: a silent run builds no strings and keeps its frame small.
-    const std::unique_ptr<Walk> t = rec ? beginWalk(*rec, w, segment, p1, p2, c1, c2) : nullptr;
-    const Walk* walk = t.get();
-
-    // The thesis's decision: OR = 0 wholly inside, AND ≠ 0 wholly outside, else one of its two
-    // cases that need a cut: one end inside (partly visible) or both outside (it may cross).
-    r.verdict = testCodes(walk, c1, c2, true, p1, p2);
-    if (rec) {
-        const int thesis = thesisCase(c1, c2);
-        rec->decision("outcode",
-                      {{"segment", static_cast<std::int64_t>(segment)},
-                       {"code1", outcodeBits(c1)},
-                       {"code2", outcodeBits(c2)},
-                       {"case", static_cast<std::int64_t>(thesis)}},
-                      "case" + std::to_string(thesis));
-    }
-
-    // Cohen–Sutherland: move an outside endpoint onto the first edge its code names, retest.
-    // Each endpoint is cut at most once on each axis (see snapToCutAxes), so at most four cuts.
-    OutcodeVerdict now = r.verdict;
-    std::uint8_t cutAxes1 = 0, cutAxes2 = 0;
-    while (now == OutcodeVerdict::Partial && r.intersections < kMaxCuts) {
-        const bool first = c1 != 0;
-        const std::array<Vec2, 2> before = {p1, p2};
-        const Cut cut = cutAtEdge(p1, p2, first ? c1 : c2, w);
-        std::uint8_t& cutAxes = first ? cutAxes1 : cutAxes2;
-        cutAxes |= axisOf(cut.bit);
-        const Snap snap = snapToCutAxes(cut.at, outcode(cut.at, w), cutAxes, first ? c2 : c1, w);
-        const std::uint8_t code = snap.edge ? outcode(snap.at, w) : snap.code;
-        if (first)
-            p1 = snap.at, c1 = code;
-        else
-            p2 = snap.at, c2 = code;
-        ++r.intersections;
-        if (t) cutStep(*t, r.intersections, first, cut, snap, before, p1, p2, c1, c2);
-        now = testCodes(walk, c1, c2, false, p1, p2);
-    }
-    // Unreachable by snapToCutAxes's argument; kept so that no input can ever loop.
-    if (now == OutcodeVerdict::Partial) now = OutcodeVerdict::Outside;
-
-    r.visible = now == OutcodeVerdict::Inside;
-    if (r.visible) {
-        r.a = p1;
-        r.b = p2;
-    }
-    if (t) {
-        resultStep(*t, r, p1, p2, c1, c2);
-        rec->endGroup();
-    }
-    return r;
+    if (!rec) return clipSegment(p1, p2, w);
+    Walk walk = beginWalk(*rec, w, segment, p1, p2);
+    Traced trace{walk};
+    return clip::clipWith(p1, p2, w, trace);
 }
-
 
 std::vector<Vec2> clipSegments(const std::vector<Vec2>& pairs, const Rect& window)
 {

@@ -3,6 +3,7 @@
 // neither decides, Cohen–Sutherland's intersections with one window edge at a time.
 #pragma once
 
+#include "algorithms/clip_loop.hpp"
 #include "core/geometry.hpp"
 #include "core/record.hpp"
 
@@ -12,20 +13,12 @@
 
 namespace cg {
 
-// The outcode's four bits, read in the thesis's order T B R L as a binary number.
-enum OutcodeBit : std::uint8_t { kTop = 8, kBottom = 4, kRight = 2, kLeft = 1 };
-
-// Points on the window's edge count as inside: each test is strict.
-std::uint8_t outcode(Vec2 p, const Rect& window);
 // "1001" for T and L.
 std::string outcodeBits(std::uint8_t code);
 
 // The window, the four lines through its edges that cut the plane into nine regions (fig 2.5),
 // and each region's code (with the role `codes`: the subject on the step that explains them).
 void recordWindowRegions(Recorder& rec, const Rect& window, Role codes);
-
-// What the outcode tests say before any intersection: line 1, lines 2–3, lines 4–6 of fig 2.6.
-enum class OutcodeVerdict { Inside, Outside, Partial };
 
 // The thesis's four cases (§2.1.4.1) for endpoint codes c1, c2: 1 the OR is 0, wholly inside
 // (line 1); 2 the AND is not 0, wholly outside (lines 2, 3); 3 both ends outside with AND 0, it may
@@ -37,17 +30,11 @@ int thesisCase(std::uint8_t c1, std::uint8_t c2);
 // white: a picture over the regions that recordWindowRegions draws (the regions step, fig 2.5).
 void recordRegionShading(Recorder& rec, const Rect& window);
 
-struct ClipResult {
-    OutcodeVerdict verdict = OutcodeVerdict::Inside;
-    bool visible = false;
-    Vec2 a, b; // the visible part, endpoints in the segment's own order
-    int intersections = 0;
-};
-
-// Clips p1–p2 to `window` (xmin < xmax, ymin < ymax). With a recorder, each decision is a
-// step: ids "seg{n}.outcodes", "seg{n}.or", "seg{n}.and", "seg{n}.clip{k}", "seg{n}.result",
-// n = segment + 1, and the outcode and clipped records of the trace.
-ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& window, Recorder* rec = nullptr, int segment = 0);
+// Clips p1–p2 to `window` (xmin < xmax, ymin < ymax) by clip_loop's loop. With a recorder, each
+// decision is a step: ids "seg{n}.outcodes", "seg{n}.or", "seg{n}.and", "seg{n}.clip{k}",
+// "seg{n}.result", n = segment + 1, and the outcode and clipped records of the trace; with none,
+// the silent clipSegment of clip_loop.hpp.
+ClipResult clipSegment(Vec2 p1, Vec2 p2, const Rect& window, Recorder* rec, int segment = 0);
 
 // Every segment of `pairs` (from, to, from, to, …) clipped silently; the visible parts, as pairs.
 std::vector<Vec2> clipSegments(const std::vector<Vec2>& pairs, const Rect& window);

@@ -18,16 +18,20 @@ double toleranceOf(std::span<const Vec2> poly, Vec2 p)
     return 1e-12 * size;
 }
 
-// On a vertex or an edge, within the tolerance: which, and where.
+// On a vertex or an edge, within the tolerance: which, and where. Squared lengths, so that the
+// usual point far from every edge costs no square root (L12 asks this of every pixel of a facet).
 std::optional<ContainmentTest> onBoundary(std::span<const Vec2> poly, Vec2 p)
 {
-    const double tol = toleranceOf(poly, p);
-    for (std::size_t i = 0; i < poly.size(); ++i)
-        if (length(poly[i] - p) <= tol) return ContainmentTest{Containment::OnVertex, static_cast<int>(i), 0, {}};
+    const double tol = toleranceOf(poly, p), tol2 = tol * tol;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 d = poly[i] - p;
+        if (d.x * d.x + d.y * d.y <= tol2) return ContainmentTest{Containment::OnVertex, static_cast<int>(i), 0, {}};
+    }
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], u = b - a, v = p - a;
-        const double len = length(u), t = (u.x * v.x + u.y * v.y) / (len * len);
-        if (t >= 0 && t <= 1 && std::abs(crossZ(u, v)) / len <= tol)
+        // Within tol of the edge's line (|u × v| / |u| ≤ tol) and between its ends (0 ≤ t ≤ 1).
+        const double cross = crossZ(u, v), uu = u.x * u.x + u.y * u.y, dot = u.x * v.x + u.y * v.y;
+        if (uu > 0 && cross * cross <= tol2 * uu && dot >= 0 && dot <= uu)
             return ContainmentTest{Containment::OnEdge, static_cast<int>(i), 0, {}};
     }
     return std::nullopt;
@@ -77,9 +81,18 @@ ContainmentTest containsByAngleSum(std::span<const Vec2> poly, Vec2 p, Recorder*
 ContainmentTest containsByHalfPlanes(std::span<const Vec2> poly, Vec2 p, Recorder* rec, Inputs context)
 {
     ContainmentTest t;
-    for (std::size_t i = 0; i < poly.size(); ++i)
-        t.crosses.push_back(crossZ(poly[(i + 1) % poly.size()] - poly[i], p - poly[i]));
-    if (const auto b = onBoundary(poly, p)) {
+    t.crosses.reserve(poly.size());
+    // A point within the tolerance of a vertex or an edge is within it of some edge's line: when
+    // it is near no line, onBoundary cannot find it and is not asked.
+    const double tol = toleranceOf(poly, p);
+    bool nearALine = false;
+    for (std::size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 u = poly[(i + 1) % poly.size()] - poly[i];
+        const double z = crossZ(u, p - poly[i]);
+        t.crosses.push_back(z);
+        nearALine = nearALine || z * z <= tol * tol * (u.x * u.x + u.y * u.y);
+    }
+    if (const auto b = nearALine ? onBoundary(poly, p) : std::nullopt) {
         t.outcome = b->outcome;
         t.edge = b->edge;
     } else {

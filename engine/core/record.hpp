@@ -202,6 +202,8 @@ public:
     {
         answers_.push_back({std::move(name), std::move(values)});
     }
+    // Room for n more answers: a run that gives one per item of a large scene.
+    void expectAnswers(std::size_t n) { answers_.reserve(answers_.size() + n); }
     template <int N>
     void answer(std::string name, const Mat<N>& m)
     {

@@ -79,6 +79,7 @@ struct Clipped {
 std::vector<Clipped> segmentSteps(Recorder& rec, const ClipScene& sc)
 {
     std::vector<Clipped> out;
+    rec.expectAnswers(sc.segments.size());
     for (std::size_t i = 0; i < sc.segments.size(); ++i) {
         const ClipResult r =
             clipSegment(sc.segments[i].a, sc.segments[i].b, sc.window, rec.tracer(), static_cast<int>(i));
@@ -159,8 +160,8 @@ public:
     void run(const Params&, const Scene& scene, Recorder& rec) const override
     {
         const auto* given = std::get_if<ClipScene>(&scene);
-        const ClipScene fallback = figure26();
-        const ClipScene& sc = given ? *given : fallback;
+        if (!given) return run({}, figure26(), rec);
+        const ClipScene& sc = *given;
         StepOptions editable;
         editable.dragHandles = true;
         editable.frame = "scene"; // one view of the window and the segments: nothing moves but what is dragged
