@@ -16,6 +16,7 @@ add_library(cgstep_app STATIC
   panels/exercise_box.cpp
   panels/matrix_grid.cpp
   panels/matrix_panel.cpp
+  panels/rich_label.cpp
   panels/param_panel.cpp
   panels/param_player.cpp
   panels/step_bar.cpp

@@ -1,5 +1,6 @@
 #include "panels/matrix_panel.hpp"
 
+#include "panels/rich_label.hpp"
 #include "panels/typeset.hpp"
 #include "session/lesson_text.hpp"
 #include "session/number_format.hpp"
@@ -276,9 +277,7 @@ MatrixPanel::MatrixPanel(QWidget* parent) : QWidget(parent)
     outer->setSpacing(10);
     // Scalars are what the matrices are built from, so they come first; decisions conclude.
     auto richLabel = [this] {
-        auto* l = new QLabel(this);
-        l->setWordWrap(true);
-        l->setTextFormat(Qt::RichText);
+        auto* l = new RichLabel(this);
         l->setTextInteractionFlags(Qt::TextSelectableByMouse);
         return l;
     };

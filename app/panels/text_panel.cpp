@@ -37,14 +37,25 @@ void TextPanel::setStepText(const QString& title, const QString& markdown)
 void TextPanel::render(const QFont& f)
 {
     setFont(f);
-    document()->setDefaultFont(f);
-    const double width = viewport()->width() - 2 * document()->documentMargin();
+    const double margin = document()->documentMargin();
+    const double width = viewport()->width() - 2 * margin;
     const Typeset t = typesetMarkdown(markdown_, f, width, kPictureRatio);
     images_ = t.images;
     formulas_ = static_cast<int>(t.images.size());
-    setMarkdown(t.markdown);
-    alignImages();
-    padTables();
+    // Built apart from the panel and then shown: the panel's own document is laid out again after
+    // each block, picture and table put in, a new one once (its pictures still come from
+    // loadResource: the panel is its parent).
+    auto* doc = new QTextDocument(this);
+    doc->setDocumentMargin(margin);
+    doc->setDefaultFont(f);
+    doc->setMarkdown(t.markdown);
+    alignImages(doc);
+    padTables(doc);
+    // The first document is the text control's, which deletes it in setDocument; later ones are ours.
+    QTextDocument* old = document();
+    const bool ours = old->parent() == this;
+    setDocument(doc);
+    if (ours) old->deleteLater();
 }
 
 QVariant TextPanel::loadResource(int type, const QUrl& name)
@@ -67,7 +78,11 @@ bool TextPanel::formulasFit() const
 
 int TextPanel::contentHeight(int width) const
 {
-    // A copy laid out at `width`, with the formulas' pictures (the copy cannot ask this panel).
+    // The document is laid out at its page's width, the viewport's once the panel has been laid
+    // out: then its own height serves, with no second layout.
+    if (width == viewport()->width() && document()->pageSize().width() == width)
+        return static_cast<int>(std::ceil(document()->size().height())) + 2;
+    // Another width: a copy laid out there, with the formulas' pictures (the copy cannot ask this panel).
     std::unique_ptr<QTextDocument> d(document()->clone());
     for (std::size_t i = 0; i < images_.size(); ++i)
         d->addResource(QTextDocument::ImageResource, QUrl(QStringLiteral("formula:%1").arg(i)), images_[i]);
@@ -107,10 +122,10 @@ void TextPanel::fitText()
 }
 
 // A formula's picture sits on the line's middle, as a formula does among words.
-void TextPanel::alignImages()
+void TextPanel::alignImages(QTextDocument* doc)
 {
-    QTextCursor c(document());
-    for (QTextBlock b = document()->begin(); b.isValid(); b = b.next())
+    QTextCursor c(doc);
+    for (QTextBlock b = doc->begin(); b.isValid(); b = b.next())
         for (auto it = b.begin(); !it.atEnd(); ++it) {
             const QTextFragment frag = it.fragment();
             QTextCharFormat f = frag.charFormat();
@@ -123,9 +138,9 @@ void TextPanel::alignImages()
 }
 
 // Markdown tables come out cramped: give their cells room.
-void TextPanel::padTables()
+void TextPanel::padTables(QTextDocument* doc)
 {
-    for (QTextFrame* frame : document()->rootFrame()->childFrames())
+    for (QTextFrame* frame : doc->rootFrame()->childFrames())
         if (auto* table = qobject_cast<QTextTable*>(frame)) {
             QTextTableFormat f = table->format();
             f.setCellPadding(5);

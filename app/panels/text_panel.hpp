@@ -36,8 +36,8 @@ protected:
 
 private:
     void render(const QFont& f);
-    void padTables();
-    void alignImages();
+    static void padTables(QTextDocument* doc);
+    static void alignImages(QTextDocument* doc);
     void fitText();
     QString markdown_;
     QFont base_;
