@@ -10,6 +10,7 @@ add_library(cgstep_app STATIC
   cli/ui_bench.cpp
   cli/trace_json.cpp
   cli/trace_text.cpp
+  views/chart_labels.cpp
   views/lab_charts.cpp
   session/lab_names.cpp
   window/lab_window.cpp

@@ -4,10 +4,12 @@
 #include "window_fixture.hpp"
 
 #include "session/language.hpp"
+#include "views/chart_labels.hpp"
 #include "views/lab_charts.hpp"
 #include "window/lab_window.hpp"
 #include "window/main_window.hpp"
 
+#include <QComboBox>
 #include <QFile>
 #include <QSignalSpy>
 #include <QTabWidget>
@@ -52,6 +54,53 @@ TEST(LabCharts, CsvHasAHeaderAndOneLinePerRow)
     EXPECT_TRUE(csv.contains(QStringLiteral("sphere,direct,\"facets=600\",0.5,0.5,0.5,0,grey_levels\n")));
 }
 
+// Points close together, as the quick shading series puts them: every label is placed, and no
+// two labels cover each other (before, each sat at its point's upper right, over its neighbour's).
+TEST_F(WindowTest, ChartLabelsCoverNoOtherLabel)
+{
+    std::vector<lab::Row> rows;
+    for (int k = 0; k < 8; ++k) {
+        lab::Row r = row(k % 2 ? "flat_endpoint1" : "flat_centre", 2 + 0.1 * k, 50.0 / (k + 1));
+        r.stage = "shading";
+        r.params = {{"rings", 6.0 * (k + 1)}, {"segments", 4.0 * (k + 1)}, {"size", 256}};
+        rows.push_back(r);
+    }
+    QCustomPlot plot;
+    plot.resize(900, 560);
+    drawChart(&plot, LabChart::SpeedAccuracy, rows);
+    plot.replot();
+    const ChartPointLabels* labels = nullptr;
+    for (int i = 0; i < plot.itemCount(); ++i)
+        if (const auto* l = qobject_cast<const ChartPointLabels*>(plot.item(i))) labels = l;
+    ASSERT_NE(labels, nullptr);
+    const QList<TextBox> boxes = labels->placed();
+    ASSERT_EQ(boxes.size(), 8);
+    for (int i = 0; i < boxes.size(); ++i)
+        for (int j = i + 1; j < boxes.size(); ++j)
+            EXPECT_FALSE(boxes[i].rect.intersects(boxes[j].rect)) << boxes[i].text.toStdString() << " / " << boxes[j].text.toStdString();
+}
+
+// The failing case itself, distance 0, is drawn on the x axis's floor, inside the axis: the slope
+// form's 1 (every case wrong) at 0 is the point of the chart.
+TEST_F(WindowTest, TheFailingCaseIsOnTheStabilityChart)
+{
+    std::vector<lab::Row> rows;
+    for (double d : {1e-3, 1e-9, 1e-15, 0.0}) {
+        lab::Row r{"intersection", "slope", {{"distance", d}, {"cases", 200}}, 0.01, 0.01, 0.01, d == 0 ? 1.0 : 0.0, "failed_fraction"};
+        rows.push_back(r);
+    }
+    QCustomPlot plot;
+    plot.resize(900, 560);
+    drawChart(&plot, LabChart::Stability, rows);
+    ASSERT_EQ(plot.graphCount(), 1);
+    const QCPGraph* g = plot.graph(0);
+    ASSERT_EQ(g->dataCount(), 4);
+    const double x0 = g->data()->begin()->key, y0 = g->data()->begin()->value;
+    EXPECT_DOUBLE_EQ(x0, 1e-16); // a decade below the least distance measured
+    EXPECT_DOUBLE_EQ(y0, 1);
+    EXPECT_TRUE(plot.xAxis->range().contains(x0));
+}
+
 TEST_F(WindowTest, TheLabMeasuresAndDrawsEveryChart)
 {
     LabWindow lab;
@@ -87,6 +136,14 @@ TEST_F(WindowTest, TheLabMeasuresAndDrawsEveryChart)
                 lab.findChild<QTabWidget*>()->setCurrentIndex(t);
                 QCoreApplication::processEvents();
                 lab.grab().save(QStringLiteral("%1/lab-%2-%3.png").arg(QString::fromUtf8(shots), QLatin1String(lang)).arg(t));
+            }
+            // The first tab once for each stage.
+            auto* stages = lab.findChild<QComboBox*>();
+            for (int k = 0; stages && k < stages->count(); ++k) {
+                lab.findChild<QTabWidget*>()->setCurrentIndex(0);
+                stages->setCurrentIndex(k);
+                QCoreApplication::processEvents();
+                lab.grab().save(QStringLiteral("%1/lab-%2-0-%3.png").arg(QString::fromUtf8(shots), QLatin1String(lang), stages->itemData(k).toString()));
             }
         }
         Language::instance().set(QStringLiteral("en"));

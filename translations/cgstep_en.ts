@@ -228,6 +228,14 @@
         <source>, near an edge</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 (0 drawn at the left end)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1-bit</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>LessonLoader</name>

@@ -228,6 +228,14 @@
         <source>, near an edge</source>
         <translation> ใกล้ขอบ</translation>
     </message>
+    <message>
+        <source>%1 (0 drawn at the left end)</source>
+        <translation>%1 (ค่า 0 วาดไว้ที่ปลายซ้าย)</translation>
+    </message>
+    <message>
+        <source>%1-bit</source>
+        <translation>%1 บิต</translation>
+    </message>
 </context>
 <context>
     <name>LessonLoader</name>

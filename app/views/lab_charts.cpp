@@ -1,11 +1,13 @@
 #include "views/lab_charts.hpp"
 
 #include "session/lab_names.hpp"
+#include "views/chart_labels.hpp"
 
 #include <QCoreApplication>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <qcustomplot.h>
 
@@ -16,6 +18,10 @@ namespace {
 const QColor kHues[] = {QColor(0x00, 0x72, 0xB2), QColor(0xD5, 0x5E, 0x00), QColor(0x00, 0x9E, 0x73),
                         QColor(0xCC, 0x79, 0xA7), QColor(0x56, 0xB4, 0xE9), QColor(0xE6, 0x9F, 0x00),
                         QColor(0x44, 0x44, 0x44)};
+
+const QCPScatterStyle::ScatterShape kShapes[] = {QCPScatterStyle::ssDisc,     QCPScatterStyle::ssSquare,
+                                                  QCPScatterStyle::ssTriangle, QCPScatterStyle::ssDiamond,
+                                                  QCPScatterStyle::ssStar,     QCPScatterStyle::ssCircle};
 
 bool finite(const lab::Row& r) { return std::isfinite(r.median_ms) && std::isfinite(r.error); }
 
@@ -52,7 +58,7 @@ QString seriesOf(const lab::Row& r, bool bySize)
 }
 
 // One line of points per method (stage, method and series), x and y read from each row.
-void drawSeries(QCustomPlot* plot, const std::vector<lab::Row>& rows, double (*x)(const lab::Row&),
+void drawSeries(QCustomPlot* plot, const std::vector<lab::Row>& rows, const std::function<double(const lab::Row&)>& x,
                 double (*y)(const lab::Row&), double yFloor, bool bySize)
 {
     std::map<std::pair<std::string, QString>, std::vector<const lab::Row*>> byMethod;
@@ -63,9 +69,13 @@ void drawSeries(QCustomPlot* plot, const std::vector<lab::Row>& rows, double (*x
     for (auto& [key, list] : byMethod) {
         std::sort(list.begin(), list.end(), [&](const lab::Row* a, const lab::Row* b) { return x(*a) < x(*b); });
         QCPGraph* g = plot->addGraph();
-        const QColor c = kHues[k++ % std::size(kHues)];
-        g->setPen(QPen(c, 2));
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, c, c, 7));
+        const QColor c = kHues[k % std::size(kHues)];
+        // Shapes and dashes apart too, so that two methods with the same numbers both show (the
+        // hollow larger mark round the solid one, the dashes over the line), as in the legend.
+        const bool hollow = k % 2 == 1;
+        g->setPen(QPen(c, 2, hollow ? Qt::DashLine : Qt::SolidLine));
+        g->setScatterStyle(QCPScatterStyle(kShapes[k % std::size(kShapes)], c, hollow ? QColor(Qt::white) : c, hollow ? 11 : 7));
+        ++k;
         const QString method = methodName(list.front()->method) + key.second;
         g->setName(twoStages ? stageName(list.front()->stage) + QStringLiteral(": ") + method : method);
         for (const lab::Row* r : list) g->addData(x(*r), std::max(y(*r), yFloor));
@@ -82,6 +92,7 @@ QString caseOf(const lab::Row& r)
     if (std::isfinite(param(r, "size"))) out << QString::number(param(r, "size")) + QStringLiteral("\u00b2");
     if (std::isfinite(param(r, "distance"))) out << QStringLiteral("\u03b4 = %1").arg(param(r, "distance"), 0, 'g', 2);
     if (std::isfinite(param(r, "K2"))) out << QStringLiteral("K2/K1 = %1").arg(param(r, "K2") / param(r, "K1"), 0, 'g', 3);
+    if (std::isfinite(param(r, "precision"))) out << QCoreApplication::translate("Lab", "%1-bit").arg(param(r, "precision"));
     return out.join(QStringLiteral(", "));
 }
 
@@ -92,22 +103,19 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
     std::vector<double> errors;
     for (const lab::Row& r : rows) errors.push_back(r.error);
     const double yFloor = floorOf(errors);
+    auto* labels = new ChartPointLabels(plot); // placed clear of each other when drawn
     for (const lab::Row& r : rows) {
         if (!finite(r)) continue;
         QCPGraph* g = plot->addGraph();
         const QColor c = kHues[hueOf[r.method] % std::size(kHues)];
+        const QPointF at(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor));
         g->setLineStyle(QCPGraph::lsNone);
         g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, c, c, 9));
-        g->addData(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor));
+        g->addData(at.x(), at.y());
         g->setName(methodName(r.method));
         g->removeFromLegend(); // its label beside it says which
-        auto* label = new QCPItemText(plot);
-        label->position->setCoords(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor));
-        label->setPositionAlignment(Qt::AlignLeft | Qt::AlignBottom);
         const QString which = caseOf(r);
-        label->setText(QStringLiteral(" ") + methodName(r.method) + (which.isEmpty() ? QString() : QStringLiteral(" ") + which));
-        label->setColor(c);
-        label->setFont(plot->font());
+        labels->add(at, methodName(r.method) + (which.isEmpty() ? QString() : QStringLiteral(" ") + which), c);
     }
     // The front: sorted by time, each point better than every faster one.
     const std::vector<std::size_t> front = paretoFront(rows);
@@ -115,10 +123,18 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
         QCPGraph* f = plot->addGraph();
         f->setPen(QPen(QColor(0, 0, 0, 140), 1.5, Qt::DashLine));
         f->setName(QCoreApplication::translate("Lab", "Pareto front: nothing both faster and more accurate"));
-        for (std::size_t i : front) f->addData(std::max(rows[i].median_ms, 1e-6), std::max(rows[i].error, yFloor));
+        std::vector<QPointF> line;
+        for (std::size_t i : front) {
+            line.emplace_back(std::max(rows[i].median_ms, 1e-6), std::max(rows[i].error, yFloor));
+            f->addData(line.back().x(), line.back().y());
+        }
+        labels->avoid(line);
     }
     plot->xAxis->setLabel(QCoreApplication::translate("Lab", "median time (ms)"));
-    plot->yAxis->setLabel(QCoreApplication::translate("Lab", "error (%1; 0 drawn at the floor)").arg(rows.empty() ? QString() : unitName(rows.front().error_unit)));
+    QStringList units; // a stage's methods may measure their errors in different units (depth)
+    for (const lab::Row& r : rows)
+        if (finite(r) && !units.contains(unitName(r.error_unit))) units << unitName(r.error_unit);
+    plot->yAxis->setLabel(QCoreApplication::translate("Lab", "error (%1; 0 drawn at the floor)").arg(units.join(QStringLiteral(", "))));
     logAxis(plot->xAxis);
     logAxis(plot->yAxis);
 }
@@ -179,14 +195,19 @@ void drawChart(QCustomPlot* plot, LabChart chart, const std::vector<lab::Row>& r
         logAxis(plot->xAxis);
         logAxis(plot->yAxis);
         break;
-    case LabChart::Stability:
-        drawSeries(plot, rows, [](const lab::Row& r) { return param(r, "distance"); },
+    case LabChart::Stability: {
+        // The failing case itself (distance 0) on the x axis's floor, as a 0 error is on y's.
+        std::vector<double> distances;
+        for (const lab::Row& r : rows) distances.push_back(param(r, "distance"));
+        const double xFloor = floorOf(distances);
+        drawSeries(plot, rows, [xFloor](const lab::Row& r) { return std::max(param(r, "distance"), xFloor); },
                    [](const lab::Row& r) { return r.error; }, yFloor, false);
-        plot->xAxis->setLabel(paramName("distance"));
+        plot->xAxis->setLabel(QCoreApplication::translate("Lab", "%1 (0 drawn at the left end)").arg(paramName("distance")));
         plot->yAxis->setLabel(QCoreApplication::translate("Lab", "fraction wrong (0 drawn at the floor)"));
         logAxis(plot->xAxis);
         logAxis(plot->yAxis);
         break;
+    }
     case LabChart::Tessellation:
         drawSeries(plot, rows, [](const lab::Row& r) { return param(r, "facets"); },
                    [](const lab::Row& r) { return r.error; }, yFloor, true);
@@ -218,6 +239,7 @@ void drawChart(QCustomPlot* plot, LabChart chart, const std::vector<lab::Row>& r
     if (plot->plotLayout()->columnCount() < 2) {
         plot->axisRect()->insetLayout()->take(plot->legend);
         auto* side = new QCPLayoutGrid; // the legend at its top, an empty element below it
+        side->setMargins(QMargins(0, 0, 8, 0)); // its right border inside the widget
         plot->plotLayout()->addElement(0, 1, side);
         plot->plotLayout()->setColumnStretchFactor(1, 0.001);
         side->addElement(0, 0, plot->legend);
