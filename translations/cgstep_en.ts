@@ -647,6 +647,10 @@
         <source>Nothing measured yet</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Each method is a point: its median time and its error against an exact reference written apart from it. Here the fastest method is also the most accurate.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>cgstep::MainWindow</name>

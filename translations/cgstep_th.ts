@@ -82,11 +82,11 @@
     </message>
     <message>
         <source>flat, normal at endpoint 1</source>
-        <translation>แบบเรียบ ใช้เวกเตอร์ปกติที่จุดปลายที่ 1</translation>
+        <translation>แบบแบนราบ ใช้เวกเตอร์ตั้งฉากที่จุดปลายที่ 1</translation>
     </message>
     <message>
         <source>flat, normal at the centre</source>
-        <translation>แบบเรียบ ใช้เวกเตอร์ปกติที่จุดกึ่งกลาง</translation>
+        <translation>แบบแบนราบ ใช้เวกเตอร์ตั้งฉากที่จุดกึ่งกลาง</translation>
     </message>
     <message>
         <source>Gouraud</source>
@@ -644,6 +644,10 @@
     <message>
         <source>Nothing measured yet</source>
         <translation>ยังไม่ได้วัด</translation>
+    </message>
+    <message>
+        <source>Each method is a point: its median time and its error against an exact reference written apart from it. Here the fastest method is also the most accurate.</source>
+        <translation>แต่ละวิธีคือจุดหนึ่งจุด แสดงเวลามัธยฐานและความผิดพลาดเมื่อเทียบกับคำตอบที่แท้จริงซึ่งคำนวณแยกต่างหาก ในกรณีนี้วิธีที่เร็วที่สุดก็แม่นยำที่สุดด้วย</translation>
     </message>
 </context>
 <context>

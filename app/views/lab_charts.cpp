@@ -23,6 +23,9 @@ const QCPScatterStyle::ScatterShape kShapes[] = {QCPScatterStyle::ssDisc,     QC
                                                   QCPScatterStyle::ssTriangle, QCPScatterStyle::ssDiamond,
                                                   QCPScatterStyle::ssStar,     QCPScatterStyle::ssCircle};
 
+// More points than this on the time-against-error chart and only the front's are labelled.
+constexpr std::size_t kLabelledPoints = 16;
+
 bool finite(const lab::Row& r) { return std::isfinite(r.median_ms) && std::isfinite(r.error); }
 
 double param(const lab::Row& r, const char* name)
@@ -57,13 +60,21 @@ QString seriesOf(const lab::Row& r, bool bySize)
     return {};
 }
 
+// seriesOf's split by ids, not words: a line keeps its colour in every language.
+std::string seriesKey(const lab::Row& r, bool bySize)
+{
+    if (bySize && std::isfinite(param(r, "size"))) return "size" + std::to_string(static_cast<int>(param(r, "size")));
+    if (std::isfinite(param(r, "near_vertex"))) return param(r, "near_vertex") > 0 ? "vertex" : "edge";
+    return {};
+}
+
 // One line of points per method (stage, method and series), x and y read from each row.
 void drawSeries(QCustomPlot* plot, const std::vector<lab::Row>& rows, const std::function<double(const lab::Row&)>& x,
                 double (*y)(const lab::Row&), double yFloor, bool bySize)
 {
     std::map<std::pair<std::string, QString>, std::vector<const lab::Row*>> byMethod;
     for (const lab::Row& r : rows)
-        if (finite(r) && std::isfinite(x(r))) byMethod[{r.stage + "/" + r.method, seriesOf(r, bySize)}].push_back(&r);
+        if (finite(r) && std::isfinite(x(r))) byMethod[{r.stage + "/" + r.method + "/" + seriesKey(r, bySize), seriesOf(r, bySize)}].push_back(&r);
     std::size_t k = 0;
     const bool twoStages = rows.front().stage != rows.back().stage;
     for (auto& [key, list] : byMethod) {
@@ -103,22 +114,35 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
     std::vector<double> errors;
     for (const lab::Row& r : rows) errors.push_back(r.error);
     const double yFloor = floorOf(errors);
+    // Few points: each labelled beside it. Many (a stage's series of cases): one legend entry per
+    // method, and labels on the front's points only, where they can all be read.
+    // Labels that would read alike (one method over several configurations) count as many.
+    QStringList texts;
+    for (const lab::Row& r : rows)
+        if (finite(r)) texts << methodName(r.method) + QStringLiteral(" ") + caseOf(r);
+    const bool labelEach = texts.size() <= static_cast<qsizetype>(kLabelledPoints) && texts.removeDuplicates() == 0;
+    const std::vector<std::size_t> front = paretoFront(rows);
     auto* labels = new ChartPointLabels(plot); // placed clear of each other when drawn
-    for (const lab::Row& r : rows) {
+    std::map<std::string, QCPGraph*> graphOf;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const lab::Row& r = rows[i];
         if (!finite(r)) continue;
-        QCPGraph* g = plot->addGraph();
         const QColor c = kHues[hueOf[r.method] % std::size(kHues)];
         const QPointF at(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor));
-        g->setLineStyle(QCPGraph::lsNone);
-        g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, c, c, 9));
+        QCPGraph*& g = graphOf[labelEach ? r.method + "/" + std::to_string(i) : r.method];
+        if (!g) {
+            g = plot->addGraph();
+            g->setLineStyle(QCPGraph::lsNone);
+            g->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, c, c, 9));
+            g->setName(methodName(r.method));
+            if (labelEach) g->removeFromLegend(); // its label beside it says which
+        }
         g->addData(at.x(), at.y());
-        g->setName(methodName(r.method));
-        g->removeFromLegend(); // its label beside it says which
+        if (!labelEach && std::find(front.begin(), front.end(), i) == front.end()) continue;
         const QString which = caseOf(r);
         labels->add(at, methodName(r.method) + (which.isEmpty() ? QString() : QStringLiteral(" ") + which), c);
     }
     // The front: sorted by time, each point better than every faster one.
-    const std::vector<std::size_t> front = paretoFront(rows);
     if (front.size() > 1) {
         QCPGraph* f = plot->addGraph();
         f->setPen(QPen(QColor(0, 0, 0, 140), 1.5, Qt::DashLine));
@@ -137,6 +161,18 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
     plot->yAxis->setLabel(QCoreApplication::translate("Lab", "error (%1; 0 drawn at the floor)").arg(units.join(QStringLiteral(", "))));
     logAxis(plot->xAxis);
     logAxis(plot->yAxis);
+}
+
+// The least and the greatest key (x) or value (y) of every graph's points.
+QCPRange dataRange(const QCustomPlot* plot, bool keys)
+{
+    double lo = INFINITY, hi = -INFINITY;
+    for (int i = 0; i < plot->graphCount(); ++i)
+        for (const QCPGraphData& d : *plot->graph(i)->data()) {
+            const double v = keys ? d.key : d.value;
+            if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+        }
+    return {lo, hi};
 }
 
 } // namespace
@@ -219,20 +255,29 @@ void drawChart(QCustomPlot* plot, LabChart chart, const std::vector<lab::Row>& r
             auto* line = new QCPItemStraightLine(plot);
             line->point1->setCoords(*chosenFacets, 1);
             line->point2->setCoords(*chosenFacets, 2);
-            line->setPen(QPen(QColor(0xD5, 0x5E, 0x00), 2, Qt::DashLine));
+            // Black, not a series' hue: it marks a choice, not a method.
+            line->setPen(QPen(QColor(0x22, 0x22, 0x22), 2, Qt::DashLine));
             auto* label = new QCPItemText(plot);
             label->position->setType(QCPItemPosition::ptPlotCoords);
             label->position->setCoords(*chosenFacets, plot->yAxis->range().upper);
             label->setPositionAlignment(Qt::AlignRight | Qt::AlignTop); // left of its line, clear of the legend
             label->setText(QCoreApplication::translate("Lab", " the mesh chosen: %1 facets").arg(*chosenFacets));
-            label->setColor(QColor(0xD5, 0x5E, 0x00));
+            label->setColor(QColor(0x22, 0x22, 0x22));
         }
         break;
     }
     plot->rescaleAxes();
     for (QCPAxis* a : {plot->xAxis, plot->yAxis}) {
-        const QCPRange r = a->range();
-        a->setRange(a->scaleType() == QCPAxis::stLogarithmic ? QCPRange(r.lower / 2, r.upper * 2) : r.expanded(r.size() * 0.05));
+        const QCPRange r = dataRange(plot, a == plot->xAxis);
+        // Points of nearly one value (one time for every case, a single point) get a decade
+        // either side, not a range of rounding's width or QCustomPlot's guess for one value.
+        const bool log = a->scaleType() == QCPAxis::stLogarithmic;
+        if (!(r.lower > 0) || !std::isfinite(r.upper))
+            continue; // nothing drawn
+        if (log && r.upper < r.lower * 4)
+            a->setRange(r.lower / 10, r.upper * 10);
+        else
+            a->setRange(log ? QCPRange(r.lower / 2, r.upper * 2) : r.expanded(r.size() * 0.05));
     }
     plot->legend->setVisible(plot->legend->itemCount() > 0);
     // The legend beside the axes, never over a point: every corner of some chart holds data.

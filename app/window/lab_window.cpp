@@ -80,6 +80,7 @@ LabWindow::LabWindow(QWidget* parent) : QWidget(parent, Qt::Window)
     connect(csvButton_, &QPushButton::clicked, this, [exportAs] { exportAs(QStringLiteral("csv")); });
     resize(1100, 720);
     retranslate();
+    redraw();
 }
 
 LabWindow::~LabWindow()
@@ -162,6 +163,14 @@ void LabWindow::redraw()
 {
     const std::string stage = stage_->currentData().toString().toStdString();
     for (LabChart chart : kCharts) drawChart(plot(chart), chart, chartRows(chart, rows_, stage), chosenFacets_);
+    // The front is named only where one is drawn: a stage whose fastest method is also the most
+    // accurate (the direct level) has none.
+    const std::vector<lab::Row> speed = chartRows(LabChart::SpeedAccuracy, rows_, stage);
+    const bool front = speed.empty() || paretoFront(speed).size() > 1;
+    notes_[0]->setText(front ? tr("Each method is a point: its median time and its error against an exact reference "
+                                  "written apart from it. On the dashed front no method is both faster and more accurate.")
+                             : tr("Each method is a point: its median time and its error against an exact reference "
+                                  "written apart from it. Here the fastest method is also the most accurate."));
 }
 
 void LabWindow::showStatus()
@@ -204,8 +213,6 @@ void LabWindow::retranslate()
     tabs_->setTabText(2, tr("Where a method fails"));
     tabs_->setTabText(3, tr("Tessellation"));
     for (int i = 0; i < stage_->count(); ++i) stage_->setItemText(i, stageName(stage_->itemData(i).toString().toStdString()));
-    notes_[0]->setText(tr("Each method is a point: its median time and its error against an exact reference "
-                          "written apart from it. On the dashed front no method is both faster and more accurate."));
     notes_[1]->setText(tr("The hidden-surface methods on seeded scenes of more and more polygons: "
                           "the pair tests grow with the pairs, the z-buffer with the pixels."));
     notes_[2]->setText(tr("Cases at a shrinking distance from where a method fails (an edge turning vertical, "
