@@ -207,9 +207,13 @@ void pixelStep(Run& r, const SphereImage& im, const Params& p)
     for (std::size_t k = 0; k < I.size(); ++k) I[k] = shade(P, P, r.light, r.f.at, r.channels[k]).total;
     channelValues(r, I);
     r.diagram();
-    record3(r.rec, "pixel_vectors", {P, P + t.L, P, P + t.N, P, P + t.R, P, P + t.V}, Shape::Arrows, Role::Subject);
-    record3(r.rec, "pixel_vector_names", {P + 1.15 * t.L, P + 1.15 * t.N, P + 1.15 * t.R, P + 1.15 * t.V}, Shape::Labels,
-            Role::Subject, {"L", "N", "R", "V"});
+    // Twice their length, so that four arrows from one point on a unit sphere can be told apart.
+    constexpr double kDrawn = 2;
+    record3(r.rec, "pixel_vectors", {P, P + kDrawn * t.L, P, P + kDrawn * t.N, P, P + kDrawn * t.R, P, P + kDrawn * t.V},
+            Shape::Arrows, Role::Subject);
+    record3(r.rec, "pixel_vector_names",
+            {P + 1.1 * kDrawn * t.L, P + 1.1 * kDrawn * t.N, P + 1.1 * kDrawn * t.R, P + 1.1 * kDrawn * t.V},
+            Shape::Labels, Role::Subject, {"L", "N", "R", "V"});
 }
 
 // 1/r² against 1/(r + k), scaled to agree where the sphere's nearest point is.
