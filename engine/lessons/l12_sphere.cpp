@@ -202,18 +202,22 @@ void viewpointRotateStep(Run& r)
 void swatches(Recorder& rec, const std::string& name, const std::vector<int>& levels, std::vector<std::string> names)
 {
     const int n = static_cast<int>(levels.size());
-    // Each swatch one pixel, a white one between them: 2n − 1 pixels over x from 0 to 2n − 1.
-    ImageRecord im{name, 2 * n - 1, 1, {}, {0, 0, 2.0 * n - 1, 1}, Role::Result};
+    // Each swatch one pixel, two white ones between them (room for the names under them):
+    // 3n − 2 pixels over x from 0 to 3n − 2.
+    constexpr int kStep = 3;
+    ImageRecord im{name, kStep * n - 2, 1, {}, {0, 0, kStep * n - 2.0, 1}, Role::Result};
     for (int k = 0; k < n; ++k) {
-        if (k) im.rgb.push_back(0xffffff);
+        if (k) im.rgb.insert(im.rgb.end(), kStep - 1, 0xffffff);
         im.rgb.push_back(static_cast<std::uint32_t>(std::clamp(levels[static_cast<std::size_t>(k)], 0, 255)) * 0x010101u);
     }
     rec.image(std::move(im));
     PointsRecord p{name + "_names", 2, {}, Shape::Labels, Role::Subject};
-    for (int k = 0; k < n; ++k) p.points.push_back(Vec3{2.0 * k, -0.3, 0});
+    // Under its swatch's middle, below the axis's tick numbers.
+    for (int k = 0; k < n; ++k) p.points.push_back(Vec3{kStep * k + 0.5, -0.65, 0});
     p.texts = std::move(names);
     rec.points(std::move(p));
-    const std::vector<Vec2> edge = {{-0.5, -0.8}, {2.0 * n - 0.5, -0.8}, {2.0 * n - 0.5, 1.3}, {-0.5, 1.3}, {-0.5, -0.8}};
+    const double right = kStep * n - 1.0;
+    const std::vector<Vec2> edge = {{-1, -1.1}, {right, -1.1}, {right, 1.3}, {-1, 1.3}, {-1, -1.1}};
     rec.points(name + "_edge", edge, Shape::Polyline, Role::Reference);
     rec.options().fit = {name + "_edge"};
 }
