@@ -292,6 +292,21 @@ TEST(Typeset, ALongChainBreaksOnlyAfterItsOutermostSigns)
     EXPECT_EQ(keepTogether(QStringLiteral("x + L")), QStringLiteral("x") + kNbsp + u'+' + kNbsp + u'L');
 }
 
+// Regression (L11 at 1440×900): a long formula in a code span broke inside "(R̂ · V̂)^n"; it may
+// open only after "=" and after the "+" of its outer two levels, every other space kept.
+TEST(Typeset, ALongCodeFormulaOpensAfterItsOuterSums)
+{
+    const Typeset t =
+        typesetMarkdown(QStringLiteral("`I = Ia·ka + Ip·(kd·(L\u0302 · N\u0302) + ks·(R\u0302 · V\u0302)^n) / (r + k)`\n"), QFont(), 300, 1);
+    const QString nb(kNbsp);
+    EXPECT_TRUE(t.images.empty());
+    EXPECT_TRUE(t.markdown.contains(QStringLiteral("`I = Ia·ka") + nb + QStringLiteral("+ Ip·(kd·(L\u0302") + nb + QStringLiteral("·") + nb +
+                                    QStringLiteral("N\u0302)") + nb + QStringLiteral("+ ks·(R\u0302") + nb + QStringLiteral("·") + nb +
+                                    QStringLiteral("V\u0302)^n)") + nb + QStringLiteral("/") + nb + QStringLiteral("(r") + nb + QStringLiteral("+") + nb +
+                                    QStringLiteral("k)`")))
+        << t.markdown.toStdString();
+}
+
 TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)
 {
     const Typeset t = typesetMarkdown(QStringLiteral("S = `[[sx, 0], [0, sy]]` and `p' = p · M`\n"), QFont(), 300, 2);

@@ -6,7 +6,9 @@
 #include <QPainter>
 #include <QRegularExpression>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace cgstep {
 
@@ -194,16 +196,32 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
 namespace {
 
 // A long formula in a code span may break only after the commas of its outermost brackets and
-// around its "=", never inside a term.
-QString breakOnlyAtSigns(const QString& code)
+// around its "=", and with `atSums` after a "+" or "−" of its outer two levels inside a long
+// bracket, never inside a term: "(R̂ · V̂)^n" and "(r + k)" stay whole.
+QString breakOnlyAtSigns(const QString& code, bool atSums = false)
 {
+    constexpr qsizetype kShortGroup = 24; // a bracket this long or less is one term
+    // The length of the innermost bracket round each character (the whole formula's outside any).
+    std::vector<qsizetype> group(static_cast<std::size_t>(code.size()), code.size());
+    std::vector<qsizetype> open;
+    for (qsizetype i = 0; i < code.size(); ++i) {
+        if (code[i] == u'(' || code[i] == u'[') open.push_back(i);
+        if ((code[i] == u')' || code[i] == u']') && !open.empty()) {
+            for (qsizetype j = open.back(); j <= i; ++j)
+                group[static_cast<std::size_t>(j)] = std::min(group[static_cast<std::size_t>(j)], i - open.back() + 1);
+            open.pop_back();
+        }
+    }
     QString out;
     int depth = 0;
     for (qsizetype i = 0; i < code.size(); ++i) {
         const QChar c = code[i];
         if (c == u'(' || c == u'[') ++depth;
         if (c == u')' || c == u']') --depth;
-        const bool breakable = c == u' ' && ((depth <= 1 && i > 0 && code[i - 1] == u',') ||
+        const bool afterComma = i > 0 && code[i - 1] == u',';
+        const bool afterSum = atSums && i > 0 && (code[i - 1] == u'+' || code[i - 1] == u'\u2212') &&
+                              group[static_cast<std::size_t>(i)] > kShortGroup;
+        const bool breakable = c == u' ' && ((depth <= 1 && (afterComma || afterSum)) ||
                                              (i + 1 < code.size() && code[i + 1] == u'=') || (i > 0 && code[i - 1] == u'='));
         out += c == u' ' && !breakable ? kNbsp : c;
     }
@@ -357,7 +375,7 @@ Typeset typesetMarkdown(const QString& markdown, const QFont& font, double width
             } else if (f.size() <= 34) {
                 done += u'`' + QString(f).replace(u' ', kNbsp) + u'`' + after; // short: never broken
             } else {
-                done += u'`' + breakOnlyAtSigns(f) + u'`' + after;
+                done += u'`' + breakOnlyAtSigns(f, true) + u'`' + after;
             }
             last = m.capturedEnd();
         }
