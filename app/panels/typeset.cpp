@@ -196,8 +196,8 @@ QImage renderFormula(const QString& formula, const QFont& font, double width, do
 namespace {
 
 // A long formula in a code span may break only after the commas of its outermost brackets and
-// around its "=", and with `atSums` after a "+" or "−" of its outer two levels inside a long
-// bracket, never inside a term: "(R̂ · V̂)^n" and "(r + k)" stay whole.
+// around its "=", and with `atSums` (when it has no such commas) after a "+" or "−" of its outer
+// two levels inside a long bracket, never inside a term: "(R̂ · V̂)^n" and "(r + k)" stay whole.
 QString breakOnlyAtSigns(const QString& code, bool atSums = false)
 {
     constexpr qsizetype kShortGroup = 24; // a bracket this long or less is one term
@@ -211,6 +211,13 @@ QString breakOnlyAtSigns(const QString& code, bool atSums = false)
                 group[static_cast<std::size_t>(j)] = std::min(group[static_cast<std::size_t>(j)], i - open.back() + 1);
             open.pop_back();
         }
+    }
+    // A tuple or a matrix row opens at its commas only, never inside one of its parts.
+    int level = 0;
+    for (const QChar c : code) {
+        if (c == u'(' || c == u'[') ++level;
+        if (c == u')' || c == u']') --level;
+        if (c == u',' && level <= 1) atSums = false;
     }
     QString out;
     int depth = 0;
