@@ -305,6 +305,11 @@ TEST(Typeset, ALongCodeFormulaOpensAfterItsOuterSums)
                                     QStringLiteral("V\u0302)^n)") + nb + QStringLiteral("/") + nb + QStringLiteral("(r") + nb + QStringLiteral("+") + nb +
                                     QStringLiteral("k)`")))
         << t.markdown.toStdString();
+    // A tuple opens at its commas only (L04's rotated point broke after a "+" in a coordinate).
+    const Typeset tuple = typesetMarkdown(QStringLiteral("`(x cos α \u2212 y sin α, x sin α + y cos α, z)`\n"), QFont(), 300, 1);
+    EXPECT_TRUE(tuple.markdown.contains(QStringLiteral("α,") + u' ' + QStringLiteral("x") + nb + QStringLiteral("sin") + nb + QStringLiteral("α") + nb +
+                                        QStringLiteral("+") + nb + QStringLiteral("y")))
+        << tuple.markdown.toStdString();
 }
 
 TEST(Typeset, CodeAndFormulasBecomePicturesInTheMarkdown)
