@@ -114,12 +114,18 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
     std::vector<double> errors;
     for (const lab::Row& r : rows) errors.push_back(r.error);
     const double yFloor = floorOf(errors);
+    // Where a row is drawn (an error of 0 on the floor) and what its label says.
+    const auto pointOf = [yFloor](const lab::Row& r) { return QPointF(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor)); };
+    const auto nameOf = [](const lab::Row& r) {
+        const QString which = caseOf(r);
+        return methodName(r.method) + (which.isEmpty() ? QString() : QStringLiteral(" ") + which);
+    };
     // Few points: each labelled beside it. Many (a stage's series of cases): one legend entry per
     // method, and labels on the front's points only, where they can all be read.
     // Labels that would read alike (one method over several configurations) count as many.
     QStringList texts;
     for (const lab::Row& r : rows)
-        if (finite(r)) texts << methodName(r.method) + QStringLiteral(" ") + caseOf(r);
+        if (finite(r)) texts << nameOf(r);
     const bool labelEach = texts.size() <= static_cast<qsizetype>(kLabelledPoints) && texts.removeDuplicates() == 0;
     const std::vector<std::size_t> front = paretoFront(rows);
     auto* labels = new ChartPointLabels(plot); // placed clear of each other when drawn
@@ -128,7 +134,7 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
         const lab::Row& r = rows[i];
         if (!finite(r)) continue;
         const QColor c = kHues[hueOf[r.method] % std::size(kHues)];
-        const QPointF at(std::max(r.median_ms, 1e-6), std::max(r.error, yFloor));
+        const QPointF at = pointOf(r);
         QCPGraph*& g = graphOf[labelEach ? r.method + "/" + std::to_string(i) : r.method];
         if (!g) {
             g = plot->addGraph();
@@ -139,8 +145,7 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
         }
         g->addData(at.x(), at.y());
         if (!labelEach && std::find(front.begin(), front.end(), i) == front.end()) continue;
-        const QString which = caseOf(r);
-        labels->add(at, methodName(r.method) + (which.isEmpty() ? QString() : QStringLiteral(" ") + which), c);
+        labels->add(at, nameOf(r), c);
     }
     // The front: sorted by time, each point better than every faster one.
     if (front.size() > 1) {
@@ -149,7 +154,7 @@ void speedAccuracy(QCustomPlot* plot, const std::vector<lab::Row>& rows)
         f->setName(QCoreApplication::translate("Lab", "Pareto front: nothing both faster and more accurate"));
         std::vector<QPointF> line;
         for (std::size_t i : front) {
-            line.emplace_back(std::max(rows[i].median_ms, 1e-6), std::max(rows[i].error, yFloor));
+            line.push_back(pointOf(rows[i]));
             f->addData(line.back().x(), line.back().y());
         }
         labels->avoid(line);

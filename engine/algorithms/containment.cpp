@@ -18,20 +18,22 @@ double toleranceOf(std::span<const Vec2> poly, Vec2 p)
     return 1e-12 * size;
 }
 
-// On a vertex or an edge, within the tolerance: which, and where. Squared lengths, so that the
-// usual point far from every edge costs no square root (L12 asks this of every pixel of a facet).
-std::optional<ContainmentTest> onBoundary(std::span<const Vec2> poly, Vec2 p)
+// Whether p − a = v lies within tol of the line of edge u: |u × v| / |u| ≤ tol, squared.
+bool nearLine(Vec2 u, double cross, double tol2) { return cross * cross <= tol2 * (u.x * u.x + u.y * u.y); }
+
+// On a vertex or an edge, within the tolerance tol = √tol2: which, and where. Squared lengths, so
+// that the usual point far from every edge costs no square root (L12 asks this of every pixel).
+std::optional<ContainmentTest> onBoundary(std::span<const Vec2> poly, Vec2 p, double tol2)
 {
-    const double tol = toleranceOf(poly, p), tol2 = tol * tol;
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const Vec2 d = poly[i] - p;
         if (d.x * d.x + d.y * d.y <= tol2) return ContainmentTest{Containment::OnVertex, static_cast<int>(i), 0, {}};
     }
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()], u = b - a, v = p - a;
-        // Within tol of the edge's line (|u × v| / |u| ≤ tol) and between its ends (0 ≤ t ≤ 1).
-        const double cross = crossZ(u, v), uu = u.x * u.x + u.y * u.y, dot = u.x * v.x + u.y * v.y;
-        if (uu > 0 && cross * cross <= tol2 * uu && dot >= 0 && dot <= uu)
+        // Near the edge's line and between its ends (0 ≤ t ≤ 1); an edge of no length holds nothing.
+        const double uu = u.x * u.x + u.y * u.y, dot = u.x * v.x + u.y * v.y;
+        if (uu > 0 && nearLine(u, crossZ(u, v), tol2) && dot >= 0 && dot <= uu)
             return ContainmentTest{Containment::OnEdge, static_cast<int>(i), 0, {}};
     }
     return std::nullopt;
@@ -60,7 +62,8 @@ void record(Recorder* rec, const char* test, const ContainmentTest& t, Inputs in
 ContainmentTest containsByAngleSum(std::span<const Vec2> poly, Vec2 p, Recorder* rec, Inputs context)
 {
     ContainmentTest t;
-    if (const auto b = onBoundary(poly, p)) {
+    const double tol = toleranceOf(poly, p);
+    if (const auto b = onBoundary(poly, p, tol * tol)) {
         t = *b;
     } else {
         // Each edge's angle at the point, from its start to its end: atan2 of cross and dot.
@@ -84,15 +87,15 @@ ContainmentTest containsByHalfPlanes(std::span<const Vec2> poly, Vec2 p, Recorde
     t.crosses.reserve(poly.size());
     // A point within the tolerance of a vertex or an edge is within it of some edge's line: when
     // it is near no line, onBoundary cannot find it and is not asked.
-    const double tol = toleranceOf(poly, p);
+    const double tol = toleranceOf(poly, p), tol2 = tol * tol;
     bool nearALine = false;
     for (std::size_t i = 0; i < poly.size(); ++i) {
         const Vec2 u = poly[(i + 1) % poly.size()] - poly[i];
         const double z = crossZ(u, p - poly[i]);
         t.crosses.push_back(z);
-        nearALine = nearALine || z * z <= tol * tol * (u.x * u.x + u.y * u.y);
+        nearALine = nearALine || nearLine(u, z, tol2);
     }
-    if (const auto b = nearALine ? onBoundary(poly, p) : std::nullopt) {
+    if (const auto b = nearALine ? onBoundary(poly, p, tol2) : std::nullopt) {
         t.outcome = b->outcome;
         t.edge = b->edge;
     } else {
